@@ -18,14 +18,15 @@ use zune_jpeg::JpegDecoder;
 /// what a clinic needs; anything larger is almost certainly a mistake).
 pub const MAX_PIXELS: usize = 100_000_000;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Format {
     Jpeg,
     Png,
 }
 
 /// What the headers say about a photo, after EXIF orientation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PhotoInfo {
     pub format: Format,
     /// Size after orientation, full resolution.
@@ -224,6 +225,87 @@ fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
         }
     };
     Ok((grey, w, h))
+}
+
+/// Area-average resampling to an exact size (the thesis's 309 x 232), used
+/// after the integer box reduction has done most of the work.
+pub fn resize_area(src: &Grey, ow: usize, oh: usize) -> Grey {
+    if ow == src.width && oh == src.height {
+        return src.clone();
+    }
+    // Separable: weights of source pixels covering each output pixel.
+    fn weights(n_in: usize, n_out: usize) -> Vec<Vec<(usize, f32)>> {
+        let s = n_in as f64 / n_out as f64;
+        (0..n_out)
+            .map(|o| {
+                let a = o as f64 * s;
+                let b = ((o + 1) as f64 * s).min(n_in as f64);
+                let mut w = Vec::new();
+                let mut i = a.floor() as usize;
+                while (i as f64) < b && i < n_in {
+                    let lo = (i as f64).max(a);
+                    let hi = ((i + 1) as f64).min(b);
+                    if hi > lo {
+                        w.push((i, ((hi - lo) / (b - a)) as f32));
+                    }
+                    i += 1;
+                }
+                w
+            })
+            .collect()
+    }
+    let wx = weights(src.width, ow);
+    let wy = weights(src.height, oh);
+    let mut tmp = vec![0f32; ow * src.height];
+    for y in 0..src.height {
+        let row = &src.data[y * src.width..(y + 1) * src.width];
+        for (ox, ws) in wx.iter().enumerate() {
+            tmp[y * ow + ox] = ws.iter().map(|&(i, w)| row[i] as f32 * w).sum();
+        }
+    }
+    let mut out = Grey::new(ow, oh);
+    for (oy, ws) in wy.iter().enumerate() {
+        for ox in 0..ow {
+            let v: f32 = ws.iter().map(|&(j, w)| tmp[j * ow + ox] * w).sum();
+            out.data[oy * ow + ox] = v.round().clamp(0.0, 255.0) as u8;
+        }
+    }
+    out
+}
+
+/// How photos are reduced to the working resolution.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DecodePlan {
+    /// Integer box-reduction factor applied while decoding.
+    pub factor: usize,
+    /// Optional exact working width (height follows the aspect ratio).
+    pub exact_width: Option<usize>,
+}
+
+impl DecodePlan {
+    /// Working size for a photo of the given (oriented) full size.
+    pub fn working_size(&self, width: usize, height: usize) -> (usize, usize) {
+        match self.exact_width {
+            Some(w) => (w, ((height as f64 * w as f64 / width as f64).round() as usize).max(1)),
+            None => (width.div_ceil(self.factor.max(1)), height.div_ceil(self.factor.max(1))),
+        }
+    }
+    /// Full-resolution pixels per working pixel.
+    pub fn scale(&self, width: usize, height: usize) -> f64 {
+        width as f64 / self.working_size(width, height).0 as f64
+    }
+}
+
+/// Decode following a plan: box reduction, then exact resize if asked.
+pub fn decode_planned(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result<(PhotoInfo, Grey)> {
+    let (info, g) = decode_grey(bytes, name, plan.factor)?;
+    match plan.exact_width {
+        Some(_) => {
+            let (w, h) = plan.working_size(info.width, info.height);
+            Ok((info, resize_area(&g, w, h)))
+        }
+        None => Ok((info, g)),
+    }
 }
 
 /// Decode a photo to grey, reduce it by `factor` (box average), orient it.

@@ -8,3 +8,10 @@ pub mod error;
 pub mod grid;
 
 pub use error::{ReconError, Result};
+pub mod axis;
+pub mod fbp_method;
+pub mod hull;
+pub mod pipeline;
+pub mod report;
+pub mod settings;
+pub mod silhouette;

@@ -1,0 +1,190 @@
+// tomolimb's command line:
+//   tomolimb reconstruct <photo files or one folder> --out <dir> [flags]
+// Writes <dir>/model.stl, report.json and report.csv (each written to a
+// temporary name, then renamed, so nothing is ever half-written), prints one
+// summary line on stdout; progress and warnings go to stderr.
+// Exit codes: 0 done, 2 usage error, 3 unusable input, 1 internal error.
+import { readdir, readFile, stat, mkdir, writeFile, rename, rm } from 'node:fs/promises';
+import { basename, join, resolve } from 'node:path';
+import { reconstruct, type PhotoProcessor } from '../web/core/pipeline.js';
+import { summaryLine } from '../web/core/report.js';
+import { naturalSort, looksLikePhoto } from '../web/core/order.js';
+import { TomolimbError } from '../web/core/errors.js';
+import type { PhotoInput, Settings } from '../web/core/types.js';
+import { PhotoPool } from './pool.js';
+
+const USAGE = `usage: tomolimb reconstruct <photo files or one folder> --out <dir>
+    [--distance-mm D] [--camera-height-mm H] [--focal-px F]
+    [--reference-height-mm R] [--views N] [--direction ccw|cw|auto]
+    [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
+    [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--quiet]`;
+
+class UsageError extends Error {}
+
+interface Parsed {
+  inputs: string[];
+  out: string;
+  settings: Settings;
+  quiet: boolean;
+}
+
+const NUMBER_FLAGS: Record<string, keyof Settings> = {
+  '--distance-mm': 'distance_mm',
+  '--camera-height-mm': 'camera_height_mm',
+  '--focal-px': 'focal_px',
+  '--reference-height-mm': 'reference_height_mm',
+  '--views': 'views',
+  '--voxel-mm': 'voxel_mm',
+  '--working-width': 'working_width',
+  '--working-mm-per-px': 'working_mm_per_px',
+  '--smoothing': 'smoothing',
+};
+const STRING_FLAGS: Record<string, keyof Settings> = {
+  '--direction': 'direction',
+  '--method': 'method',
+  '--threshold': 'threshold',
+  '--filter': 'filter',
+};
+
+function parseNumber(flag: string, v: string): number {
+  const n = Number(v);
+  if (v.trim() === '' || !Number.isFinite(n)) throw new UsageError(`${flag}: '${v}' is not a number`);
+  return n;
+}
+
+export function parseArgs(argv: string[]): Parsed {
+  if (argv[0] !== 'reconstruct') {
+    throw new UsageError(argv.length === 0 ? 'no command given' : `unknown command '${argv[0]}'`);
+  }
+  const inputs: string[] = [];
+  const settings: Record<string, unknown> = {};
+  let out: string | undefined;
+  let quiet = false;
+  for (let i = 1; i < argv.length; i++) {
+    const a = argv[i];
+    if (!a.startsWith('--')) {
+      inputs.push(a);
+      continue;
+    }
+    const eq = a.indexOf('=');
+    const flag = eq > 0 ? a.slice(0, eq) : a;
+    if (flag === '--quiet') {
+      quiet = true;
+      continue;
+    }
+    if (flag === '--help') throw new UsageError('help');
+    const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
+    if (value === undefined) throw new UsageError(`${flag}: needs a value`);
+    if (flag === '--out') out = value;
+    else if (flag in NUMBER_FLAGS) settings[NUMBER_FLAGS[flag]] = parseNumber(flag, value);
+    else if (flag in STRING_FLAGS) settings[STRING_FLAGS[flag]] = value;
+    else if (flag === '--levels-mm') {
+      settings.levels_mm = value.split(',').filter((s) => s.trim() !== '').map((s) => parseNumber(flag, s));
+      if ((settings.levels_mm as number[]).length === 0) throw new UsageError(`${flag}: give heights in mm separated by commas`);
+    } else throw new UsageError(`unknown option ${flag}`);
+  }
+  if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
+  if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
+  return { inputs, out, settings: settings as Settings, quiet };
+}
+
+/** The photos named on the command line: files, or every photo in one folder. */
+async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
+  const paths: string[] = [];
+  for (const input of inputs) {
+    let st;
+    try {
+      st = await stat(input);
+    } catch {
+      throw new TomolimbError('input', `${input}: no such file or folder`);
+    }
+    if (st.isDirectory()) {
+      const names = (await readdir(input, { withFileTypes: true })).filter((d) => d.isFile() && looksLikePhoto(d.name)).map((d) => d.name);
+      if (names.length === 0) throw new TomolimbError('input', `${input}: the folder holds no photos (JPEG or PNG)`);
+      paths.push(...naturalSort(names, (n) => n).map((n) => join(input, n)));
+    } else {
+      paths.push(input);
+    }
+  }
+  return paths.map((p) => ({ name: basename(p), path: resolve(p), load: async () => new Uint8Array(await readFile(p)) }));
+}
+
+async function writeAtomically(dir: string, files: Record<string, Uint8Array | string>) {
+  await mkdir(dir, { recursive: true });
+  const tmp: [string, string][] = [];
+  try {
+    for (const [name, data] of Object.entries(files)) {
+      const t = join(dir, `.${name}.${process.pid}.tmp`);
+      await writeFile(t, data);
+      tmp.push([t, join(dir, name)]);
+    }
+    for (const [t, final] of tmp) await rename(t, final);
+  } catch (e) {
+    await Promise.all(tmp.map(([t]) => rm(t, { force: true })));
+    throw new TomolimbError('input', `${dir}: cannot write the results (${(e as Error).message})`);
+  }
+}
+
+export async function main(argv: string[]): Promise<number> {
+  let parsed: Parsed;
+  try {
+    parsed = parseArgs(argv);
+  } catch (e) {
+    if (e instanceof UsageError) {
+      if (e.message === 'help') {
+        process.stdout.write(USAGE + '\n');
+        return 0;
+      }
+      process.stderr.write(`tomolimb: ${e.message}\n${USAGE}\n`);
+      return 2;
+    }
+    throw e;
+  }
+  const { inputs, out, settings, quiet } = parsed;
+  const progress = (msg: string) => {
+    if (!quiet) process.stderr.write(msg);
+  };
+  let pool: PhotoPool | undefined;
+  try {
+    const photos = await listPhotos(inputs);
+    pool = new PhotoPool(new URL('./photo-worker.js', import.meta.url));
+    const p = pool;
+    const processor: PhotoProcessor = {
+      concurrency: p.size,
+      prepare: (photo, plan, threshold) => p.prepareFile(photo.path!, photo.name, plan, threshold),
+    };
+    let lastStage = '';
+    const t0 = performance.now();
+    const result = await reconstruct(photos, settings, {
+      processor,
+      onProgress: ({ stage, done, total }) => {
+        const label = { read: 'reading headers', prepare: 'decoding and segmenting', reconstruct: 'reconstructing' }[stage];
+        if (stage !== lastStage && lastStage) progress('\n');
+        lastStage = stage;
+        progress(`\rtomolimb: ${label} ${done}/${total}`);
+      },
+    });
+    progress('\n');
+    result.report.timings_ms.total = performance.now() - t0;
+    await writeAtomically(out, {
+      'model.stl': result.stl,
+      'report.json': JSON.stringify(result.report, null, 2) + '\n',
+      'report.csv': result.csv,
+    });
+    for (const w of result.report.warnings) process.stderr.write(`tomolimb: warning: ${w}\n`);
+    process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
+    return 0;
+  } catch (e) {
+    progress('\n');
+    if (e instanceof TomolimbError) {
+      process.stderr.write(`tomolimb: ${e.message}\n`);
+      return e.kind === 'usage' ? 2 : e.kind === 'internal' ? 1 : 3;
+    }
+    process.stderr.write(`tomolimb: internal error: ${(e as Error).message ?? e}\n`);
+    return 1;
+  } finally {
+    await pool?.close();
+  }
+}
+
+main(process.argv.slice(2)).then((code) => process.exit(code));

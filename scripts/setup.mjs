@@ -1,0 +1,102 @@
+#!/usr/bin/env node
+// Set-up for a fresh machine, then (with --build) the build. Installs only
+// what is missing: the wasm32 target, the wasm-bindgen CLI at exactly the
+// version of the wasm-bindgen crate, npm packages, and (with --test-tools)
+// Chromium for the browser tests. Only Node built-ins here: this runs before
+// node_modules exists.
+import { spawnSync } from 'node:child_process';
+import { existsSync, readFileSync, statSync, mkdirSync, copyFileSync, readdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const args = new Set(process.argv.slice(2));
+const quiet = args.has('--quiet');
+const log = (msg) => { if (!quiet) process.stderr.write(`setup: ${msg}\n`); };
+
+function run(cmd, argv, opts = {}) {
+  const r = spawnSync(cmd, argv, { cwd: root, stdio: quiet ? ['ignore', 'ignore', 'inherit'] : 'inherit', ...opts });
+  if (r.error) throw new Error(`${cmd} could not be started (${r.error.message})`);
+  if (r.status !== 0) throw new Error(`${cmd} ${argv.join(' ')} failed with exit code ${r.status}`);
+}
+function output(cmd, argv) {
+  const r = spawnSync(cmd, argv, { cwd: root, encoding: 'utf8' });
+  return r.status === 0 ? r.stdout : null;
+}
+
+// The wasm-bindgen crate is pinned with `=` in wasm-core/Cargo.toml; the CLI
+// must be the same version or the generated glue does not match.
+function bindgenVersion() {
+  const toml = readFileSync(join(root, 'wasm-core/Cargo.toml'), 'utf8');
+  const m = toml.match(/wasm-bindgen\s*=\s*"=([0-9.]+)"/);
+  if (!m) throw new Error('wasm-core/Cargo.toml must pin wasm-bindgen with "=x.y.z"');
+  return m[1];
+}
+
+function ensureRust() {
+  if (output('cargo', ['--version']) === null) {
+    throw new Error('Rust is not installed: install it with rustup (https://rustup.rs), then run this again');
+  }
+  const targets = output('rustup', ['target', 'list', '--installed']) ?? '';
+  if (!targets.split('\n').includes('wasm32-unknown-unknown')) {
+    log('adding the wasm32-unknown-unknown target');
+    run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
+  }
+  const want = bindgenVersion();
+  const have = (output('wasm-bindgen', ['--version']) ?? '').trim().split(/\s+/)[1];
+  if (have !== want) {
+    log(`installing wasm-bindgen-cli ${want} (found ${have ?? 'none'}; takes several minutes once)`);
+    // Not --locked: the crates index served here can lag a locked dependency.
+    run('cargo', ['install', 'wasm-bindgen-cli', '--version', `=${want}`, '--force']);
+  }
+}
+
+function ensureNpm() {
+  const lock = join(root, 'package-lock.json');
+  const marker = join(root, 'node_modules/.package-lock.json');
+  const stale = !existsSync(marker) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(marker).mtimeMs + 1000);
+  if (stale) {
+    log('installing npm packages');
+    run('npm', existsSync(lock) ? ['ci', '--no-audit', '--no-fund'] : ['install', '--no-audit', '--no-fund']);
+  }
+}
+
+function ensureChromium() {
+  if (existsSync('/usr/bin/chromium')) return;
+  if (process.getuid?.() !== 0) {
+    log('Chromium is missing and this is not root: browser tests will be skipped (apt-get install chromium)');
+    return;
+  }
+  log('installing Chromium from Debian for the browser tests');
+  run('apt-get', ['update', '-q']);
+  run('apt-get', ['install', '-y', '-q', 'chromium'], { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
+}
+
+function buildWasm() {
+  log('building the WebAssembly core');
+  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], {
+    cwd: join(root, 'wasm-core'),
+    // SIMD is in every browser and Node since 2021; it speeds up the hot loops.
+    env: { ...process.env, RUSTFLAGS: '-C target-feature=+simd128' },
+  });
+  const wasm = join(root, 'wasm-core/target/wasm32-unknown-unknown/release/tomolimb_bindings.wasm');
+  run('wasm-bindgen', ['--target', 'web', '--out-dir', join(root, 'wasm-core/pkg'), wasm]);
+}
+
+function buildJs() {
+  log('building the JavaScript library and command line');
+  run(process.execPath, [join(root, 'scripts/build-lib.mjs')]);
+}
+
+try {
+  ensureRust();
+  ensureNpm();
+  if (args.has('--test-tools')) ensureChromium();
+  if (args.has('--build')) {
+    buildWasm();
+    buildJs();
+  }
+} catch (e) {
+  process.stderr.write(`setup failed: ${e.message}\n`);
+  process.exit(1);
+}

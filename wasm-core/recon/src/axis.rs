@@ -1,0 +1,165 @@
+//! The turntable axis, found from the photos: opposite views are mirror
+//! images about the axis, so on every image row the left edge of view k and
+//! the right edge of the view half a turn later average to the axis column.
+//! Fitting those midpoints over the rows gives the axis as a line in the
+//! image: its column at the principal row and its lean (tilt).
+//!
+//! For an odd number of views there is no exactly opposite photo; the right
+//! edge half a turn later is interpolated between the two nearest views.
+
+use crate::camera::{Camera, Projection};
+use crate::error::{ReconError, Result};
+use crate::silhouette::Silhouette;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisEstimate {
+    /// Axis column (working px, continuous) at the principal row v = cy.
+    pub column: f64,
+    /// du/dv of the axis line in the image.
+    pub slope: f64,
+    /// Rows that took part in the fit.
+    pub rows_used: usize,
+    /// Root-mean-square distance of the per-row midpoints from the line, px.
+    pub residual_px: f64,
+    /// Per view pair: mean absolute disagreement (px) between a view's left
+    /// edges and the mirrored right edges of the opposite view, after the fit.
+    /// Large values mean the object moved or a photo is out of order.
+    pub pair_disagreement_px: Vec<f64>,
+}
+
+impl AxisEstimate {
+    pub fn tilt_rad(&self) -> f64 {
+        self.slope.atan()
+    }
+
+    /// Column of the axis line at row v.
+    pub fn column_at(&self, v: f64, cy: f64) -> f64 {
+        self.column + self.slope * (v - cy)
+    }
+
+    /// Put the estimate into a camera: the axis offset in mm at the base and
+    /// the tilt, so that the turntable axis projects onto the fitted line.
+    pub fn apply(&self, camera: &mut Camera) {
+        let tilt = self.tilt_rad();
+        camera.axis_tilt_rad = tilt;
+        let h = camera.camera_height_mm;
+        let scale = match camera.projection {
+            Projection::Pinhole { focal_px, distance_mm } => distance_mm / focal_px,
+            Projection::Orthographic { mm_per_px } => mm_per_px,
+        };
+        // The axis meets the principal row at height h / cos(tilt), where it
+        // has moved by -h tan(tilt) from its base (see camera.rs).
+        camera.axis_offset_mm = (self.column - camera.cx()) * scale + h * tilt.tan();
+    }
+}
+
+/// Per view, the sub-pixel extents of every working row (None where empty).
+pub fn extents(sils: &[Silhouette]) -> Vec<Vec<Option<(f64, f64)>>> {
+    sils.iter()
+        .map(|s| (0..s.height).map(|y| s.row_extent(y)).collect())
+        .collect()
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Right edge of the (possibly fractional) view index `t` on row `y`,
+/// interpolated linearly between the two neighbouring views.
+fn right_at(ext: &[Vec<Option<(f64, f64)>>], t: f64, y: usize) -> Option<f64> {
+    let n = ext.len();
+    let k0 = t.floor() as usize % n;
+    let k1 = (k0 + 1) % n;
+    let w = t - t.floor();
+    let r0 = ext[k0][y]?.1;
+    if w < 1e-9 {
+        return Some(r0);
+    }
+    let r1 = ext[k1][y]?.1;
+    Some(r0 * (1.0 - w) + r1 * w)
+}
+
+/// Estimate the axis line from the silhouettes of N views over a full turn.
+pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
+    let n = sils.len();
+    if n < 2 {
+        return Err(ReconError::reconstruction("at least two views are needed to find the turntable axis"));
+    }
+    let height = sils[0].height;
+    let cy = height as f64 / 2.0;
+    let ext = extents(sils);
+    // Rows seen in every view, trimmed at top and bottom, where edges are
+    // steep and the mirror relation is least reliable.
+    let (mut top, mut bottom) = (0usize, usize::MAX);
+    for s in sils {
+        let (t, b) = s.row_range();
+        top = top.max(t);
+        bottom = bottom.min(b);
+    }
+    if bottom <= top + 4 {
+        return Err(ReconError::reconstruction(
+            "the silhouettes do not share enough image rows to find the turntable axis; check that every photo shows the whole object",
+        ));
+    }
+    let span = bottom - top;
+    let lo = top + span / 10;
+    let hi = bottom - span / 10;
+    let half = n as f64 / 2.0;
+    let mut rows = Vec::new(); // (v, median midpoint)
+    for y in lo..=hi {
+        let mut mids = Vec::with_capacity(n);
+        for k in 0..n {
+            let Some((l, _)) = ext[k][y] else { continue };
+            let Some(r) = right_at(&ext, k as f64 + half, y) else { continue };
+            mids.push(0.5 * (l + r));
+        }
+        if mids.len() >= n.div_ceil(2) {
+            rows.push((y as f64 + 0.5, median(&mut mids)));
+        }
+    }
+    if rows.len() < 3 {
+        return Err(ReconError::reconstruction("too few usable image rows to find the turntable axis"));
+    }
+    // Least squares line u = c + s (v - cy), twice, dropping rows beyond
+    // three robust standard deviations the second time.
+    let fit = |pts: &[(f64, f64)]| -> (f64, f64) {
+        let m = pts.len() as f64;
+        let (sv, su) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0 - cy, a.1 + p.1));
+        let (mv, mu) = (sv / m, su / m);
+        let (mut num, mut den) = (0.0, 0.0);
+        for p in pts {
+            num += (p.0 - cy - mv) * (p.1 - mu);
+            den += (p.0 - cy - mv).powi(2);
+        }
+        let s = if den > 1e-9 { num / den } else { 0.0 };
+        (mu - s * mv, s)
+    };
+    let (c, s) = fit(&rows);
+    let mut res: Vec<f64> = rows.iter().map(|p| (p.1 - c - s * (p.0 - cy)).abs()).collect();
+    let mad = median(&mut res.clone()).max(0.05);
+    res = rows.iter().map(|p| (p.1 - c - s * (p.0 - cy)).abs()).collect();
+    let kept: Vec<(f64, f64)> = rows.iter().zip(&res).filter(|(_, r)| **r <= 3.0 * 1.4826 * mad).map(|(p, _)| *p).collect();
+    let (c, s) = if kept.len() >= 3 { fit(&kept) } else { (c, s) };
+    let rms = (kept.iter().map(|p| (p.1 - c - s * (p.0 - cy)).powi(2)).sum::<f64>() / kept.len().max(1) as f64).sqrt();
+
+    // Disagreement of each view with its mirrored opposite, about the line.
+    let mut pair = Vec::with_capacity(n);
+    for k in 0..n {
+        let (mut sum, mut cnt) = (0.0, 0usize);
+        for y in (lo..=hi).step_by(2) {
+            let Some((l, _)) = ext[k][y] else { continue };
+            let Some(r) = right_at(&ext, k as f64 + half, y) else { continue };
+            let a = c + s * (y as f64 + 0.5 - cy);
+            sum += (l + r - 2.0 * a).abs();
+            cnt += 1;
+        }
+        pair.push(if cnt > 0 { sum / cnt as f64 } else { f64::NAN });
+    }
+    Ok(AxisEstimate { column: c, slope: s, rows_used: kept.len(), residual_px: rms, pair_disagreement_px: pair })
+}

@@ -1,0 +1,70 @@
+//! report.json: the measurements and everything needed to trust them.
+//! Field names are part of tomolimb's stable interface (DESIGN.md).
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Level {
+    pub height_mm: f64,
+    pub circumference_mm: f64,
+    pub area_mm2: f64,
+    pub width_a_mm: f64,
+    pub width_b_mm: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct AxisReport {
+    /// Axis column in the original photo's pixels, at the principal row.
+    pub column: f64,
+    pub tilt_deg: f64,
+    /// Offset of the axis base from the optical axis, mm (+ is right).
+    pub offset_mm: f64,
+    pub residual_px: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct CameraReport {
+    pub model: &'static str,
+    pub distance_mm: Option<f64>,
+    pub camera_height_mm: f64,
+    pub camera_height_source: &'static str,
+    /// Focal length in the original photo's pixels.
+    pub focal_px: Option<f64>,
+    pub focal_source: &'static str,
+    pub photo_width: usize,
+    pub photo_height: usize,
+    pub working_width: usize,
+    pub working_height: usize,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct MeshReport {
+    pub vertices: usize,
+    pub triangles: usize,
+    pub closed: bool,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    pub tomolimb: &'static str,
+    pub method: &'static str,
+    pub views: usize,
+    pub direction: &'static str,
+    pub direction_source: &'static str,
+    pub height_mm: f64,
+    pub volume_ml: f64,
+    pub levels: Vec<Level>,
+    pub axis: AxisReport,
+    /// Working millimetres per pixel at the turntable axis.
+    pub mm_per_px: f64,
+    pub voxel_mm: f64,
+    pub threshold_mode: String,
+    /// Threshold used on each photo (grey 0-255), in photo order.
+    pub thresholds: Vec<f64>,
+    pub photos: Vec<String>,
+    pub camera: CameraReport,
+    pub mesh: MeshReport,
+    pub warnings: Vec<String>,
+    pub timings_ms: BTreeMap<String, f64>,
+}

@@ -1,0 +1,138 @@
+//! What the user asks for (command-line flags, the app's form), validated
+//! into plain values with one-sentence errors naming the flag.
+
+use crate::camera::Direction;
+use crate::error::{ReconError, Result};
+use crate::segment::ThresholdMode;
+use serde::Deserialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    Hull,
+    Fbp,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Hull => "hull",
+            Method::Fbp => "fbp",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DirectionChoice {
+    Fixed(Direction),
+    Auto,
+}
+
+/// Raw settings as they come from JSON (the command line and the app send
+/// the same object). Every field is optional.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RawSettings {
+    pub distance_mm: Option<f64>,
+    pub camera_height_mm: Option<f64>,
+    /// Focal length in pixels of the original photo.
+    pub focal_px: Option<f64>,
+    pub reference_height_mm: Option<f64>,
+    pub views: Option<f64>,
+    pub direction: Option<String>,
+    pub method: Option<String>,
+    pub voxel_mm: Option<f64>,
+    pub levels_mm: Option<Vec<f64>>,
+    pub threshold: Option<String>,
+    /// Reduce photos to exactly this width (the thesis used 309 x 232).
+    pub working_width: Option<f64>,
+    /// Target millimetres per pixel at the axis for the working images.
+    pub working_mm_per_px: Option<f64>,
+    /// FBP filter (ramp by default, as the thesis).
+    pub filter: Option<String>,
+    /// Taubin smoothing passes over the mesh (0 = off).
+    pub smoothing: Option<f64>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Settings {
+    pub distance_mm: Option<f64>,
+    pub camera_height_mm: Option<f64>,
+    pub focal_px: Option<f64>,
+    pub reference_height_mm: Option<f64>,
+    pub views: Option<usize>,
+    pub direction: DirectionChoice,
+    pub method: Method,
+    pub voxel_mm: Option<f64>,
+    pub levels_mm: Option<Vec<f64>>,
+    pub threshold: ThresholdMode,
+    pub working_width: Option<usize>,
+    pub working_mm_per_px: f64,
+    pub filter: String,
+    pub smoothing: usize,
+}
+
+fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
+    match v {
+        None => Ok(None),
+        Some(x) if x.is_finite() && x > 0.0 => Ok(Some(x)),
+        Some(x) => Err(ReconError::parameter(name, format!("must be a positive {what}, not {x}"))),
+    }
+}
+
+fn count(name: &str, v: Option<f64>, min: usize) -> Result<Option<usize>> {
+    match v {
+        None => Ok(None),
+        Some(x) if x.is_finite() && x.fract() == 0.0 && x >= min as f64 && x <= 100_000.0 => Ok(Some(x as usize)),
+        Some(x) => Err(ReconError::parameter(name, format!("must be a whole number of at least {min}, not {x}"))),
+    }
+}
+
+impl Settings {
+    pub fn from_json(json: &str) -> Result<Self> {
+        let raw: RawSettings = serde_json::from_str(json)
+            .map_err(|e| ReconError::parameter("settings", format!("are not valid ({e})")))?;
+        Settings::from_raw(raw)
+    }
+
+    pub fn from_raw(raw: RawSettings) -> Result<Self> {
+        let direction = match raw.direction.as_deref().unwrap_or("ccw") {
+            "ccw" => DirectionChoice::Fixed(Direction::Ccw),
+            "cw" => DirectionChoice::Fixed(Direction::Cw),
+            "auto" => DirectionChoice::Auto,
+            other => return Err(ReconError::parameter("--direction", format!("must be ccw, cw or auto, not '{other}'"))),
+        };
+        let method = match raw.method.as_deref().unwrap_or("hull") {
+            "hull" => Method::Hull,
+            "fbp" => Method::Fbp,
+            other => return Err(ReconError::parameter("--method", format!("must be hull or fbp, not '{other}'"))),
+        };
+        let threshold = ThresholdMode::parse(raw.threshold.as_deref().unwrap_or("auto"))?;
+        let levels = match raw.levels_mm {
+            None => None,
+            Some(v) => {
+                if let Some(bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
+                    return Err(ReconError::parameter("--levels-mm", format!("heights must be positive millimetres, not {bad}")));
+                }
+                Some(v)
+            }
+        };
+        let filter = raw.filter.unwrap_or_else(|| "ramp".to_string());
+        crate::fbp::Filter::parse(&filter)?;
+        Ok(Settings {
+            distance_mm: positive("--distance-mm", raw.distance_mm, "distance in millimetres")?,
+            camera_height_mm: positive("--camera-height-mm", raw.camera_height_mm, "height in millimetres")?,
+            focal_px: positive("--focal-px", raw.focal_px, "focal length in pixels")?,
+            reference_height_mm: positive("--reference-height-mm", raw.reference_height_mm, "height in millimetres")?,
+            views: count("--views", raw.views, 1)?,
+            direction,
+            method,
+            voxel_mm: positive("--voxel-mm", raw.voxel_mm, "size in millimetres")?,
+            levels_mm: levels,
+            threshold,
+            working_width: count("working width", raw.working_width, 16)?,
+            working_mm_per_px: positive("working mm per px", raw.working_mm_per_px, "size in millimetres")?.unwrap_or(0.5),
+            filter,
+            smoothing: count("smoothing", raw.smoothing, 0)?.unwrap_or(2),
+        })
+    }
+}

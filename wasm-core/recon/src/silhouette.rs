@@ -1,0 +1,251 @@
+//! A photo reduced to what reconstruction needs: the silhouette mask and its
+//! signed distance map, cropped to the object plus a margin, with the crop's
+//! place in the working image. This is what crosses from the photo workers
+//! to the reconstruction, so it is kept small (a few hundred kB a photo).
+
+use crate::error::{ReconError, Result};
+use crate::grid::{Grey, Mask};
+use crate::segment::{self, Segmentation, ThresholdMode};
+
+/// Background pixels kept around the object's bounding box. The signed
+/// distance inside the crop is exact; beyond it, the sampler extrapolates.
+pub const CROP_MARGIN: usize = 12;
+
+/// Everything about a silhouette but its pixels, for crossing to
+/// JavaScript as JSON beside the typed arrays.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct SilhouetteMeta {
+    pub name: String,
+    pub width: usize,
+    pub height: usize,
+    pub x0: usize,
+    pub y0: usize,
+    pub w: usize,
+    pub h: usize,
+    pub threshold: f64,
+    pub low_threshold: Option<f64>,
+    pub touches_edge: bool,
+    pub area_px: usize,
+}
+
+#[derive(Clone, Debug)]
+pub struct Silhouette {
+    pub name: String,
+    /// Working image size.
+    pub width: usize,
+    pub height: usize,
+    /// Crop rectangle in the working image.
+    pub x0: usize,
+    pub y0: usize,
+    pub w: usize,
+    pub h: usize,
+    /// Crop of the mask (0/1), row-major w x h.
+    pub mask: Vec<u8>,
+    /// Crop of the signed distance in pixels (positive inside), row-major.
+    pub sdf: Vec<f32>,
+    pub threshold: f64,
+    pub low_threshold: Option<f64>,
+    pub touches_edge: bool,
+    pub area_px: usize,
+}
+
+impl Silhouette {
+    pub fn meta(&self) -> SilhouetteMeta {
+        SilhouetteMeta {
+            name: self.name.clone(),
+            width: self.width,
+            height: self.height,
+            x0: self.x0,
+            y0: self.y0,
+            w: self.w,
+            h: self.h,
+            threshold: self.threshold,
+            low_threshold: self.low_threshold,
+            touches_edge: self.touches_edge,
+            area_px: self.area_px,
+        }
+    }
+
+    /// Rebuild from parts (as received from a worker), checking sizes.
+    pub fn from_parts(meta: SilhouetteMeta, mask: Vec<u8>, sdf: Vec<f32>) -> Result<Self> {
+        let n = meta.w.checked_mul(meta.h).unwrap_or(usize::MAX);
+        if mask.len() != n || sdf.len() != n || meta.w < 2 || meta.h < 2 || meta.x0 + meta.w > meta.width || meta.y0 + meta.h > meta.height {
+            return Err(ReconError::input(&meta.name, "silhouette data is inconsistent (internal error; please reload)"));
+        }
+        Ok(Silhouette {
+            name: meta.name,
+            width: meta.width,
+            height: meta.height,
+            x0: meta.x0,
+            y0: meta.y0,
+            w: meta.w,
+            h: meta.h,
+            mask,
+            sdf,
+            threshold: meta.threshold,
+            low_threshold: meta.low_threshold,
+            touches_edge: meta.touches_edge,
+            area_px: meta.area_px,
+        })
+    }
+
+    /// Signed distance (px) at a continuous image point (pixel centres at
+    /// i + 0.5), bilinear inside the crop; outside it, the value at the
+    /// nearest crop point minus the distance to the crop (1-Lipschitz, so the
+    /// hull's pruning bound holds everywhere).
+    #[inline]
+    pub fn sample(&self, u: f64, v: f64) -> f64 {
+        let cu = u - self.x0 as f64 - 0.5;
+        let cv = v - self.y0 as f64 - 0.5;
+        let maxu = (self.w - 1) as f64;
+        let maxv = (self.h - 1) as f64;
+        let qu = cu.clamp(0.0, maxu);
+        let qv = cv.clamp(0.0, maxv);
+        let outside = ((cu - qu).powi(2) + (cv - qv).powi(2)).sqrt();
+        let i = (qu as usize).min(self.w.saturating_sub(2));
+        let j = (qv as usize).min(self.h.saturating_sub(2));
+        let fu = qu - i as f64;
+        let fv = qv - j as f64;
+        let w = self.w;
+        let i1 = (i + 1).min(self.w - 1);
+        let j1 = (j + 1).min(self.h - 1);
+        let a = self.sdf[j * w + i] as f64;
+        let b = self.sdf[j * w + i1] as f64;
+        let c = self.sdf[j1 * w + i] as f64;
+        let d = self.sdf[j1 * w + i1] as f64;
+        let top = a + (b - a) * fu;
+        let bot = c + (d - c) * fu;
+        top + (bot - top) * fv - outside
+    }
+
+    /// Whether the working pixel (x, y) is foreground.
+    #[inline]
+    pub fn inside(&self, x: usize, y: usize) -> bool {
+        if x < self.x0 || y < self.y0 || x >= self.x0 + self.w || y >= self.y0 + self.h {
+            return false;
+        }
+        self.mask[(y - self.y0) * self.w + (x - self.x0)] != 0
+    }
+
+    /// Sub-pixel left and right silhouette edges on working row `y`, from the
+    /// zero crossings of the signed distance along the row; None when the row
+    /// is empty.
+    pub fn row_extent(&self, y: usize) -> Option<(f64, f64)> {
+        if y < self.y0 || y >= self.y0 + self.h {
+            return None;
+        }
+        let r = y - self.y0;
+        let row = &self.mask[r * self.w..(r + 1) * self.w];
+        let first = row.iter().position(|&m| m != 0)?;
+        let last = row.iter().rposition(|&m| m != 0)?;
+        let sd = &self.sdf[r * self.w..(r + 1) * self.w];
+        let cross = |a: usize, b: usize| -> f64 {
+            // zero crossing between pixel centres a and b (one step apart)
+            let (fa, fb) = (sd[a] as f64, sd[b] as f64);
+            let t = if (fa - fb).abs() > 1e-9 { fa / (fa - fb) } else { 0.5 };
+            a as f64 + 0.5 + t.clamp(0.0, 1.0) * (b as f64 - a as f64)
+        };
+        let left = if first > 0 { cross(first - 1, first) } else { first as f64 };
+        let right = if last + 1 < self.w { cross(last, last + 1) } else { (last + 1) as f64 };
+        Some((left + self.x0 as f64, right + self.x0 as f64))
+    }
+
+    /// Top and bottom foreground rows (inclusive) in working coordinates.
+    pub fn row_range(&self) -> (usize, usize) {
+        let mut top = None;
+        let mut bottom = 0;
+        for r in 0..self.h {
+            if self.mask[r * self.w..(r + 1) * self.w].iter().any(|&m| m != 0) {
+                if top.is_none() {
+                    top = Some(r);
+                }
+                bottom = r;
+            }
+        }
+        (top.unwrap_or(0) + self.y0, bottom + self.y0)
+    }
+
+    /// The full working-size mask (for previews and the FBP sinograms).
+    pub fn full_mask(&self) -> Mask {
+        let mut m = Mask::new(self.width, self.height);
+        for r in 0..self.h {
+            let dst = (self.y0 + r) * self.width + self.x0;
+            m.data[dst..dst + self.w].copy_from_slice(&self.mask[r * self.w..(r + 1) * self.w]);
+        }
+        m
+    }
+}
+
+fn crop_rect(mask: &Mask) -> Option<(usize, usize, usize, usize)> {
+    let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
+    for y in 0..mask.height {
+        let row = &mask.data[y * mask.width..(y + 1) * mask.width];
+        if let (Some(a), Some(b)) = (row.iter().position(|&m| m != 0), row.iter().rposition(|&m| m != 0)) {
+            x0 = x0.min(a);
+            x1 = x1.max(b);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+    }
+    if x0 == usize::MAX {
+        return None;
+    }
+    let x0 = x0.saturating_sub(CROP_MARGIN);
+    let y0 = y0.saturating_sub(CROP_MARGIN);
+    let x1 = (x1 + CROP_MARGIN).min(mask.width - 1);
+    let y1 = (y1 + CROP_MARGIN).min(mask.height - 1);
+    Some((x0, y0, x1 - x0 + 1, y1 - y0 + 1))
+}
+
+fn crop_grey(g: &Grey, x0: usize, y0: usize, w: usize, h: usize) -> Grey {
+    let mut out = Grey::new(w, h);
+    for r in 0..h {
+        let src = (y0 + r) * g.width + x0;
+        out.data[r * w..(r + 1) * w].copy_from_slice(&g.data[src..src + w]);
+    }
+    out
+}
+
+/// Segment a working-resolution grey photo and build its silhouette.
+pub fn from_grey(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Silhouette> {
+    let seg = segment::segment(grey, mode, name)?;
+    from_segmentation(grey, &seg, name)
+}
+
+/// Build the silhouette from a segmentation already made (the app's live
+/// threshold preview reuses it).
+pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<Silhouette> {
+    let (x0, y0, w, h) = crop_rect(&seg.mask)
+        .ok_or_else(|| ReconError::input(name, "no object found against the background"))?;
+    if w < 2 || h < 2 {
+        return Err(ReconError::input(name, "the object found is too small to measure"));
+    }
+    let gcrop = crop_grey(grey, x0, y0, w, h);
+    let mcrop = crop_mask(&seg.mask, x0, y0, w, h);
+    let seg_crop = Segmentation { mask: mcrop, ..seg.clone() };
+    let sdf = segment::signed_distance_subpixel(&gcrop, &seg_crop);
+    Ok(Silhouette {
+        name: name.to_string(),
+        width: grey.width,
+        height: grey.height,
+        x0,
+        y0,
+        w,
+        h,
+        mask: seg_crop.mask.data,
+        sdf,
+        threshold: seg.threshold,
+        low_threshold: seg.low_threshold,
+        touches_edge: seg.touches_edge,
+        area_px: seg.area_px,
+    })
+}
+
+fn crop_mask(m: &Mask, x0: usize, y0: usize, w: usize, h: usize) -> Mask {
+    let mut out = Mask::new(w, h);
+    for r in 0..h {
+        let src = (y0 + r) * m.width + x0;
+        out.data[r * w..(r + 1) * w].copy_from_slice(&m.data[src..src + w]);
+    }
+    out
+}
