@@ -4,6 +4,7 @@
 
 pub mod camera;
 pub mod error;
+pub mod fbp;
 pub mod grid;
 
 pub use error::{ReconError, Result};
