@@ -5,6 +5,7 @@
 pub mod camera;
 pub mod decode;
 pub mod error;
+pub mod fbp;
 pub mod grid;
 
 pub use error::{ReconError, Result};
