@@ -5,5 +5,8 @@
 pub mod camera;
 pub mod error;
 pub mod grid;
+pub mod measure;
+pub mod mesh;
+pub mod stl;
 
 pub use error::{ReconError, Result};
