@@ -7,6 +7,9 @@ pub mod decode;
 pub mod error;
 pub mod fbp;
 pub mod grid;
+pub mod measure;
+pub mod mesh;
+pub mod stl;
 
 pub use error::{ReconError, Result};
 pub mod axis;
