@@ -7,6 +7,7 @@ pub mod error;
 pub mod grid;
 pub mod measure;
 pub mod mesh;
+pub mod render;
 pub mod stl;
 
 pub use error::{ReconError, Result};
