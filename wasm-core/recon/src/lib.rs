@@ -9,6 +9,7 @@ pub mod fbp;
 pub mod grid;
 pub mod measure;
 pub mod mesh;
+pub mod render;
 pub mod stl;
 
 pub use error::{ReconError, Result};
