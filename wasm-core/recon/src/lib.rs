@@ -5,5 +5,6 @@
 pub mod camera;
 pub mod error;
 pub mod grid;
+pub mod segment;
 
 pub use error::{ReconError, Result};

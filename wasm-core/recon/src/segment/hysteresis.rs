@@ -1,0 +1,240 @@
+//! The robust (`Auto`) segmentation: background statistics, hysteresis
+//! growth from Otsu seeds, and the local-midpoint edge refinement. Also the
+//! smoothing and box-sum helpers the sub-pixel distance map shares.
+
+use super::components::{label8, largest_label, select};
+use crate::grid::{Grey, Mask};
+
+/// Robust statistics of the dark (background) class.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Background {
+    /// Robust mean grey of the background (mean within 3 sigma of the median).
+    pub level: f64,
+    /// Noise sigma (1.4826 * MAD), at least 0.5 grey levels.
+    pub noise: f64,
+}
+
+/// Median/MAD statistics of the values `0..=split` of a histogram, `scale`
+/// units per grey level (1 for raw grey, 16 for the smoothed image). `None`
+/// if the class is empty.
+pub(crate) fn background_stats(hist: &[u64], split: usize, scale: f64) -> Option<Background> {
+    let split = split.min(hist.len().saturating_sub(1));
+    let class = &hist[..=split];
+    let total: u64 = class.iter().sum();
+    if total == 0 {
+        return None;
+    }
+    let median_of = |h: &mut dyn Iterator<Item = u64>| -> usize {
+        let mut acc = 0u64;
+        for (i, c) in h.enumerate() {
+            acc += c;
+            if 2 * acc >= total {
+                return i;
+            }
+        }
+        0
+    };
+    let med = median_of(&mut class.iter().copied());
+    // Histogram of absolute deviations from the median.
+    let mut dev = vec![0u64; class.len()];
+    for (v, &c) in class.iter().enumerate() {
+        dev[v.abs_diff(med)] += c;
+    }
+    let mad = median_of(&mut dev.iter().copied()) as f64;
+    let noise = (1.4826 * mad / scale).max(0.5);
+    let half = (3.0 * noise.max(1.0) * scale).ceil() as usize;
+    let (a, b) = (med.saturating_sub(half), (med + half).min(split));
+    let (mut s, mut n) = (0f64, 0f64);
+    for (v, &c) in class.iter().enumerate().take(b + 1).skip(a) {
+        s += v as f64 * c as f64;
+        n += c as f64;
+    }
+    let level = if n > 0.0 { s / n / scale } else { med as f64 / scale };
+    Some(Background { level, noise })
+}
+
+/// 3x3 binomial smoothing ([1 2 1] x [1 2 1]), edges replicated, result
+/// scaled by 16 (exact integers, 0..=4080).
+pub(crate) fn smooth16(grey: &Grey) -> Vec<u16> {
+    let (w, h) = (grey.width, grey.height);
+    let mut tmp = vec![0u16; w * h];
+    for y in 0..h {
+        let r = &grey.data[y * w..(y + 1) * w];
+        let t = &mut tmp[y * w..(y + 1) * w];
+        for x in 0..w {
+            let l = r[x.saturating_sub(1)] as u16;
+            let c = r[x] as u16;
+            let rr = r[(x + 1).min(w - 1)] as u16;
+            t[x] = l + 2 * c + rr;
+        }
+    }
+    let mut out = vec![0u16; w * h];
+    for y in 0..h {
+        let up = &tmp[y.saturating_sub(1) * w..][..w];
+        let mid = &tmp[y * w..][..w];
+        let dn = &tmp[(y + 1).min(h - 1) * w..][..w];
+        let o = &mut out[y * w..][..w];
+        for x in 0..w {
+            o[x] = up[x] + 2 * mid[x] + dn[x];
+        }
+    }
+    out
+}
+
+/// Box sums over the (2r+1)^2 window clipped to the image. O(pixels)
+/// regardless of r (running sums). `out` and `tmp` are reused buffers.
+pub(crate) fn box_sum(src: &[u32], w: usize, h: usize, r: usize, tmp: &mut Vec<u32>, out: &mut Vec<u32>) {
+    tmp.clear();
+    tmp.resize(w * h, 0);
+    out.clear();
+    out.resize(w * h, 0);
+    for y in 0..h {
+        let s = &src[y * w..(y + 1) * w];
+        let t = &mut tmp[y * w..(y + 1) * w];
+        let mut acc: u32 = s[..(r + 1).min(w)].iter().sum();
+        for x in 0..w {
+            t[x] = acc;
+            if x + r + 1 < w {
+                acc += s[x + r + 1];
+            }
+            if x >= r {
+                acc -= s[x - r];
+            }
+        }
+    }
+    let mut acc = vec![0u32; w];
+    for y in 0..=r.min(h - 1) {
+        for (a, &t) in acc.iter_mut().zip(&tmp[y * w..(y + 1) * w]) {
+            *a += t;
+        }
+    }
+    for y in 0..h {
+        out[y * w..(y + 1) * w].copy_from_slice(&acc);
+        if y + r + 1 < h {
+            for (a, &t) in acc.iter_mut().zip(&tmp[(y + r + 1) * w..(y + r + 2) * w]) {
+                *a += t;
+            }
+        }
+        if y >= r {
+            for (a, &t) in acc.iter_mut().zip(&tmp[(y - r) * w..(y - r + 1) * w]) {
+                *a -= t;
+            }
+        }
+    }
+}
+
+/// Chessboard band half-width around the mask boundary that the midpoint
+/// refinement re-thresholds, and the depths used for the local object level.
+pub(crate) const BAND_R: usize = 3;
+/// A mask pixel is "core" when its (2*CORE_R+1)^2 window is all mask: it is
+/// then at least CORE_R+1 px from the boundary, clear of the blur ramp.
+pub(crate) const CORE_R: usize = 3;
+/// Window half-width over which the local object level is averaged.
+pub(crate) const LEVEL_R: usize = 7;
+
+/// Local object grey level (x16, as `smooth16`) next to the mask boundary:
+/// the mean smoothed grey of core mask pixels within LEVEL_R, falling back to
+/// all mask pixels within LEVEL_R (thin parts), else 0. Also returns the band
+/// (pixels within BAND_R, chessboard, of both classes).
+pub(crate) struct Levels {
+    /// Local object level x16, f32; 0 where unknown.
+    pub object16: Vec<f32>,
+    /// 1 where the pixel is within BAND_R of the boundary.
+    pub band: Vec<u8>,
+}
+
+pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
+    let (w, h) = (mask.width, mask.height);
+    let n = w * h;
+    let m: Vec<u32> = mask.data.iter().map(|&v| (v != 0) as u32).collect();
+    let (mut tmp, mut s) = (Vec::new(), Vec::new());
+    // band: window of BAND_R has both classes.
+    box_sum(&m, w, h, BAND_R, &mut tmp, &mut s);
+    let mut band = vec![0u8; n];
+    for y in 0..h {
+        let wy = (y + BAND_R + 1).min(h) - y.saturating_sub(BAND_R);
+        for x in 0..w {
+            let wx = (x + BAND_R + 1).min(w) - x.saturating_sub(BAND_R);
+            let c = s[y * w + x] as usize;
+            band[y * w + x] = (c != 0 && c != wx * wy) as u8;
+        }
+    }
+    // core: the CORE_R window is entirely mask.
+    box_sum(&m, w, h, CORE_R, &mut tmp, &mut s);
+    let mut core = vec![0u32; n];
+    for y in 0..h {
+        let wy = (y + CORE_R + 1).min(h) - y.saturating_sub(CORE_R);
+        for x in 0..w {
+            let wx = (x + CORE_R + 1).min(w) - x.saturating_sub(CORE_R);
+            core[y * w + x] = (s[y * w + x] as usize == wx * wy && m[y * w + x] != 0) as u32;
+        }
+    }
+    let mut count = Vec::new();
+    box_sum(&core, w, h, LEVEL_R, &mut tmp, &mut count);
+    let gc: Vec<u32> = core.iter().zip(g16).map(|(&c, &g)| c * g as u32).collect();
+    let mut sum = Vec::new();
+    box_sum(&gc, w, h, LEVEL_R, &mut tmp, &mut sum);
+    let mut object16 = vec![0f32; n];
+    let mut need_fallback = false;
+    for i in 0..n {
+        if band[i] != 0 {
+            if count[i] > 0 {
+                object16[i] = sum[i] as f32 / count[i] as f32;
+            } else {
+                need_fallback = true;
+            }
+        }
+    }
+    if need_fallback {
+        let mut cm = Vec::new();
+        box_sum(&m, w, h, LEVEL_R, &mut tmp, &mut cm);
+        let gm: Vec<u32> = m.iter().zip(g16).map(|(&c, &g)| c * g as u32).collect();
+        box_sum(&gm, w, h, LEVEL_R, &mut tmp, &mut sum);
+        for i in 0..n {
+            if band[i] != 0 && count[i] == 0 && cm[i] > 0 {
+                object16[i] = sum[i] as f32 / cm[i] as f32;
+            }
+        }
+    }
+    Levels { object16, band }
+}
+
+/// Minimum contrast (grey levels) between the local object level and the
+/// background for the midpoint to be trusted.
+pub(crate) const MIN_LOCAL_CONTRAST: f32 = 4.0;
+
+/// Re-thresholds the band around the boundary of `mask` at the local
+/// midpoint between the background and the local object level (50 %
+/// coverage), on the smoothed image. Pixels outside the band keep their
+/// value. Returns the new raw mask (not yet cleaned).
+pub(crate) fn refine_midpoint(g16: &[u16], mask: &Mask, background: f64) -> Mask {
+    let lv = local_levels(g16, mask);
+    let bg16 = (background * 16.0) as f32;
+    let mut out = mask.clone();
+    for i in 0..out.data.len() {
+        if lv.band[i] == 0 {
+            continue;
+        }
+        let obj = lv.object16[i];
+        if obj - bg16 < MIN_LOCAL_CONTRAST * 16.0 {
+            continue;
+        }
+        let mid = 0.5 * (obj + bg16);
+        out.data[i] = (g16[i] as f32 > mid) as u8;
+    }
+    out
+}
+
+/// Hysteresis: the largest 8-connected region of pixels with smoothed grey
+/// above `low` (or raw grey above `high`) that contains a seed (raw grey
+/// above `high`).
+pub(crate) fn hysteresis(grey: &Grey, g16: &[u16], high: f64, low: f64) -> Mask {
+    let (w, h) = (grey.width, grey.height);
+    let low16 = low * 16.0;
+    let seed: Vec<u8> = grey.data.iter().map(|&v| (v as f64 > high) as u8).collect();
+    let cand: Vec<u8> =
+        g16.iter().zip(&seed).map(|(&g, &s)| (s != 0 || g as f64 > low16) as u8).collect();
+    let mut labels = Vec::new();
+    let comps = label8(&cand, Some(&seed), w, h, &mut labels);
+    select(&labels, largest_label(&comps, |c| c.seeded), w, h)
+}

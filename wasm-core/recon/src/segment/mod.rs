@@ -1,0 +1,214 @@
+//! Segmentation: grey photo -> silhouette mask -> signed distance map.
+//!
+//! * [`otsu_threshold`]: scikit-image's `threshold_otsu`, exactly.
+//! * [`segment`] with [`ThresholdMode`]:
+//!   - `Otsu`: skimage's Otsu (grey > t), then the cleaning below.
+//!   - `Fixed(t)`: grey > t, then the cleaning.
+//!   - `Auto` (default): robust to one-sided lighting on a black background.
+//!     Seeds are pixels above Otsu; the region grows (8-connected) into
+//!     pixels of the 3x3-smoothed image above a low threshold set from the
+//!     background's own statistics (median/MAD of the dark class of the
+//!     smoothed image: low = background + max(5 sigma, 3 grey levels)).
+//!     The largest seeded region, holes filled, is then refined: in a band
+//!     of 3 px around its boundary each pixel is re-thresholded at the local
+//!     midpoint between the background level and the local object level
+//!     (mean of the object's interior within 7 px), i.e. at 50 % coverage,
+//!     so the edge sits where it is on the dark and on the lit side alike,
+//!     and JPEG ringing or glow grown into by the low threshold is dropped.
+//!     Done twice (the second pass measures the object level from the
+//!     refined mask), then cleaned again.
+//! * Cleaning: the largest 8-connected component, holes filled
+//!   (4-connected background).
+//! * [`signed_distance`] (binary) and [`signed_distance_subpixel`] (edge at
+//!   50 % coverage from the grey levels).
+//!
+//! "No object" is an error naming the photo: nothing brighter than the
+//! background (Otsu's bright class is < 0.1 % of the pixels, or its mean is
+//! within max(20, 6 sigma) grey levels of the background), or a kept region
+//! under 0.1 % of the image.
+
+mod components;
+mod hysteresis;
+mod otsu;
+mod sdf;
+
+pub use components::{fill_holes, largest_component};
+pub use otsu::{histogram, otsu_threshold, otsu_threshold_counts};
+pub use sdf::{signed_distance, signed_distance_subpixel};
+
+use crate::grid::{Grey, Mask};
+use crate::{ReconError, Result};
+use hysteresis::{background_stats, hysteresis, refine_midpoint, smooth16, Background};
+
+/// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ThresholdMode {
+    /// scikit-image's Otsu threshold, then cleaning (the thesis method).
+    Otsu,
+    /// Hysteresis from Otsu seeds down to a background-noise threshold, edge
+    /// refined at the local 50 % level: robust to side lighting.
+    #[default]
+    Auto,
+    /// grey > t, then cleaning.
+    Fixed(u8),
+}
+
+impl ThresholdMode {
+    /// Parses `otsu`, `auto` or a grey level `0`..`255` (the `--threshold`
+    /// flag).
+    pub fn parse(s: &str) -> Result<Self> {
+        let t = s.trim();
+        match t.to_ascii_lowercase().as_str() {
+            "otsu" => Ok(ThresholdMode::Otsu),
+            "auto" => Ok(ThresholdMode::Auto),
+            _ => t.parse::<u8>().map(ThresholdMode::Fixed).map_err(|_| {
+                ReconError::parameter(
+                    "--threshold",
+                    format!("expected otsu, auto or a grey level from 0 to 255, got \"{s}\""),
+                )
+            }),
+        }
+    }
+}
+
+/// A cleaned silhouette and the figures it was made from (grey levels).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segmentation {
+    /// The kept object: one 8-connected component, no holes.
+    pub mask: Mask,
+    /// The main (high) threshold: foreground seeds are grey > threshold.
+    pub threshold: f64,
+    /// `Auto` only: the low (growth) threshold on the 3x3-smoothed image.
+    pub low_threshold: Option<f64>,
+    /// Robust background grey level (dark class).
+    pub background: f64,
+    /// Background noise sigma, grey levels (raw pixels).
+    pub noise: f64,
+    /// The kept component touches the image border.
+    pub touches_edge: bool,
+    /// Pixels in the mask.
+    pub area_px: usize,
+}
+
+/// Otsu's bright class must hold at least this fraction of the pixels, and
+/// so must the kept object.
+const MIN_OBJECT_FRACTION: f64 = 0.001;
+/// Minimum contrast (grey levels) between Otsu's bright-class mean and the
+/// background, and its multiple of the noise sigma.
+const MIN_CONTRAST: f64 = 20.0;
+const MIN_CONTRAST_SIGMA: f64 = 6.0;
+/// Low threshold: background + max(LOW_K * smoothed noise, LOW_MARGIN).
+const LOW_K: f64 = 5.0;
+const LOW_MARGIN: f64 = 3.0;
+
+fn no_object(name: &str, why: String) -> ReconError {
+    ReconError::input(name, format!("no object found against the background ({why})"))
+}
+
+/// Thresholds `grey`, keeps the largest 8-connected component and fills its
+/// holes. `name` (the photo's file name) goes into errors.
+pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentation> {
+    let (w, h) = (grey.width, grey.height);
+    let n = w * h;
+    if n == 0 || grey.data.len() != n {
+        return Err(ReconError::input(
+            name,
+            format!("the image is empty or malformed ({} x {}, {} values)", w, h, grey.data.len()),
+        ));
+    }
+    let hist = histogram(&grey.data);
+    let otsu = otsu_threshold_counts(&hist);
+    let split = match mode {
+        ThresholdMode::Fixed(t) => t as usize,
+        _ => otsu as usize,
+    };
+    let bg = background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+
+    let (mask, threshold, low_threshold) = match mode {
+        ThresholdMode::Fixed(t) => {
+            let raw = threshold_mask(grey, t as f64);
+            (clean(&raw), t as f64, None)
+        }
+        ThresholdMode::Otsu | ThresholdMode::Auto => {
+            check_histogram(&hist, otsu, &bg, n, name)?;
+            if mode == ThresholdMode::Otsu {
+                (clean(&threshold_mask(grey, otsu)), otsu, None)
+            } else {
+                let g16 = smooth16(grey);
+                let mut h16 = vec![0u64; 16 * 255 + 1];
+                for &g in &g16 {
+                    h16[g as usize] += 1;
+                }
+                let bg16 = background_stats(&h16, split * 16 + 15, 16.0).unwrap_or(bg);
+                let low = (bg16.level + (LOW_K * bg16.noise).max(LOW_MARGIN)).min(otsu);
+                let mut m = fill_holes(&hysteresis(grey, &g16, otsu, low));
+                for _ in 0..2 {
+                    m = clean(&refine_midpoint(&g16, &m, bg.level));
+                }
+                (m, otsu, Some(low))
+            }
+        }
+    };
+    let area_px = mask.count();
+    if (area_px as f64) < MIN_OBJECT_FRACTION * n as f64 || area_px == 0 {
+        let why = match mode {
+            ThresholdMode::Fixed(t) => format!("only {area_px} pixels brighter than the threshold {t}"),
+            _ => format!("the largest bright region has only {area_px} of {n} pixels"),
+        };
+        return Err(no_object(name, why));
+    }
+    Ok(Segmentation {
+        touches_edge: components::touches_border(&mask),
+        mask,
+        threshold,
+        low_threshold,
+        background: bg.level,
+        noise: bg.noise,
+        area_px,
+    })
+}
+
+fn threshold_mask(grey: &Grey, t: f64) -> Mask {
+    let mut m = Mask::new(grey.width, grey.height);
+    for (o, &g) in m.data.iter_mut().zip(&grey.data) {
+        *o = (g as f64 > t) as u8;
+    }
+    m
+}
+
+/// Largest component, holes filled.
+fn clean(mask: &Mask) -> Mask {
+    fill_holes(&largest_component(mask))
+}
+
+/// Errors out when the histogram shows no object brighter than the
+/// background.
+fn check_histogram(hist: &[u64; 256], otsu: f64, bg: &Background, n: usize, name: &str) -> Result<()> {
+    let t = otsu as usize;
+    let (mut cnt, mut sum) = (0u64, 0f64);
+    for (v, &c) in hist.iter().enumerate().skip(t + 1) {
+        cnt += c;
+        sum += v as f64 * c as f64;
+    }
+    if (cnt as f64) < MIN_OBJECT_FRACTION * n as f64 {
+        return Err(no_object(
+            name,
+            format!("only {cnt} of {n} pixels are brighter than the Otsu threshold {t}"),
+        ));
+    }
+    let fg_mean = sum / cnt as f64;
+    let need = MIN_CONTRAST.max(MIN_CONTRAST_SIGMA * bg.noise);
+    if fg_mean - bg.level < need {
+        return Err(no_object(
+            name,
+            format!(
+                "the bright pixels average grey {:.0}, only {:.0} above the background {:.0}; at least {:.0} is needed",
+                fg_mean,
+                fg_mean - bg.level,
+                bg.level,
+                need
+            ),
+        ));
+    }
+    Ok(())
+}

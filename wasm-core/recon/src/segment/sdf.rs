@@ -1,0 +1,288 @@
+//! Signed Euclidean distance maps of silhouettes: positive inside, negative
+//! outside, zero on the boundary, in pixels.
+//!
+//! Exact squared EDT by Felzenszwalb & Huttenlocher (2012): a linear
+//! two-scan distance along columns, then the lower envelope of parabolas
+//! along rows, tracking the nearest site (feature transform). O(pixels), a
+//! few reused row buffers.
+//!
+//! Binary map: an inside pixel at distance d from the nearest outside pixel
+//! centre gets d - 0.5, an outside one -(d - 0.5): for a straight edge the
+//! zero lies halfway between the last inside and the first outside centre.
+//!
+//! Sub-pixel map: every boundary pixel s (8-adjacent to the other class)
+//! gets its own signed distance sigma(s) to the 50 %-coverage edge, measured
+//! on the grey levels (see `boundary_sigma`); every other pixel p gets
+//! |p - s| + sigma(s) (inside) or -|p - s| + sigma(s) (outside) from its
+//! nearest boundary site s of the other class, as in the anti-aliased EDT of
+//! Gustavson & Strand (2011), where the binary map uses sigma = -+0.5.
+
+use super::hysteresis::{local_levels, smooth16, MIN_LOCAL_CONTRAST};
+use super::Segmentation;
+use crate::grid::{Grey, Mask};
+
+const NONE: u32 = u32::MAX;
+
+/// Reusable buffers for one transform.
+struct Edt {
+    w: usize,
+    h: usize,
+    /// Column pass: distance (rows) to the nearest site in the column.
+    col: Vec<u32>,
+    /// Column pass: row of that site.
+    col_site: Vec<u32>,
+    f: Vec<i64>,
+    v: Vec<usize>,
+    z: Vec<f64>,
+}
+
+impl Edt {
+    fn new(w: usize, h: usize) -> Self {
+        Edt {
+            w,
+            h,
+            col: vec![0; w * h],
+            col_site: vec![0; w * h],
+            f: vec![0; w],
+            v: vec![0; w],
+            z: vec![0.0; w + 1],
+        }
+    }
+
+    /// Runs the transform with sites where `site(mask_value)` holds and calls
+    /// `emit(pixel, squared distance, nearest site index)` for every pixel
+    /// that is not a site and has a site somewhere.
+    fn run(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
+        let (w, h) = (self.w, self.h);
+        let is_site = |v: u8| (v != 0) == site_value;
+        // Column pass, forward then backward, row by row (cache friendly).
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                if is_site(mask[i]) {
+                    self.col[i] = 0;
+                    self.col_site[i] = y as u32;
+                } else if y > 0 && self.col[i - w] != NONE {
+                    self.col[i] = self.col[i - w] + 1;
+                    self.col_site[i] = self.col_site[i - w];
+                } else {
+                    self.col[i] = NONE;
+                }
+            }
+        }
+        for y in (0..h.saturating_sub(1)).rev() {
+            for x in 0..w {
+                let i = y * w + x;
+                let below = self.col[i + w];
+                if below != NONE && (self.col[i] == NONE || below + 1 < self.col[i]) {
+                    self.col[i] = below + 1;
+                    self.col_site[i] = self.col_site[i + w];
+                }
+            }
+        }
+        // Row pass: lower envelope of parabolas f(q) + (x - q)^2.
+        for y in 0..h {
+            let row = y * w;
+            let mut k: usize = 0;
+            let mut any = false;
+            for q in 0..w {
+                let c = self.col[row + q];
+                if c == NONE {
+                    continue;
+                }
+                let fq = (c as i64) * (c as i64);
+                self.f[q] = fq;
+                if !any {
+                    any = true;
+                    k = 0;
+                    self.v[0] = q;
+                    self.z[0] = f64::NEG_INFINITY;
+                    self.z[1] = f64::INFINITY;
+                    continue;
+                }
+                let qi = q as i64;
+                let mut s;
+                loop {
+                    let p = self.v[k] as i64;
+                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64 / (2 * (qi - p)) as f64;
+                    if s <= self.z[k] {
+                        // z[0] = -inf, so k > 0 here.
+                        k -= 1;
+                    } else {
+                        break;
+                    }
+                }
+                k += 1;
+                self.v[k] = q;
+                self.z[k] = s;
+                self.z[k + 1] = f64::INFINITY;
+            }
+            if !any {
+                continue;
+            }
+            let mut k = 0usize;
+            for x in 0..w {
+                while self.z[k + 1] < x as f64 {
+                    k += 1;
+                }
+                let i = row + x;
+                if is_site(mask[i]) {
+                    continue;
+                }
+                let q = self.v[k];
+                let dx = x as i64 - q as i64;
+                let d2 = dx * dx + self.f[q];
+                let site = self.col_site[row + q] as usize * w + q;
+                emit(i, d2, site);
+            }
+        }
+    }
+}
+
+/// Value given where the other class does not exist at all (an empty or
+/// full mask): farther than anything in the image.
+fn far(w: usize, h: usize) -> f32 {
+    (w + h) as f32
+}
+
+fn valid(mask: &Mask) -> bool {
+    mask.width > 0 && mask.height > 0 && mask.data.len() == mask.width * mask.height
+}
+
+/// Signed Euclidean distance in pixels, positive inside, negative outside:
+/// inside pixel next to a straight edge +0.5, outside -0.5. Exact EDT,
+/// O(pixels). Where the other class is absent, +-(width + height).
+pub fn signed_distance(mask: &Mask) -> Vec<f32> {
+    if !valid(mask) {
+        return vec![0.0; mask.data.len()];
+    }
+    let (w, h) = (mask.width, mask.height);
+    let big = far(w, h);
+    let mut out: Vec<f32> = mask.data.iter().map(|&v| if v != 0 { big } else { -big }).collect();
+    let mut edt = Edt::new(w, h);
+    // Inside pixels: distance to the nearest outside pixel (sites = outside).
+    edt.run(&mask.data, false, |i, d2, _| out[i] = (d2 as f32).sqrt() - 0.5);
+    // Outside pixels: distance to the nearest inside pixel.
+    edt.run(&mask.data, true, |i, d2, _| out[i] = 0.5 - (d2 as f32).sqrt());
+    out
+}
+
+/// Maximum |sigma| at a boundary pixel: the edge is searched within
+/// SEARCH px along the profile.
+const SEARCH: i64 = 3;
+
+/// Signed distance from the centre of boundary pixel `i` to the 50 %
+/// coverage edge (positive if the edge lies outward of it, i.e. the centre
+/// is inside), measured on the smoothed grey profile through `i` along the
+/// image axis closest to the grey gradient. `None` if no edge is found.
+#[allow(clippy::too_many_arguments)]
+fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside: bool) -> Option<f32> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    let at = |xx: i64, yy: i64| -> i32 {
+        let xx = xx.clamp(0, w as i64 - 1) as usize;
+        let yy = yy.clamp(0, h as i64 - 1) as usize;
+        g16[yy * w + xx] as i32
+    };
+    // Sobel gradient.
+    let gx = (at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1))
+        - (at(x - 1, y - 1) + 2 * at(x - 1, y) + at(x - 1, y + 1));
+    let gy = (at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1))
+        - (at(x - 1, y - 1) + 2 * at(x, y - 1) + at(x + 1, y - 1));
+    if gx == 0 && gy == 0 {
+        return None;
+    }
+    let (fx, fy) = (gx as f32, gy as f32);
+    let norm = (fx * fx + fy * fy).sqrt();
+    // Unit step along the dominant axis, pointing to brighter (inward).
+    let (ux, uy, cosang) = if gx.abs() >= gy.abs() {
+        (gx.signum() as i64, 0i64, fx.abs() / norm)
+    } else {
+        (0i64, gy.signum() as i64, fy.abs() / norm)
+    };
+    // Nominal edge position along u: 0.5 px outward (-u) of an inside pixel,
+    // 0.5 px inward of an outside one.
+    let nominal = if inside { -0.5 } else { 0.5 };
+    let mut best: Option<f32> = None;
+    for k in -SEARCH..SEARCH {
+        let (ax, ay) = (x + k * ux, y + k * uy);
+        let (bx, by) = (ax + ux, ay + uy);
+        if ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= w as i64 || bx >= w as i64 || ay >= h as i64 || by >= h as i64 {
+            continue;
+        }
+        let a = at(ax, ay) as f32;
+        let b = at(bx, by) as f32;
+        if a <= mid16 && b > mid16 {
+            let t = k as f32 + (mid16 - a) / (b - a);
+            if best.is_none_or(|bt| (t - nominal).abs() < (bt - nominal).abs()) {
+                best = Some(t);
+            }
+        }
+    }
+    // The edge at t along u (inward): the centre is inside by -t * cos.
+    best.map(|t| -t * cosang)
+}
+
+/// Sub-pixel signed distance: as [`signed_distance`], but every boundary
+/// pixel's distance to the edge is measured where the smoothed grey crosses
+/// the local midpoint between the background level and the local object
+/// level (50 % pixel coverage), and propagated to the rest of the image by
+/// the feature transform. Falls back to the binary value where the local
+/// contrast is too low or no crossing is found.
+pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
+    let mask = &seg.mask;
+    if !valid(mask) || grey.width != mask.width || grey.height != mask.height || grey.data.len() != mask.data.len() {
+        return signed_distance(mask);
+    }
+    let (w, h) = (mask.width, mask.height);
+    let g16 = smooth16(grey);
+    let lv = local_levels(&g16, mask);
+    let bg16 = (seg.background * 16.0) as f32;
+    let big = far(w, h);
+    let m = &mask.data;
+    // Boundary pixels get their own sigma; the rest is filled below.
+    let mut out: Vec<f32> = m.iter().map(|&v| if v != 0 { big } else { -big }).collect();
+    let mut is_boundary = vec![0u8; w * h];
+    for y in 0..h {
+        for x in 0..w {
+            let i = y * w + x;
+            let inside = m[i] != 0;
+            let mut boundary = false;
+            'n: for yy in y.saturating_sub(1)..=(y + 1).min(h - 1) {
+                for xx in x.saturating_sub(1)..=(x + 1).min(w - 1) {
+                    if (m[yy * w + xx] != 0) != inside {
+                        boundary = true;
+                        break 'n;
+                    }
+                }
+            }
+            if !boundary {
+                continue;
+            }
+            is_boundary[i] = 1;
+            let nominal = if inside { 0.5 } else { -0.5 };
+            let obj = lv.object16[i];
+            let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
+                boundary_sigma(&g16, w, h, i, 0.5 * (obj + bg16), inside)
+                    .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
+                    .unwrap_or(nominal)
+            } else {
+                nominal
+            };
+            out[i] = sigma;
+        }
+    }
+    let mut edt = Edt::new(w, h);
+    // Sites are always boundary pixels (the nearest pixel of the other class
+    // is 8-adjacent to this class), so their sigma is already in `out`.
+    edt.run(m, false, |i, d2, s| {
+        if is_boundary[i] == 0 {
+            out[i] = (d2 as f32).sqrt() + out[s];
+        }
+    });
+    edt.run(m, true, |i, d2, s| {
+        if is_boundary[i] == 0 {
+            out[i] = -(d2 as f32).sqrt() + out[s];
+        }
+    });
+    out
+}
