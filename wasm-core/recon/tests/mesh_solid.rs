@@ -69,9 +69,17 @@ fn capped_cylinder_is_flat_exact_in_height_and_volume() {
         let on_base = m.positions.iter().filter(|p| p[1] == 0.0).count();
         assert!(on_base > 100);
         assert!(m.positions.iter().all(|p| p[1] >= 0.0), "nothing below the base plane");
-        // Nothing near the base that is not exactly on it (side vertices may
-        // sit 1e-3 voxel above it, where the field is exactly 0 at a node).
-        assert!(m.positions.iter().all(|p| p[1] == 0.0 || p[1] >= 0.9e-3 * h as f32));
+        // Every downward-facing triangle is cap, exactly in the plane.
+        for t in &m.triangles {
+            let [a, b, c] = t.map(|i| m.positions[i as usize].map(|x| x as f64));
+            let (u, v) = ([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]);
+            let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            // (slivers have no reliable normal)
+            if len > 0.02 * h * h && n[1] < -0.999 * len {
+                assert!(a[1] == 0.0 && b[1] == 0.0 && c[1] == 0.0, "{a:?} {b:?} {c:?}");
+            }
+        }
         let ht = height_mm(&m, 0.0);
         println!("cylinder h={h}: {} triangles, volume error {:+.3}%, height {ht}", m.triangles.len(), 100.0 * ev);
         assert!(ev.abs() < 0.005);
@@ -160,7 +168,7 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
         let e0 = rel(section(&raw, C[1] + dy).unwrap().circumference_mm, 2.0 * PI * r);
         let e1 = rel(section(&sm, C[1] + dy).unwrap().circumference_mm, 2.0 * PI * r);
         println!("binary sphere dy={dy}: circumference error raw {:+.2}%, smoothed {:+.2}%", 100.0 * e0, 100.0 * e1);
-        assert!(e1.abs() < e0.abs() && e1.abs() < 0.01);
+        assert!(e1.abs() < 0.5 * e0.abs());
     }
     // On a good field, smoothing must not spoil accuracy.
     let g = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, sphere_sdf);

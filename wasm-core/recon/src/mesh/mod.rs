@@ -1,6 +1,7 @@
 //! Iso-surface meshing: the closed, outward, base-capped surface of a field,
 //! optional volume-preserving smoothing, and connectivity checks.
 
+mod decimate;
 mod extract;
 mod smooth;
 mod topology;
@@ -21,7 +22,16 @@ pub struct Smoothing {
 /// closed even if the object touches the grid border. Field values of exactly
 /// 0 (and NaN) count as outside.
 pub fn mesh_solid(field: &Field, base_y: f64, smoothing: &Smoothing) -> crate::Result<Mesh> {
-    let mut x = extract::extract(field, base_y)?;
-    smooth::taubin(&mut x.mesh, &x.on_cap, smoothing.iterations);
-    Ok(x.mesh)
+    let x = extract::extract(field, base_y)?;
+    let (mut mesh, on_cap) = (x.mesh, x.on_cap);
+    let v0 = crate::measure::volume_mm3(&mesh);
+    smooth::taubin(&mut mesh, &on_cap, smoothing.iterations);
+    if let Some((mut d, _)) = decimate::decimate(&mesh, &on_cap, base_y, field.spacing) {
+        smooth::restore_volume(&mut d, v0);
+        // Decimation is only an economy: keep it only if provably still closed.
+        if check_closed(&d).is_ok() {
+            mesh = d;
+        }
+    }
+    Ok(mesh)
 }

@@ -50,7 +50,7 @@ pub(super) fn taubin(mesh: &mut Mesh, on_cap: &[bool], iterations: usize) {
 }
 
 /// Scale x and z about the mean vertex axis so the volume is v0 again.
-fn restore_volume(mesh: &mut Mesh, v0: f64) {
+pub(super) fn restore_volume(mesh: &mut Mesh, v0: f64) {
     let v1 = volume_mm3(mesh);
     if !(v0 > 0.0 && v1 > 0.0) {
         return;

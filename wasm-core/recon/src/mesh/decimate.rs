@@ -1,0 +1,260 @@
+//! Quadric-error edge collapse (Garland-Heckbert). Marching tetrahedra makes
+//! about three times the triangles of marching cubes, many of them slivers;
+//! collapsing edges whose removal moves the surface by less than a small
+//! fraction of a voxel brings the count down without measurable change.
+//! Collapses keep the mesh a closed manifold (link condition, no normal
+//! flips), and base-plane vertices only merge with each other, in the plane.
+
+use crate::grid::Mesh;
+
+/// Area-weighted plane quadric: sum of w (n.x + d)^2 as a symmetric 4x4.
+#[derive(Clone, Copy, Default)]
+struct Quadric {
+    a: [f64; 10], // xx xy xz xd yy yz yd zz zd dd
+    w: f64,
+}
+
+impl Quadric {
+    fn plane(n: [f64; 3], d: f64, w: f64) -> Self {
+        let [x, y, z] = n;
+        Quadric { a: [x * x, x * y, x * z, x * d, y * y, y * z, y * d, z * z, z * d, d * d].map(|v| v * w), w }
+    }
+    fn add(&self, o: &Quadric) -> Quadric {
+        let mut a = self.a;
+        for (x, y) in a.iter_mut().zip(o.a.iter()) {
+            *x += y;
+        }
+        Quadric { a, w: self.w + o.w }
+    }
+    /// Mean squared distance to the planes, per unit weight.
+    fn eval(&self, p: [f64; 3]) -> f64 {
+        let [x, y, z] = p;
+        let a = &self.a;
+        let e = a[0] * x * x + 2.0 * a[1] * x * y + 2.0 * a[2] * x * z + 2.0 * a[3] * x + a[4] * y * y + 2.0 * a[5] * y * z
+            + 2.0 * a[6] * y + a[7] * z * z + 2.0 * a[8] * z + a[9];
+        e.max(0.0) / self.w.max(1e-300)
+    }
+    /// The minimiser, if the system is well conditioned.
+    fn optimum(&self) -> Option<[f64; 3]> {
+        let a = &self.a;
+        let m = [[a[0], a[1], a[2]], [a[1], a[4], a[5]], [a[2], a[5], a[7]]];
+        let r = [-a[3], -a[6], -a[8]];
+        let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        let scale = (m[0][0] + m[1][1] + m[2][2]).powi(3);
+        if !(det.abs() > 1e-6 * scale) {
+            return None;
+        }
+        let col = |c: usize| {
+            let mut n = m;
+            for i in 0..3 {
+                n[i][c] = r[i];
+            }
+            n[0][0] * (n[1][1] * n[2][2] - n[1][2] * n[2][1]) - n[0][1] * (n[1][0] * n[2][2] - n[1][2] * n[2][0])
+                + n[0][2] * (n[1][0] * n[2][1] - n[1][1] * n[2][0])
+        };
+        Some([col(0) / det, col(1) / det, col(2) / det])
+    }
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn cross(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+}
+fn dot(u: [f64; 3], v: [f64; 3]) -> f64 {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+}
+
+struct State {
+    p: Vec<[f64; 3]>,
+    tris: Vec<[u32; 3]>,
+    alive: Vec<bool>,
+    vt: Vec<Vec<u32>>,
+    q: Vec<Quadric>,
+    cap: Vec<bool>,
+    base_y: f64,
+    max_len2: f64,
+}
+
+/// Surface movement allowed, in voxels (RMS distance to the merged planes).
+const TOL: f64 = 0.02;
+/// Longest edge a collapse may create, in voxels.
+const MAX_EDGE: f64 = 1.5;
+const MAX_VALENCE: usize = 10;
+
+/// Collapse edges while the surface moves by less than TOL voxels.
+/// Returns None if nothing could be done safely.
+pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) -> Option<(Mesh, Vec<bool>)> {
+    let nv = mesh.positions.len();
+    let mut s = State {
+        p: mesh.positions.iter().map(|q| q.map(|x| x as f64)).collect(),
+        tris: mesh.triangles.clone(),
+        alive: vec![true; mesh.triangles.len()],
+        vt: vec![Vec::new(); nv],
+        q: vec![Quadric::default(); nv],
+        cap: (0..nv).map(|i| on_cap.get(i).copied().unwrap_or(false)).collect(),
+        base_y,
+        max_len2: (MAX_EDGE * spacing).powi(2),
+    };
+    for (i, t) in s.tris.iter().enumerate() {
+        let [a, b, c] = t.map(|v| s.p[v as usize]);
+        let n = cross(sub(b, a), sub(c, a));
+        let len = dot(n, n).sqrt();
+        if len == 0.0 {
+            continue;
+        }
+        let u = n.map(|x| x / len);
+        let pq = Quadric::plane(u, -dot(u, a), 0.5 * len);
+        for &v in t {
+            s.q[v as usize] = s.q[v as usize].add(&pq);
+            s.vt[v as usize].push(i as u32);
+        }
+    }
+    let tol2 = (TOL * spacing).powi(2);
+    // Sweeps with a rising threshold instead of a global priority queue: the
+    // cheapest collapses still go first, at a fraction of the cost.
+    let mut collapsed = 0usize;
+    for thr in [tol2 / 16.0, tol2 / 4.0, tol2, tol2] {
+        for t in 0..s.tris.len() {
+            for k in 0..3 {
+                if !s.alive[t] {
+                    break;
+                }
+                let (a, b) = (s.tris[t][k], s.tris[t][(k + 1) % 3]);
+                let Some((cost, p)) = candidate(&s, a, b) else { continue };
+                if cost <= thr && collapse(&mut s, a, b, p) {
+                    collapsed += 1;
+                }
+            }
+        }
+    }
+    if collapsed == 0 {
+        return None;
+    }
+    // Compact.
+    let mut remap = vec![u32::MAX; nv];
+    let mut out = Mesh::default();
+    let mut cap = Vec::new();
+    for (t, _) in s.tris.iter().zip(&s.alive).filter(|(_, &a)| a) {
+        let mut nt = [0u32; 3];
+        for (k, &v) in t.iter().enumerate() {
+            if remap[v as usize] == u32::MAX {
+                remap[v as usize] = out.positions.len() as u32;
+                out.positions.push(s.p[v as usize].map(|x| x as f32));
+                cap.push(s.cap[v as usize]);
+            }
+            nt[k] = remap[v as usize];
+        }
+        out.triangles.push(nt);
+    }
+    Some((out, cap))
+}
+
+/// Cost and position of collapsing edge (a, b) into a.
+fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, [f64; 3])> {
+    let (ca, cb) = (s.cap[a as usize], s.cap[b as usize]);
+    if ca != cb {
+        return None; // keeps the rim and cap exactly in the base plane
+    }
+    let q = s.q[a as usize].add(&s.q[b as usize]);
+    let (pa, pb) = (s.p[a as usize], s.p[b as usize]);
+    let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0, (pa[2] + pb[2]) / 2.0];
+    let el2 = dot(sub(pa, pb), sub(pa, pb));
+    let mut best: Option<(f64, [f64; 3])> = None;
+    let mut consider = |mut p: [f64; 3]| {
+        // Cap vertices stay in the base plane; nothing goes below it.
+        if ca || p[1] < s.base_y {
+            p[1] = s.base_y;
+        }
+        let c = q.eval(p);
+        if best.is_none_or(|(bc, _)| c < bc) {
+            best = Some((c, p));
+        }
+    };
+    if let Some(o) = q.optimum() {
+        // A far-away optimum means a badly conditioned quadric.
+        if dot(sub(o, mid), sub(o, mid)) <= el2 {
+            consider(o);
+        }
+    }
+    consider(pa);
+    consider(pb);
+    consider(mid);
+    best
+}
+
+fn neighbours(s: &State, v: u32) -> Vec<u32> {
+    let mut n: Vec<u32> = s.vt[v as usize]
+        .iter()
+        .filter(|&&t| s.alive[t as usize])
+        .flat_map(|&t| s.tris[t as usize])
+        .filter(|&w| w != v)
+        .collect();
+    n.sort_unstable();
+    n.dedup();
+    n
+}
+
+fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
+    let (na, nb) = (neighbours(s, a), neighbours(s, b));
+    if !na.contains(&b) {
+        return false;
+    }
+    // Link condition: a and b share exactly the two vertices opposite the edge.
+    let common = na.iter().filter(|v| nb.binary_search(v).is_ok()).count();
+    if common != 2 || na.len() < 4 || nb.len() < 4 {
+        return false;
+    }
+    // Bounded valence and edge length keep triangles compact, so sections
+    // and widths stay as fine as the voxel grid (and the work per step small).
+    if na.len() + nb.len() - 4 > MAX_VALENCE {
+        return false;
+    }
+    let far = |w: &u32| *w != a && *w != b && {
+        let d = sub(s.p[*w as usize], p);
+        dot(d, d) > s.max_len2
+    };
+    if na.iter().chain(nb.iter()).any(far) {
+        return false;
+    }
+    // No triangle may flip or collapse.
+    for &v in &[a, b] {
+        for &t in &s.vt[v as usize] {
+            let tri = s.tris[t as usize];
+            if !s.alive[t as usize] || (tri.contains(&a) && tri.contains(&b)) {
+                continue;
+            }
+            let old = tri.map(|w| s.p[w as usize]);
+            let new = tri.map(|w| if w == v { p } else { s.p[w as usize] });
+            let n0 = cross(sub(old[1], old[0]), sub(old[2], old[0]));
+            let n1 = cross(sub(new[1], new[0]), sub(new[2], new[0]));
+            if dot(n0, n1) <= 0.3 * dot(n0, n0).sqrt() * dot(n1, n1).sqrt() {
+                return false;
+            }
+        }
+    }
+    let moved: Vec<u32> = s.vt[b as usize].clone();
+    for t in moved {
+        let tu = t as usize;
+        if !s.alive[tu] {
+            continue;
+        }
+        if s.tris[tu].contains(&a) {
+            s.alive[tu] = false;
+        } else {
+            for w in s.tris[tu].iter_mut() {
+                if *w == b {
+                    *w = a;
+                }
+            }
+            s.vt[a as usize].push(t);
+        }
+    }
+    s.vt[b as usize].clear();
+    s.vt[a as usize].retain(|&t| s.alive[t as usize]);
+    s.p[a as usize] = p;
+    s.q[a as usize] = s.q[a as usize].add(&s.q[b as usize]);
+    true
+}
