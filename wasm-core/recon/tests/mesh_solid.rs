@@ -84,8 +84,12 @@ fn capped_cylinder_is_flat_exact_in_height_and_volume() {
         println!("cylinder h={h}: {} triangles, volume error {:+.3}%, height {ht}", m.triangles.len(), 100.0 * ev);
         assert!(ev.abs() < 0.005);
         assert!((ht - top).abs() < 0.01);
-        let rim = section(&m, 0.0).unwrap();
-        assert!(rel(rim.circumference_mm, 2.0 * PI * r).abs() < 0.005, "{rim:?}");
+        // Planes through vertices (the cap itself, a node layer) still chain.
+        for level in [0.0, 40.0] {
+            let s = section(&m, level).unwrap();
+            assert!(rel(s.circumference_mm, 2.0 * PI * r).abs() < 0.005, "{level}: {}", s.circumference_mm);
+            assert!(rel(s.area_mm2, PI * r * r).abs() < 0.01);
+        }
     }
 }
 
@@ -158,7 +162,7 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
     // A binary field puts every vertex at an edge midpoint: a voxel staircase.
     let f = field([-45.0, -1.0, -45.0], [45.0, 95.0, 45.0], 1.0, |p| sphere_sdf(p).signum());
     let raw = mesh_solid(&f, 20.0, &Smoothing { iterations: 0 }).unwrap();
-    let sm = mesh_solid(&f, 20.0, &Smoothing { iterations: std::env::var("IT").ok().and_then(|s| s.parse().ok()).unwrap_or(10) }).unwrap();
+    let sm = mesh_solid(&f, 20.0, &Smoothing { iterations: 10 }).unwrap();
     closed_outward(&sm);
     let dv = rel(volume_mm3(&sm), volume_mm3(&raw));
     assert!(dv.abs() < 0.001, "smoothing changed the volume by {dv}");

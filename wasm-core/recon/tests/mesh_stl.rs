@@ -117,4 +117,9 @@ fn openlimb_mean_skin_loads_as_an_open_mesh() {
     assert!(skin.positions.iter().all(|p| p.iter().all(|x| x.is_finite())));
     let e = check_closed(&skin).expect_err("the proximal end is open");
     assert!(e.contains("boundary edges"), "{e}");
+    // Sections work on the open mesh too (mid-height of its y range).
+    let (lo, hi) = skin.positions.iter().fold((f32::MAX, f32::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
+    let s = recon::measure::section(&skin, (lo as f64 + hi as f64) / 2.0).expect("a mid-height section");
+    println!("  mid section: circumference {:.3}, area {:.3} (normalised units)", s.circumference_mm, s.area_mm2);
+    assert!(s.circumference_mm > 0.0 && s.area_mm2 > 0.0);
 }

@@ -76,6 +76,8 @@ struct State {
     cap: Vec<bool>,
     base_y: f64,
     max_len2: f64,
+    na: Vec<u32>,
+    nb: Vec<u32>,
 }
 
 /// Surface movement allowed, in voxels (RMS distance to the merged planes).
@@ -97,6 +99,8 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
         cap: (0..nv).map(|i| on_cap.get(i).copied().unwrap_or(false)).collect(),
         base_y,
         max_len2: (MAX_EDGE * spacing).powi(2),
+        na: Vec::new(),
+        nb: Vec::new(),
     };
     for (i, t) in s.tris.iter().enumerate() {
         let [a, b, c] = t.map(|v| s.p[v as usize]);
@@ -116,13 +120,16 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
     // Sweeps with a rising threshold instead of a global priority queue: the
     // cheapest collapses still go first, at a fraction of the cost.
     let mut collapsed = 0usize;
-    for thr in [tol2 / 16.0, tol2 / 4.0, tol2, tol2] {
+    for thr in [tol2 / 4.0, tol2] {
         for t in 0..s.tris.len() {
             for k in 0..3 {
                 if !s.alive[t] {
                     break;
                 }
                 let (a, b) = (s.tris[t][k], s.tris[t][(k + 1) % 3]);
+                if a > b {
+                    continue; // each edge once (its other triangle has it as a < b)
+                }
                 let Some((cost, p)) = candidate(&s, a, b) else { continue };
                 if cost <= thr && collapse(&mut s, a, b, p) {
                     collapsed += 1;
@@ -185,21 +192,28 @@ fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, [f64; 3])> {
     best
 }
 
-fn neighbours(s: &State, v: u32) -> Vec<u32> {
-    let mut n: Vec<u32> = s.vt[v as usize]
-        .iter()
-        .filter(|&&t| s.alive[t as usize])
-        .flat_map(|&t| s.tris[t as usize])
-        .filter(|&w| w != v)
-        .collect();
+fn neighbours(s: &State, v: u32, n: &mut Vec<u32>) {
+    n.clear();
+    n.extend(s.vt[v as usize].iter().filter(|&&t| s.alive[t as usize]).flat_map(|&t| s.tris[t as usize]).filter(|&w| w != v));
     n.sort_unstable();
     n.dedup();
-    n
 }
 
 fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
-    let (na, nb) = (neighbours(s, a), neighbours(s, b));
-    if !na.contains(&b) {
+    let (mut na, mut nb) = (std::mem::take(&mut s.na), std::mem::take(&mut s.nb));
+    neighbours(s, a, &mut na);
+    neighbours(s, b, &mut nb);
+    let ok = collapse_ok(s, a, b, p, &na, &nb);
+    (s.na, s.nb) = (na, nb);
+    if !ok {
+        return false;
+    }
+    apply(s, a, b, p);
+    true
+}
+
+fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32]) -> bool {
+    if na.binary_search(&b).is_err() {
         return false;
     }
     // Link condition: a and b share exactly the two vertices opposite the edge.
@@ -235,7 +249,11 @@ fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
             }
         }
     }
-    let moved: Vec<u32> = s.vt[b as usize].clone();
+    true
+}
+
+fn apply(s: &mut State, a: u32, b: u32, p: [f64; 3]) {
+    let moved = std::mem::take(&mut s.vt[b as usize]);
     for t in moved {
         let tu = t as usize;
         if !s.alive[tu] {
@@ -252,9 +270,7 @@ fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
             s.vt[a as usize].push(t);
         }
     }
-    s.vt[b as usize].clear();
     s.vt[a as usize].retain(|&t| s.alive[t as usize]);
     s.p[a as usize] = p;
     s.q[a as usize] = s.q[a as usize].add(&s.q[b as usize]);
-    true
 }

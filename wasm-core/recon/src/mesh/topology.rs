@@ -1,15 +1,15 @@
 //! Connectivity checks and clean-up on indexed meshes.
 
 use crate::grid::Mesh;
-use std::collections::HashMap;
+use std::collections::HashMap; // largest_component
 
 /// Ok if every undirected edge is used by exactly two triangles, once in each
 /// direction (closed, consistently oriented two-manifold edges), and no
 /// triangle repeats an index. Err describes the first problems found.
 pub fn check_closed(mesh: &Mesh) -> Result<(), String> {
     let nv = mesh.positions.len() as u32;
-    // Directed edge -> use count.
-    let mut directed: HashMap<(u32, u32), u32> = HashMap::with_capacity(mesh.triangles.len() * 3);
+    // Sorted directed edges (a << 32 | b): cheaper than hashing a million.
+    let mut directed: Vec<u64> = Vec::with_capacity(mesh.triangles.len() * 3);
     for (i, t) in mesh.triangles.iter().enumerate() {
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
             return Err(format!("triangle {i} repeats a vertex index {t:?}"));
@@ -18,19 +18,19 @@ pub fn check_closed(mesh: &Mesh) -> Result<(), String> {
             return Err(format!("triangle {i} indexes past the {nv} vertices"));
         }
         for k in 0..3 {
-            *directed.entry((t[k], t[(k + 1) % 3])).or_insert(0) += 1;
+            directed.push((t[k] as u64) << 32 | t[(k + 1) % 3] as u64);
         }
     }
+    directed.sort_unstable();
     let (mut boundary, mut doubled, mut flipped) = (0usize, 0usize, 0usize);
-    for (&(a, b), &n) in &directed {
-        let back = directed.get(&(b, a)).copied().unwrap_or(0);
-        if n > 1 {
+    for (i, &e) in directed.iter().enumerate() {
+        let back = directed.binary_search(&((e & 0xffff_ffff) << 32 | e >> 32)).is_ok();
+        let repeated = i > 0 && directed[i - 1] == e;
+        if repeated {
             doubled += 1;
-        } else if back == 0 {
+            flipped += !back as usize;
+        } else if !back {
             boundary += 1;
-        }
-        if n > 1 && back == 0 {
-            flipped += 1;
         }
     }
     if boundary + doubled == 0 {
