@@ -137,7 +137,7 @@ fn object_touching_the_grid_border_is_still_closed() {
     let m = mesh_solid(&f, 0.0, &Smoothing::default()).unwrap();
     closed_outward(&m);
     let v = volume_mm3(&m);
-    assert!(v >= 20.0 * 20.0 * 20.0 && v < 22.0 * 22.0 * 21.0, "{v}");
+    assert!((8000.0..22.0 * 22.0 * 21.0).contains(&v), "{v}");
     // NaN and exact zeros are outside, and harmless.
     let mut g = field([-20.0, 0.0, -20.0], [20.0, 40.0, 20.0], 1.0, |p| 15.0 - (p[0].abs()).max(p[2].abs()).max((p[1] - 20.0).abs()));
     g.data[5] = f32::NAN;

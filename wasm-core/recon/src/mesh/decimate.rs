@@ -42,7 +42,7 @@ impl Quadric {
         let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
         let scale = (m[0][0] + m[1][1] + m[2][2]).powi(3);
-        if !(det.abs() > 1e-6 * scale) {
+        if det.abs() <= 1e-6 * scale || det.is_nan() {
             return None;
         }
         let col = |c: usize| {
