@@ -45,6 +45,9 @@ fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
         let ev = rel(volume_mm3(&m), 4.0 / 3.0 * PI * R.powi(3));
         println!("sphere h={h}: {} triangles, {} vertices, volume error {:+.3}%", m.triangles.len(), m.positions.len(), 100.0 * ev);
         assert!(ev.abs() < 0.005, "volume error {ev}");
+        // Decimated (raw marching tetrahedra gives about 9 per mm^2 at 1 mm).
+        let area = 4.0 * PI * R * R;
+        assert!((m.triangles.len() as f64) < 3.0 * area / (h * h), "{} triangles", m.triangles.len());
         for dy in [-30.0, -15.0, 0.0, 10.0, 25.0, 35.0] {
             let r = (R * R - dy * dy).sqrt();
             let s = section(&m, C[1] + dy).unwrap();

@@ -78,6 +78,9 @@ struct State {
     max_len2: f64,
     na: Vec<u32>,
     nb: Vec<u32>,
+    /// Per-vertex stamps: set membership without sorting.
+    mark: Vec<u32>,
+    stamp: u32,
 }
 
 /// Surface movement allowed, in voxels (RMS distance to the merged planes).
@@ -101,6 +104,8 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
         max_len2: (MAX_EDGE * spacing).powi(2),
         na: Vec::new(),
         nb: Vec::new(),
+        mark: vec![0; nv],
+        stamp: 0,
     };
     for (i, t) in s.tris.iter().enumerate() {
         let [a, b, c] = t.map(|v| s.p[v as usize]);
@@ -192,18 +197,34 @@ fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, [f64; 3])> {
     best
 }
 
-fn neighbours(s: &State, v: u32, n: &mut Vec<u32>) {
+/// The distinct neighbours of v, each stamped with a fresh stamp (returned).
+fn neighbours(s: &mut State, v: u32, n: &mut Vec<u32>) -> u32 {
+    s.stamp += 1;
+    let st = s.stamp;
     n.clear();
-    n.extend(s.vt[v as usize].iter().filter(|&&t| s.alive[t as usize]).flat_map(|&t| s.tris[t as usize]).filter(|&w| w != v));
-    n.sort_unstable();
-    n.dedup();
+    for &t in &s.vt[v as usize] {
+        if !s.alive[t as usize] {
+            continue;
+        }
+        for w in s.tris[t as usize] {
+            if w != v && s.mark[w as usize] != st {
+                s.mark[w as usize] = st;
+                n.push(w);
+            }
+        }
+    }
+    st
 }
 
 fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
     let (mut na, mut nb) = (std::mem::take(&mut s.na), std::mem::take(&mut s.nb));
-    neighbours(s, a, &mut na);
-    neighbours(s, b, &mut nb);
-    let ok = collapse_ok(s, a, b, p, &na, &nb);
+    let sa = neighbours(s, a, &mut na);
+    let sb = neighbours(s, b, &mut nb);
+    // b is never its own neighbour, so its stamp still tells whether it neighbours a;
+    // vertices neighbouring both now carry b's stamp.
+    let linked = s.mark[b as usize] == sa;
+    let common = na.iter().filter(|&&w| s.mark[w as usize] == sb).count();
+    let ok = linked && collapse_ok(s, a, b, p, &na, &nb, common);
     (s.na, s.nb) = (na, nb);
     if !ok {
         return false;
@@ -212,12 +233,9 @@ fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
     true
 }
 
-fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32]) -> bool {
-    if na.binary_search(&b).is_err() {
-        return false;
-    }
+#[allow(clippy::too_many_arguments)]
+fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], common: usize) -> bool {
     // Link condition: a and b share exactly the two vertices opposite the edge.
-    let common = na.iter().filter(|v| nb.binary_search(v).is_ok()).count();
     if common != 2 || na.len() < 4 || nb.len() < 4 {
         return false;
     }
