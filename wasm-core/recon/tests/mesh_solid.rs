@@ -202,3 +202,31 @@ fn timing_limb_sized_field() {
     check_closed(&s).unwrap();
     println!("limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms", f.nx, f.ny, f.nz, m.triangles.len(), m.positions.len(), t1.as_secs_f64() * 1e3, t2.as_secs_f64() * 1e3);
 }
+
+#[test]
+fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
+    let (ro, ri) = (40.0, 25.0);
+    let shell = |p: [f64; 3]| {
+        let d = ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt();
+        (ro - d).min(d - ri)
+    };
+    let f = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, shell);
+    let m = mesh_solid(&f, -100.0, &Smoothing::default()).unwrap();
+    closed_outward(&m);
+    assert!(rel(volume_mm3(&m), 4.0 / 3.0 * PI * (ro.powi(3) - ri.powi(3))).abs() < 0.005);
+    for dy in [0.0, 15.0] {
+        let (a, b) = ((ro * ro - dy * dy) as f64, (ri * ri - dy * dy) as f64);
+        let s = section(&m, C[1] + dy).unwrap();
+        assert!(rel(s.circumference_mm, 2.0 * PI * a.sqrt()).abs() < 0.005);
+        assert!(rel(s.area_mm2, PI * (a - b)).abs() < 0.01, "dy={dy}: {}", s.area_mm2);
+    }
+    // A ball inside the cavity: its section is an island inside the hole.
+    let nested = |p: [f64; 3]| {
+        let d = ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt();
+        shell(p).max(10.0 - d)
+    };
+    let m = mesh_solid(&field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, nested), -100.0, &Smoothing::default()).unwrap();
+    closed_outward(&m);
+    let s = section(&m, C[1]).unwrap();
+    assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri + 100.0)).abs() < 0.01, "{}", s.area_mm2);
+}
