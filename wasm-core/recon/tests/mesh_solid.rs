@@ -230,3 +230,20 @@ fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
     let s = section(&m, C[1]).unwrap();
     assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri + 100.0)).abs() < 0.01, "{}", s.area_mm2);
 }
+
+#[test]
+fn smoothing_keeps_heights_within_a_tenth_of_a_voxel() {
+    let (r, top) = (30.0, 80.0);
+    let cyl = |p: [f64; 3]| (r - (p[0] * p[0] + p[2] * p[2]).sqrt()).min(top - p[1]);
+    let f = field([-34.0, -5.0, -34.0], [34.0, 91.0, 34.0], 2.0, cyl);
+    let g = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 2.0, sphere_sdf);
+    for it in [5, 20] {
+        let m = mesh_solid(&f, 0.0, &Smoothing { iterations: it }).unwrap();
+        let s = mesh_solid(&g, 0.0, &Smoothing { iterations: it }).unwrap();
+        let (hc, hs) = (height_mm(&m, 0.0), height_mm(&s, 0.0));
+        println!("smoothing {it}: cylinder height {hc:.3} (80), sphere top {hs:.3} ({:.3})", C[1] + R);
+        // Taubin overshoots a little at the sharp rim of the flat top; a
+        // rounded tip (the sphere, a limb) barely moves.
+        assert!((hc - top).abs() < 0.1 * 2.0 && (hs - C[1] - R).abs() < 0.05 * 2.0);
+    }
+}

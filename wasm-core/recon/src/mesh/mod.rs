@@ -1,5 +1,11 @@
 //! Iso-surface meshing: the closed, outward, base-capped surface of a field,
 //! optional volume-preserving smoothing, and connectivity checks.
+//!
+//! mesh_solid = marching tetrahedra (extract.rs, watertight by construction)
+//! -> optional Taubin smoothing (smooth.rs) -> quadric edge-collapse
+//! decimation to about a third of the triangles (decimate.rs, kept only if
+//! check_closed still passes) -> x/z rescale back to the extracted volume.
+//! Base-plane vertices are tracked throughout so the cap stays exactly flat.
 
 mod decimate;
 mod extract;
