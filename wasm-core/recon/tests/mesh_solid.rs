@@ -215,7 +215,7 @@ fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
     closed_outward(&m);
     assert!(rel(volume_mm3(&m), 4.0 / 3.0 * PI * (ro.powi(3) - ri.powi(3))).abs() < 0.005);
     for dy in [0.0, 15.0] {
-        let (a, b) = ((ro * ro - dy * dy) as f64, (ri * ri - dy * dy) as f64);
+        let (a, b) = (ro * ro - dy * dy, ri * ri - dy * dy);
         let s = section(&m, C[1] + dy).unwrap();
         assert!(rel(s.circumference_mm, 2.0 * PI * a.sqrt()).abs() < 0.005);
         assert!(rel(s.area_mm2, PI * (a - b)).abs() < 0.01, "dy={dy}: {}", s.area_mm2);
