@@ -119,8 +119,11 @@ pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
             let Some(r) = right_at(&ext, k as f64 + half, y) else { continue };
             mids.push(0.5 * (l + r));
         }
-        if mids.len() >= n.div_ceil(2) {
-            rows.push((y as f64 + 0.5, median(&mut mids)));
+        // The mean, not the median: under perspective a single pair's
+        // midpoint is biased by the object's offset from the axis, and that
+        // bias cancels over a full turn only on average.
+        if mids.len() == n {
+            rows.push((y as f64 + 0.5, mids.iter().sum::<f64>() / n as f64));
         }
     }
     if rows.len() < 3 {

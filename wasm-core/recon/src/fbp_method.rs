@@ -71,7 +71,7 @@ pub fn otsu_float(values: &[f32]) -> f64 {
 /// position of the boundary.
 pub fn reconstruct_field(sils: &[Silhouette], camera: &Camera, direction: Direction, settings: &Settings) -> Result<Field> {
     let n_views = sils.len();
-    let (w, h) = (sils[0].width, sils[0].height);
+    let w = sils[0].width;
     let cy = camera.cy();
     let slope = camera.axis_tilt_rad.tan();
     let s = camera.mm_per_px_at_axis();

@@ -147,13 +147,13 @@ impl<'a> Carver<'a> {
         let band = self.band;
         let sp = field.spacing;
         const B: usize = 16;
-        const b: usize = 4;
+        const SMALL: usize = 4;
         let (nx, ny, nz) = (field.nx, field.ny, field.nz);
         let depth_ref = self.views.first().map(|g| if g.persp { g.d } else { 1.0e6 }).unwrap_or(1.0e6);
         // Gradient bound: ~1 from the distance map, plus the depth term,
         // which grows with the distance itself.
         let lip = |fc: f64| 1.25 + fc.abs() / depth_ref.max(100.0);
-        let mut block = |field: &mut Field, i0: usize, j0: usize, k0: usize, size: usize, rec: bool| -> bool {
+        let block = |field: &mut Field, i0: usize, j0: usize, k0: usize, size: usize, rec: bool| -> bool {
             let i1 = (i0 + size).min(nx);
             let j1 = (j0 + size).min(ny);
             let k1 = (k0 + size).min(nz);
@@ -204,10 +204,10 @@ impl<'a> Carver<'a> {
                     if block(field, i0, j0, k0, B, true) {
                         continue;
                     }
-                    for kk in (k0..(k0 + B).min(nz)).step_by(b) {
-                        for jj in (j0..(j0 + B).min(ny)).step_by(b) {
-                            for ii in (i0..(i0 + B).min(nx)).step_by(b) {
-                                block(field, ii, jj, kk, b, false);
+                    for kk in (k0..(k0 + B).min(nz)).step_by(SMALL) {
+                        for jj in (j0..(j0 + B).min(ny)).step_by(SMALL) {
+                            for ii in (i0..(i0 + B).min(nx)).step_by(SMALL) {
+                                block(field, ii, jj, kk, SMALL, false);
                             }
                         }
                     }
@@ -281,7 +281,8 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, direction: Direction, opts: &
             format!("{vox} mm makes a grid of {nodes} nodes, too many for this device; use a larger voxel"),
         ));
     }
-    let origin = [-(n_xz - 1) as f64 * vox / 2.0, -0.5 * vox, -(n_xz - 1) as f64 * vox / 2.0];
+    let half = (n_xz - 1) as f64 * vox / 2.0;
+    let origin = [-half, -0.5 * vox, -half];
     let band = 3.0 * vox;
     let mut field = Field::new(n_xz, ny, n_xz, origin, vox, -band as f32);
     Carver::new(sils, camera, direction, band).fill(&mut field);

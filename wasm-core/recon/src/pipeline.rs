@@ -118,17 +118,11 @@ fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec<Str
             ));
         }
         let (l, r, t, b) = touching(s);
-        if l || r || t {
-            let side = if t { "top" } else if l { "left" } else { "right" };
+        if l || r || t || b {
+            let side = if t { "top" } else if l { "left" } else if r { "right" } else { "bottom" };
             return Err(ReconError::input(
                 &s.name,
                 format!("the object touches the {side} edge of the photo, so part of it is cut off; move the camera back or centre the object"),
-            ));
-        }
-        if b {
-            warnings.push(format!(
-                "{}: the object touches the bottom edge of the photo; the base may be cut off",
-                s.name
             ));
         }
     }
@@ -410,7 +404,11 @@ pub fn reconstruct(
         },
         mm_per_px: camera.mm_per_px_at_axis(),
         voxel_mm: vox,
-        threshold_mode: settings.threshold.name(),
+        threshold_mode: match settings.threshold {
+            crate::segment::ThresholdMode::Otsu => "otsu".to_string(),
+            crate::segment::ThresholdMode::Auto => "auto".to_string(),
+            crate::segment::ThresholdMode::Fixed(t) => t.to_string(),
+        },
         thresholds: sils.iter().map(|s| s.threshold).collect(),
         photos: sils.iter().map(|s| s.name.clone()).collect(),
         camera: camera_report,
