@@ -17,7 +17,7 @@ const USAGE = `usage: tomolimb reconstruct <photo files or one folder> --out <di
     [--distance-mm D] [--camera-height-mm H] [--focal-px F]
     [--reference-height-mm R] [--views N] [--direction ccw|cw|auto]
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
-    [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--quiet]`;
+    [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]`;
 
 class UsageError extends Error {}
 
@@ -26,6 +26,7 @@ interface Parsed {
   out: string;
   settings: Settings;
   quiet: boolean;
+  progressLines: boolean;
 }
 
 const NUMBER_FLAGS: Record<string, keyof Settings> = {
@@ -53,6 +54,7 @@ function parseNumber(flag: string, v: string): number {
 }
 
 export function parseArgs(argv: string[]): Parsed {
+  if (argv[0] === '--help' || argv[0] === 'help') throw new UsageError('help');
   if (argv[0] !== 'reconstruct') {
     throw new UsageError(argv.length === 0 ? 'no command given' : `unknown command '${argv[0]}'`);
   }
@@ -60,6 +62,7 @@ export function parseArgs(argv: string[]): Parsed {
   const settings: Record<string, unknown> = {};
   let out: string | undefined;
   let quiet = false;
+  let progressLines = false;
   for (let i = 1; i < argv.length; i++) {
     const a = argv[i];
     if (!a.startsWith('--')) {
@@ -70,6 +73,10 @@ export function parseArgs(argv: string[]): Parsed {
     const flag = eq > 0 ? a.slice(0, eq) : a;
     if (flag === '--quiet') {
       quiet = true;
+      continue;
+    }
+    if (flag === '--progress') {
+      progressLines = true;
       continue;
     }
     if (flag === '--help') throw new UsageError('help');
@@ -85,7 +92,7 @@ export function parseArgs(argv: string[]): Parsed {
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
   if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
-  return { inputs, out, settings: settings as Settings, quiet };
+  return { inputs, out, settings: settings as Settings, quiet, progressLines };
 }
 
 /** The photos named on the command line: files, or every photo in one folder. */
@@ -135,12 +142,12 @@ export async function main(argv: string[]): Promise<number> {
         process.stdout.write(USAGE + '\n');
         return 0;
       }
-      process.stderr.write(`tomolimb: ${e.message}\n${USAGE}\n`);
+      process.stderr.write(`tomolimb: ${e.message} (tomolimb reconstruct --help lists the options)\n`);
       return 2;
     }
     throw e;
   }
-  const { inputs, out, settings, quiet } = parsed;
+  const { inputs, out, settings, quiet, progressLines: showProgress } = parsed;
   const progress = (msg: string) => {
     if (!quiet) process.stderr.write(msg);
   };
@@ -153,18 +160,25 @@ export async function main(argv: string[]): Promise<number> {
       concurrency: p.size,
       prepare: (photo, plan, threshold) => p.prepareFile(photo.path!, photo.name, plan, threshold),
     };
+    // On a terminal, one line updated in place; with --progress (for logs), a
+    // line per stage. Otherwise stderr stays for warnings and errors.
+    const tty = process.stderr.isTTY;
     let lastStage = '';
     const t0 = performance.now();
     const result = await reconstruct(photos, settings, {
       processor,
       onProgress: ({ stage, done, total }) => {
         const label = { read: 'reading headers', prepare: 'decoding and segmenting', reconstruct: 'reconstructing' }[stage];
-        if (stage !== lastStage && lastStage) progress('\n');
+        if (tty) {
+          if (stage !== lastStage && lastStage) progress('\n');
+          progress(`\rtomolimb: ${label} ${done}/${total}`);
+        } else if (showProgress && done === total) {
+          progress(`tomolimb: ${label} ${done}/${total} (${((performance.now() - t0) / 1000).toFixed(1)} s)\n`);
+        }
         lastStage = stage;
-        progress(`\rtomolimb: ${label} ${done}/${total}`);
       },
     });
-    progress('\n');
+    if (tty) progress('\n');
     result.report.timings_ms.total = performance.now() - t0;
     await writeAtomically(out, {
       'model.stl': result.stl,
@@ -175,7 +189,7 @@ export async function main(argv: string[]): Promise<number> {
     process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
     return 0;
   } catch (e) {
-    progress('\n');
+    if (process.stderr.isTTY) progress('\n');
     if (e instanceof TomolimbError) {
       process.stderr.write(`tomolimb: ${e.message}\n`);
       return e.kind === 'usage' ? 2 : e.kind === 'internal' ? 1 : 3;

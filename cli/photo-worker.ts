@@ -19,7 +19,7 @@ const processor = localProcessor();
 parentPort?.on('message', async (req: Request) => {
   try {
     const bytes = new Uint8Array(await readFile(req.path));
-    const p = await (await processor).prepare(bytes, req.name, req.plan, req.threshold, false);
+    const p = await (await processor).prepare({ name: req.name, load: async () => bytes }, req.plan, req.threshold, false);
     parentPort?.postMessage({ id: req.id, ok: true, prepared: p }, [p.mask.buffer as ArrayBuffer, p.sdf.buffer as ArrayBuffer]);
   } catch (e) {
     const kind = e instanceof TomolimbError ? e.kind : 'internal';

@@ -1,7 +1,7 @@
 // tomolimb's library entry, for Node (ESM) and the browser. Arrays are flat
 // and row-major as in scikit-image: a sinogram is n_detectors x n_angles
 // (one row per detector), an image is size x size.
-import { loadWasm, setWasmSource } from './wasm.js';
+import { loadWasm } from './wasm.js';
 import { fromCore } from './errors.js';
 
 export { setWasmSource, loadWasm } from './wasm.js';

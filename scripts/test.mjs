@@ -1,0 +1,35 @@
+#!/usr/bin/env node
+// Every suite, in order: Rust natively, the same core's tests in WebAssembly
+// under Node, Vitest (TypeScript units and the command line end to end), and
+// the browser tests in headless Chromium when they exist.
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const wasmCore = join(root, 'wasm-core');
+let failed = [];
+
+function step(name, cmd, args, opts = {}) {
+  process.stderr.write(`\n=== ${name}\n`);
+  const r = spawnSync(cmd, args, { stdio: 'inherit', cwd: root, ...opts, env: { ...process.env, ...(opts.env ?? {}) } });
+  if (r.status !== 0) failed.push(name);
+}
+
+step('cargo test (native)', 'cargo', ['test', '--workspace'], { cwd: wasmCore });
+step('cargo test (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], {
+  cwd: wasmCore,
+  env: { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner', RUSTFLAGS: '-C target-feature=+simd128' },
+});
+// The renderer the command-line tests make their photos with.
+step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render'], { cwd: wasmCore });
+step('vitest', process.execPath, [join(root, 'node_modules/vitest/vitest.mjs'), 'run']);
+if (existsSync(join(root, 'tests/e2e/run.mjs'))) {
+  step('browser tests', process.execPath, [join(root, 'tests/e2e/run.mjs')]);
+}
+if (failed.length) {
+  process.stderr.write(`\nFAILED: ${failed.join(', ')}\n`);
+  process.exit(1);
+}
+process.stderr.write('\nall suites passed\n');

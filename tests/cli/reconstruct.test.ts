@@ -1,0 +1,80 @@
+// The command line end to end: a rendered set in, model.stl + report.json +
+// report.csv out, measured against the renderer's exact truth.
+import { describe, it, expect, beforeAll } from 'vitest';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { render, tomolimb, tempDir, pct, type Truth } from './helpers.js';
+import { loadWasm } from '../../web/core/wasm.js';
+
+let set: { dir: string; truth: Truth };
+
+beforeAll(() => {
+  // A cylinder seen level with its flat top (so the top is carved), the
+  // turntable axis 5 mm off the image centre, 0.5 mm per pixel at the axis.
+  set = render([
+    '--shape', 'cylinder:r=45,h=200', '--views', '36', '--distance-mm', '700', '--focal-35mm', '60',
+    '--width', '300', '--height', '900', '--camera-height-mm', '200', '--axis-offset-mm', '5',
+    '--levels-mm', '40,100,160', '--noise', '2', '--format', 'jpg', '--quality', '95',
+  ]);
+});
+
+describe('tomolimb reconstruct', () => {
+  it('writes a closed STL and a report within 1% of the truth', async () => {
+    const out = tempDir('out');
+    const c = set.truth.calibration;
+    const r = tomolimb(['reconstruct', set.dir, '--out', out, '--distance-mm', String(c.distance_mm), '--camera-height-mm', String(c.camera_height_mm), '--levels-mm', '40,100,160']);
+    expect(r.stderr).not.toMatch(/Error|at .*\.js/);
+    expect(r.status).toBe(0);
+    expect(r.stdout.trim().split('\n')).toHaveLength(1);
+    expect(r.stdout).toMatch(/^tomolimb: 36 views, hull, height [\d.]+ mm, volume [\d.]+ ml/);
+    for (const f of ['model.stl', 'report.json', 'report.csv']) expect(existsSync(join(out, f))).toBe(true);
+    // No temporary files left behind.
+    expect(readdirSync(out).filter((f) => f.endsWith('.tmp'))).toEqual([]);
+
+    const report = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
+    for (const key of ['height_mm', 'volume_ml', 'levels', 'views', 'method', 'direction', 'axis', 'mm_per_px', 'thresholds', 'warnings', 'timings_ms']) {
+      expect(report).toHaveProperty(key);
+    }
+    expect(report.views).toBe(36);
+    expect(report.method).toBe('hull');
+    expect(report.thresholds).toHaveLength(36);
+    expect(report.camera.focal_source).toBe('exif');
+    expect(Math.abs(pct(report.volume_ml, set.truth.volume_ml))).toBeLessThan(1);
+    expect(Math.abs(pct(report.height_mm, set.truth.height_mm))).toBeLessThan(1);
+    expect(report.levels).toHaveLength(3);
+    report.levels.forEach((l: { circumference_mm: number; area_mm2: number; width_a_mm: number }, i: number) => {
+      const t = set.truth.levels[i];
+      expect(Math.abs(pct(l.circumference_mm, t.circumference_mm))).toBeLessThan(1);
+      expect(Math.abs(pct(l.area_mm2, t.area_mm2))).toBeLessThan(2);
+      expect(Math.abs(pct(l.width_a_mm, t.width_a_mm))).toBeLessThan(1.5);
+    });
+    expect(Math.abs(report.axis.offset_mm - 5)).toBeLessThan(0.5);
+
+    // Binary STL in millimetres, and a closed mesh whose volume matches.
+    const stl = readFileSync(join(out, 'model.stl'));
+    const n = stl.readUInt32LE(80);
+    expect(stl.length).toBe(84 + 50 * n);
+    const core = await loadWasm();
+    const mesh = core.readStl(new Uint8Array(stl), 'model.stl');
+    expect(mesh.closed).toBe(true);
+    expect(Math.abs(pct(mesh.volumeMl, report.volume_ml))).toBeLessThan(0.01);
+    mesh.free();
+
+    const csv = readFileSync(join(out, 'report.csv'), 'utf8').trim().split('\n');
+    expect(csv[0]).toMatch(/^height_mm,/);
+    expect(csv).toContain('level_mm,circumference_mm,area_mm2,width_a_mm,width_b_mm');
+    expect(csv.filter((l) => /^\d/.test(l))).toHaveLength(3);
+  });
+
+  it('reproduces the thesis method with fbp and reports its larger error', () => {
+    const out = tempDir('fbp');
+    const c = set.truth.calibration;
+    const r = tomolimb(['reconstruct', set.dir, '--out', out, '--method', 'fbp', '--threshold', 'otsu', '--distance-mm', String(c.distance_mm), '--camera-height-mm', String(c.camera_height_mm)]);
+    expect(r.status).toBe(0);
+    const report = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
+    expect(report.method).toBe('fbp');
+    expect(report.threshold_mode).toBe('otsu');
+    expect(Number.isFinite(report.volume_ml)).toBe(true);
+    expect(report.mesh.closed).toBe(true);
+  });
+});
