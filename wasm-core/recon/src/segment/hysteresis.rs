@@ -14,43 +14,78 @@ pub(crate) struct Background {
     pub noise: f64,
 }
 
-/// Median/MAD statistics of the values `0..=split` of a histogram, `scale`
+/// Robust statistics of the values `0..=split` of a histogram, `scale`
 /// units per grey level (1 for raw grey, 16 for the smoothed image). `None`
 /// if the class is empty.
+///
+/// The dark class also holds the shaded side of the object (brighter than
+/// the background), so the statistics are sigma-clipped: start from the
+/// median and MAD, then three times take the median within 3 sigma and the
+/// noise from the *lower* half-width (1.4826 x the median deviation of the
+/// values below the centre), which the brighter object cannot inflate. The
+/// level is the mean within 3 sigma of the centre.
 pub(crate) fn background_stats(hist: &[u64], split: usize, scale: f64) -> Option<Background> {
     let split = split.min(hist.len().saturating_sub(1));
     let class = &hist[..=split];
-    let total: u64 = class.iter().sum();
-    if total == 0 {
+    if class.iter().all(|&c| c == 0) {
         return None;
     }
-    let median_of = |h: &mut dyn Iterator<Item = u64>| -> usize {
+    // Median of the values in [a, b] (inclusive).
+    let median = |a: usize, b: usize| -> usize {
+        let total: u64 = class[a..=b].iter().sum();
         let mut acc = 0u64;
-        for (i, c) in h.enumerate() {
+        for (i, &c) in class.iter().enumerate().take(b + 1).skip(a) {
             acc += c;
-            if 2 * acc >= total {
+            if 2 * acc >= total && total > 0 {
                 return i;
             }
         }
-        0
+        a
     };
-    let med = median_of(&mut class.iter().copied());
-    // Histogram of absolute deviations from the median.
+    let mut c = median(0, split);
+    // Initial MAD (two-sided).
     let mut dev = vec![0u64; class.len()];
-    for (v, &c) in class.iter().enumerate() {
-        dev[v.abs_diff(med)] += c;
+    for (v, &n) in class.iter().enumerate() {
+        dev[v.abs_diff(c)] += n;
     }
-    let mad = median_of(&mut dev.iter().copied()) as f64;
-    let noise = (1.4826 * mad / scale).max(0.5);
-    let half = (3.0 * noise.max(1.0) * scale).ceil() as usize;
-    let (a, b) = (med.saturating_sub(half), (med + half).min(split));
+    let total: u64 = class.iter().sum();
+    let mut acc = 0u64;
+    let mut mad = 0usize;
+    for (d, &n) in dev.iter().enumerate() {
+        acc += n;
+        if 2 * acc >= total {
+            mad = d;
+            break;
+        }
+    }
+    let floor = 0.5 * scale;
+    let mut sigma = (1.4826 * mad as f64).max(floor);
+    for _ in 0..3 {
+        let half = (3.0 * sigma).ceil() as usize;
+        let (a, b) = (c.saturating_sub(half), (c + half).min(split));
+        c = median(a, b);
+        // Lower half-width: median of c - v over a <= v <= c.
+        let below: u64 = class[a..=c].iter().sum();
+        let mut acc = 0u64;
+        let mut d = 0usize;
+        for v in (a..=c).rev() {
+            acc += class[v];
+            if 2 * acc >= below {
+                d = c - v;
+                break;
+            }
+        }
+        sigma = (1.4826 * d as f64).max(floor);
+    }
+    let half = (3.0 * sigma).ceil() as usize;
+    let (a, b) = (c.saturating_sub(half), (c + half).min(split));
     let (mut s, mut n) = (0f64, 0f64);
-    for (v, &c) in class.iter().enumerate().take(b + 1).skip(a) {
-        s += v as f64 * c as f64;
-        n += c as f64;
+    for (v, &k) in class.iter().enumerate().take(b + 1).skip(a) {
+        s += v as f64 * k as f64;
+        n += k as f64;
     }
-    let level = if n > 0.0 { s / n / scale } else { med as f64 / scale };
-    Some(Background { level, noise })
+    let level = if n > 0.0 { s / n / scale } else { c as f64 / scale };
+    Some(Background { level, noise: sigma / scale })
 }
 
 /// 3x3 binomial smoothing ([1 2 1] x [1 2 1]), edges replicated, result
