@@ -1,90 +1,134 @@
 //! Connected components (8-connected foreground) and hole filling
 //! (4-connected background, the complement of 8-connected foreground, as
 //! scipy's `binary_fill_holes` with its default structure).
+//!
+//! Run-based: each row is split into runs, runs of consecutive rows that
+//! touch are merged with union-find, so the cost is one byte scan of the
+//! image plus work per run (silhouettes have a few runs per row).
 
 use crate::grid::Mask;
 
-/// Per-component facts gathered while labelling.
-pub(crate) struct Component {
-    pub size: usize,
-    pub seeded: bool,
+/// A run of equal pixels `[x0, x1)` in row `y`.
+#[derive(Clone, Copy)]
+pub(crate) struct Run {
+    pub y: u32,
+    pub x0: u32,
+    pub x1: u32,
 }
 
-/// Labels the 8-connected components of `fg` (non-zero = foreground) into
-/// `labels` (0 = background, k + 1 = component k) and reports each one's
-/// size and whether it contains a pixel of `seed` (if given). One explicit
-/// stack, no recursion, O(pixels).
-pub(crate) fn label8(
-    fg: &[u8],
-    seed: Option<&[u8]>,
-    width: usize,
-    height: usize,
-    labels: &mut Vec<u32>,
-) -> Vec<Component> {
-    let n = width * height;
-    labels.clear();
-    labels.resize(n, 0);
-    let mut comps = Vec::new();
-    let mut stack: Vec<u32> = Vec::new();
-    for start in 0..n {
-        if fg[start] == 0 || labels[start] != 0 {
-            continue;
-        }
-        let label = comps.len() as u32 + 1;
-        let mut size = 0usize;
-        let mut seeded = false;
-        labels[start] = label;
-        stack.push(start as u32);
-        while let Some(p) = stack.pop() {
-            let p = p as usize;
-            size += 1;
-            if let Some(s) = seed {
-                seeded |= s[p] != 0;
+/// Runs where `pred(pixel index)` holds, row by row, and the index of each
+/// row's first run (`row_start[y]..row_start[y + 1]`).
+fn runs_where(w: usize, h: usize, pred: impl Fn(usize) -> bool) -> (Vec<Run>, Vec<u32>) {
+    let mut runs = Vec::new();
+    let mut row_start = Vec::with_capacity(h + 1);
+    for y in 0..h {
+        row_start.push(runs.len() as u32);
+        let base = y * w;
+        let mut x = 0;
+        while x < w {
+            if pred(base + x) {
+                let x0 = x;
+                while x < w && pred(base + x) {
+                    x += 1;
+                }
+                runs.push(Run { y: y as u32, x0: x0 as u32, x1: x as u32 });
+            } else {
+                x += 1;
             }
-            let (x, y) = (p % width, p / width);
-            let x0 = x.saturating_sub(1);
-            let x1 = (x + 1).min(width - 1);
-            let y0 = y.saturating_sub(1);
-            let y1 = (y + 1).min(height - 1);
-            for yy in y0..=y1 {
-                let row = yy * width;
-                for xx in x0..=x1 {
-                    let q = row + xx;
-                    if fg[q] != 0 && labels[q] == 0 {
-                        labels[q] = label;
-                        stack.push(q as u32);
-                    }
+        }
+    }
+    row_start.push(runs.len() as u32);
+    (runs, row_start)
+}
+
+fn find(parent: &mut [u32], mut a: u32) -> u32 {
+    while parent[a as usize] != a {
+        let p = parent[a as usize];
+        parent[a as usize] = parent[p as usize];
+        a = p;
+    }
+    a
+}
+
+fn union(parent: &mut [u32], a: u32, b: u32) {
+    let (ra, rb) = (find(parent, a), find(parent, b));
+    if ra != rb {
+        // Keep the smaller index as root (first in raster order).
+        let (lo, hi) = if ra < rb { (ra, rb) } else { (rb, ra) };
+        parent[hi as usize] = lo;
+    }
+}
+
+/// Labels runs into components; `diag` = 1 for 8-connectivity, 0 for 4.
+/// Returns each run's root (the component's first run in raster order).
+fn label_runs(runs: &[Run], row_start: &[u32], diag: u32) -> Vec<u32> {
+    let mut parent: Vec<u32> = (0..runs.len() as u32).collect();
+    for y in 1..row_start.len().saturating_sub(1) {
+        let (mut i, ie) = (row_start[y - 1] as usize, row_start[y] as usize);
+        let (mut j, je) = (row_start[y] as usize, row_start[y + 1] as usize);
+        while i < ie && j < je {
+            let (a, b) = (runs[i], runs[j]);
+            if a.x1 + diag <= b.x0 {
+                i += 1;
+            } else if b.x1 + diag <= a.x0 {
+                j += 1;
+            } else {
+                union(&mut parent, i as u32, j as u32);
+                if a.x1 < b.x1 {
+                    i += 1;
+                } else {
+                    j += 1;
                 }
             }
         }
-        comps.push(Component { size, seeded });
     }
-    comps
+    for k in 0..parent.len() as u32 {
+        let r = find(&mut parent, k);
+        parent[k as usize] = r;
+    }
+    parent
 }
 
-/// Keeps the component with label `keep` (1-based); empty if `keep` is 0.
-pub(crate) fn select(labels: &[u32], keep: u32, width: usize, height: usize) -> Mask {
-    let mut out = Mask::new(width, height);
-    if keep != 0 {
-        for (o, &l) in out.data.iter_mut().zip(labels) {
-            *o = (l == keep) as u8;
+/// The largest 8-connected component of the pixels where `fg` holds, among
+/// those for which `accept(run)` holds for at least one of its runs (all if
+/// `accept` is `None`). Ties: the first in raster order.
+pub(crate) fn largest_where(
+    w: usize,
+    h: usize,
+    fg: impl Fn(usize) -> bool,
+    accept: Option<&dyn Fn(&Run) -> bool>,
+) -> Mask {
+    let mut out = Mask::new(w, h);
+    let (runs, row_start) = runs_where(w, h, fg);
+    if runs.is_empty() {
+        return out;
+    }
+    let root = label_runs(&runs, &row_start, 1);
+    let mut size = vec![0usize; runs.len()];
+    let mut ok = vec![accept.is_none(); runs.len()];
+    for (k, r) in runs.iter().enumerate() {
+        let c = root[k] as usize;
+        size[c] += (r.x1 - r.x0) as usize;
+        if let Some(acc) = accept {
+            if !ok[c] && acc(r) {
+                ok[c] = true;
+            }
+        }
+    }
+    let mut best: Option<usize> = None;
+    for c in 0..runs.len() {
+        if ok[c] && size[c] > 0 && best.is_none_or(|b| size[c] > size[b]) {
+            best = Some(c);
+        }
+    }
+    let Some(best) = best else { return out };
+    for (k, r) in runs.iter().enumerate() {
+        if root[k] as usize == best {
+            let row = r.y as usize * w;
+            out.data[row + r.x0 as usize..row + r.x1 as usize].fill(1);
         }
     }
     out
-}
-
-/// 1-based label of the largest component (first on ties) among those for
-/// which `ok` holds; 0 if none.
-pub(crate) fn largest_label(comps: &[Component], ok: impl Fn(&Component) -> bool) -> u32 {
-    let mut best = 0u32;
-    let mut best_size = 0usize;
-    for (i, c) in comps.iter().enumerate() {
-        if ok(c) && c.size > best_size {
-            best_size = c.size;
-            best = i as u32 + 1;
-        }
-    }
-    best
 }
 
 /// The largest 8-connected component of `mask` (the first one in raster
@@ -94,9 +138,7 @@ pub fn largest_component(mask: &Mask) -> Mask {
     if w == 0 || h == 0 || mask.data.len() != w * h {
         return Mask::new(w, h);
     }
-    let mut labels = Vec::new();
-    let comps = label8(&mask.data, None, w, h, &mut labels);
-    select(&labels, largest_label(&comps, |_| true), w, h)
+    largest_where(w, h, |i| mask.data[i] != 0, None)
 }
 
 /// Fills the holes of `mask`: background regions not 4-connected to the
@@ -106,42 +148,23 @@ pub fn fill_holes(mask: &Mask) -> Mask {
     if w == 0 || h == 0 || mask.data.len() != w * h {
         return mask.clone();
     }
-    // reached[p] = 1: background connected to the border.
-    let mut reached = vec![0u8; w * h];
-    let mut stack: Vec<u32> = Vec::new();
-    let push = |p: usize, reached: &mut Vec<u8>, stack: &mut Vec<u32>| {
-        if mask.data[p] == 0 && reached[p] == 0 {
-            reached[p] = 1;
-            stack.push(p as u32);
-        }
-    };
-    for x in 0..w {
-        push(x, &mut reached, &mut stack);
-        push((h - 1) * w + x, &mut reached, &mut stack);
-    }
-    for y in 0..h {
-        push(y * w, &mut reached, &mut stack);
-        push(y * w + w - 1, &mut reached, &mut stack);
-    }
-    while let Some(p) = stack.pop() {
-        let p = p as usize;
-        let (x, y) = (p % w, p / w);
-        if x > 0 {
-            push(p - 1, &mut reached, &mut stack);
-        }
-        if x + 1 < w {
-            push(p + 1, &mut reached, &mut stack);
-        }
-        if y > 0 {
-            push(p - w, &mut reached, &mut stack);
-        }
-        if y + 1 < h {
-            push(p + w, &mut reached, &mut stack);
+    let (runs, row_start) = runs_where(w, h, |i| mask.data[i] == 0);
+    let root = label_runs(&runs, &row_start, 0);
+    let mut open = vec![false; runs.len()];
+    for (k, r) in runs.iter().enumerate() {
+        if r.y == 0 || r.y as usize == h - 1 || r.x0 == 0 || r.x1 as usize == w {
+            open[root[k] as usize] = true;
         }
     }
-    let mut out = Mask::new(w, h);
-    for (o, &r) in out.data.iter_mut().zip(&reached) {
-        *o = (r == 0) as u8;
+    let mut out = mask.clone();
+    for v in out.data.iter_mut() {
+        *v = (*v != 0) as u8;
+    }
+    for (k, r) in runs.iter().enumerate() {
+        if !open[root[k] as usize] {
+            let row = r.y as usize * w;
+            out.data[row + r.x0 as usize..row + r.x1 as usize].fill(1);
+        }
     }
     out
 }

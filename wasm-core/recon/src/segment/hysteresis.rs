@@ -2,7 +2,7 @@
 //! growth from Otsu seeds, and the local-midpoint edge refinement. Also the
 //! smoothing and box-sum helpers the sub-pixel distance map shares.
 
-use super::components::{label8, largest_label, select};
+use super::components::largest_where;
 use crate::grid::{Grey, Mask};
 
 /// Robust statistics of the dark (background) class.
@@ -266,10 +266,67 @@ pub(crate) fn refine_midpoint(g16: &[u16], mask: &Mask, background: f64) -> Mask
 pub(crate) fn hysteresis(grey: &Grey, g16: &[u16], high: f64, low: f64) -> Mask {
     let (w, h) = (grey.width, grey.height);
     let low16 = low * 16.0;
-    let seed: Vec<u8> = grey.data.iter().map(|&v| (v as f64 > high) as u8).collect();
-    let cand: Vec<u8> =
-        g16.iter().zip(&seed).map(|(&g, &s)| (s != 0 || g as f64 > low16) as u8).collect();
-    let mut labels = Vec::new();
-    let comps = label8(&cand, Some(&seed), w, h, &mut labels);
-    select(&labels, largest_label(&comps, |c| c.seeded), w, h)
+    let hi = high;
+    let g = &grey.data;
+    let fg = |i: usize| g16[i] as f64 > low16 || g[i] as f64 > hi;
+    let seeded = |r: &super::components::Run| {
+        let row = r.y as usize * w;
+        g[row + r.x0 as usize..row + r.x1 as usize].iter().any(|&v| v as f64 > hi)
+    };
+    largest_where(w, h, fg, Some(&seeded))
 }
+
+/// A rectangle `[x0, x1) x [y0, y1)` of an image.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Rect {
+    pub x0: usize,
+    pub y0: usize,
+    pub x1: usize,
+    pub y1: usize,
+}
+
+impl Rect {
+    pub fn width(&self) -> usize {
+        self.x1 - self.x0
+    }
+    pub fn height(&self) -> usize {
+        self.y1 - self.y0
+    }
+}
+
+/// Bounding box of the mask grown by `margin`, clipped to the image.
+pub(crate) fn bbox(mask: &Mask, margin: usize) -> Option<Rect> {
+    let (w, h) = (mask.width, mask.height);
+    let (mut x0, mut y0, mut x1, mut y1) = (usize::MAX, usize::MAX, 0, 0);
+    for y in 0..h {
+        let row = &mask.data[y * w..(y + 1) * w];
+        if let Some(a) = row.iter().position(|&v| v != 0) {
+            let b = row.iter().rposition(|&v| v != 0).unwrap_or(a);
+            x0 = x0.min(a);
+            x1 = x1.max(b + 1);
+            y0 = y0.min(y);
+            y1 = y + 1;
+        }
+    }
+    if x0 == usize::MAX {
+        return None;
+    }
+    Some(Rect {
+        x0: x0.saturating_sub(margin),
+        y0: y0.saturating_sub(margin),
+        x1: (x1 + margin).min(w),
+        y1: (y1 + margin).min(h),
+    })
+}
+
+pub(crate) fn crop<T: Copy>(data: &[T], w: usize, r: Rect) -> Vec<T> {
+    let mut out = Vec::with_capacity(r.width() * r.height());
+    for y in r.y0..r.y1 {
+        out.extend_from_slice(&data[y * w + r.x0..y * w + r.x1]);
+    }
+    out
+}
+
+/// Margin around the mask's bounding box that the refinement and the local
+/// levels can read or change.
+pub(crate) const WORK_MARGIN: usize = BAND_R + CORE_R + LEVEL_R + 2;

@@ -38,7 +38,7 @@ pub use sdf::{signed_distance, signed_distance_subpixel};
 
 use crate::grid::{Grey, Mask};
 use crate::{ReconError, Result};
-use hysteresis::{background_stats, hysteresis, refine_midpoint, smooth16, Background};
+use hysteresis::{background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN};
 
 /// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -141,11 +141,8 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
                 }
                 let bg16 = background_stats(&h16, split * 16 + 15, 16.0).unwrap_or(bg);
                 let low = (bg16.level + (LOW_K * bg16.noise).max(LOW_MARGIN)).min(otsu);
-                let mut m = fill_holes(&hysteresis(grey, &g16, otsu, low));
-                for _ in 0..2 {
-                    m = clean(&refine_midpoint(&g16, &m, bg.level));
-                }
-                (m, otsu, Some(low))
+                let grown = fill_holes(&hysteresis(grey, &g16, otsu, low));
+                (refine(&g16, &grown, bg.level), otsu, Some(low))
             }
         }
     };
@@ -174,6 +171,26 @@ fn threshold_mask(grey: &Grey, t: f64) -> Mask {
         *o = (g as f64 > t) as u8;
     }
     m
+}
+
+/// The midpoint refinement (twice) and cleaning, done in the mask's
+/// bounding box plus a margin: nothing outside it can change (the grown mask
+/// is one component, the band is within BAND_R of it), and hole filling in
+/// the crop agrees with the whole image because the crop's border is either
+/// background connected to the outside or the image border.
+fn refine(g16: &[u16], grown: &Mask, background: f64) -> Mask {
+    let (w, h) = (grown.width, grown.height);
+    let Some(r) = bbox(grown, WORK_MARGIN) else { return grown.clone() };
+    let sub_g = crop(g16, w, r);
+    let mut m = Mask { width: r.width(), height: r.height(), data: crop(&grown.data, w, r) };
+    for _ in 0..2 {
+        m = clean(&refine_midpoint(&sub_g, &m, background));
+    }
+    let mut out = Mask::new(w, h);
+    for y in 0..r.height() {
+        out.data[(r.y0 + y) * w + r.x0..(r.y0 + y) * w + r.x1].copy_from_slice(&m.data[y * r.width()..(y + 1) * r.width()]);
+    }
+    out
 }
 
 /// Largest component, holes filled.

@@ -17,7 +17,7 @@
 //! nearest boundary site s of the other class, as in the anti-aliased EDT of
 //! Gustavson & Strand (2011), where the binary map uses sigma = -+0.5.
 
-use super::hysteresis::{local_levels, smooth16, MIN_LOCAL_CONTRAST};
+use super::hysteresis::{bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN};
 use super::Segmentation;
 use crate::grid::{Grey, Mask};
 
@@ -234,22 +234,29 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
         return signed_distance(mask);
     }
     let (w, h) = (mask.width, mask.height);
-    let g16 = smooth16(grey);
-    let lv = local_levels(&g16, mask);
-    let bg16 = (seg.background * 16.0) as f32;
     let big = far(w, h);
     let m = &mask.data;
-    // Boundary pixels get their own sigma; the rest is filled below.
     let mut out: Vec<f32> = m.iter().map(|&v| if v != 0 { big } else { -big }).collect();
     let mut is_boundary = vec![0u8; w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let i = y * w + x;
-            let inside = m[i] != 0;
+    // Boundary pixels get their own sigma; the rest is filled below. All of
+    // them, and everything the local levels read, lie in the mask's
+    // bounding box plus a margin (the whole image if the mask is empty).
+    let r = bbox(mask, WORK_MARGIN).unwrap_or(Rect { x0: 0, y0: 0, x1: w, y1: h });
+    let (cw, ch) = (r.width(), r.height());
+    let sub_grey = Grey { width: cw, height: ch, data: crop(&grey.data, w, r) };
+    let sub_mask = Mask { width: cw, height: ch, data: crop(m, w, r) };
+    let g16 = smooth16(&sub_grey);
+    let lv = local_levels(&g16, &sub_mask);
+    let bg16 = (seg.background * 16.0) as f32;
+    let sm = &sub_mask.data;
+    for y in 0..ch {
+        for x in 0..cw {
+            let c = y * cw + x;
+            let inside = sm[c] != 0;
             let mut boundary = false;
-            'n: for yy in y.saturating_sub(1)..=(y + 1).min(h - 1) {
-                for xx in x.saturating_sub(1)..=(x + 1).min(w - 1) {
-                    if (m[yy * w + xx] != 0) != inside {
+            'n: for yy in y.saturating_sub(1)..=(y + 1).min(ch - 1) {
+                for xx in x.saturating_sub(1)..=(x + 1).min(cw - 1) {
+                    if (sm[yy * cw + xx] != 0) != inside {
                         boundary = true;
                         break 'n;
                     }
@@ -258,11 +265,12 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
             if !boundary {
                 continue;
             }
+            let i = (r.y0 + y) * w + r.x0 + x;
             is_boundary[i] = 1;
             let nominal = if inside { 0.5 } else { -0.5 };
-            let obj = lv.object16[i];
+            let obj = lv.object16[c];
             let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
-                boundary_sigma(&g16, w, h, i, 0.5 * (obj + bg16), inside)
+                boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside)
                     .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
                     .unwrap_or(nominal)
             } else {
