@@ -116,48 +116,6 @@ pub(crate) fn smooth16(grey: &Grey) -> Vec<u16> {
     out
 }
 
-/// Box sums over the (2r+1)^2 window clipped to the image. O(pixels)
-/// regardless of r (running sums). `out` and `tmp` are reused buffers.
-pub(crate) fn box_sum(src: &[u32], w: usize, h: usize, r: usize, tmp: &mut Vec<u32>, out: &mut Vec<u32>) {
-    tmp.clear();
-    tmp.resize(w * h, 0);
-    out.clear();
-    out.resize(w * h, 0);
-    for y in 0..h {
-        let s = &src[y * w..(y + 1) * w];
-        let t = &mut tmp[y * w..(y + 1) * w];
-        let mut acc: u32 = s[..(r + 1).min(w)].iter().sum();
-        for x in 0..w {
-            t[x] = acc;
-            if x + r + 1 < w {
-                acc += s[x + r + 1];
-            }
-            if x >= r {
-                acc -= s[x - r];
-            }
-        }
-    }
-    let mut acc = vec![0u32; w];
-    for y in 0..=r.min(h - 1) {
-        for (a, &t) in acc.iter_mut().zip(&tmp[y * w..(y + 1) * w]) {
-            *a += t;
-        }
-    }
-    for y in 0..h {
-        out[y * w..(y + 1) * w].copy_from_slice(&acc);
-        if y + r + 1 < h {
-            for (a, &t) in acc.iter_mut().zip(&tmp[(y + r + 1) * w..(y + r + 2) * w]) {
-                *a += t;
-            }
-        }
-        if y >= r {
-            for (a, &t) in acc.iter_mut().zip(&tmp[(y - r) * w..(y - r + 1) * w]) {
-                *a -= t;
-            }
-        }
-    }
-}
-
 /// Chessboard band half-width around the mask boundary that the midpoint
 /// refinement re-thresholds, and the depths used for the local object level.
 pub(crate) const BAND_R: usize = 3;
@@ -167,71 +125,105 @@ pub(crate) const CORE_R: usize = 3;
 /// Window half-width over which the local object level is averaged.
 pub(crate) const LEVEL_R: usize = 7;
 
-/// Local object grey level (x16, as `smooth16`) next to the mask boundary:
-/// the mean smoothed grey of core mask pixels within LEVEL_R, falling back to
-/// all mask pixels within LEVEL_R (thin parts), else 0. Also returns the band
-/// (pixels within BAND_R, chessboard, of both classes).
+/// Chessboard erosion: 1 where the (2r+1)^2 window (clipped to the image)
+/// holds only pixels equal to `value`. Separable running counts, O(pixels).
+pub(crate) fn erode(data: &[u8], w: usize, h: usize, r: usize, value: bool) -> Vec<u8> {
+    let is = |v: u8| ((v != 0) == value) as u32;
+    let mut rows = vec![0u8; w * h];
+    for y in 0..h {
+        let s = &data[y * w..(y + 1) * w];
+        let t = &mut rows[y * w..(y + 1) * w];
+        // Count of non-matching pixels in the window.
+        let mut bad: u32 = s[..(r + 1).min(w)].iter().map(|&v| 1 - is(v)).sum();
+        for x in 0..w {
+            t[x] = (bad == 0) as u8;
+            if x + r + 1 < w {
+                bad += 1 - is(s[x + r + 1]);
+            }
+            if x >= r {
+                bad -= 1 - is(s[x - r]);
+            }
+        }
+    }
+    let mut out = vec![0u8; w * h];
+    let mut bad = vec![0u32; w];
+    for y in 0..=r.min(h - 1) {
+        for (b, &t) in bad.iter_mut().zip(&rows[y * w..(y + 1) * w]) {
+            *b += 1 - t as u32;
+        }
+    }
+    for y in 0..h {
+        for (o, &b) in out[y * w..(y + 1) * w].iter_mut().zip(&bad) {
+            *o = (b == 0) as u8;
+        }
+        if y + r + 1 < h {
+            for (b, &t) in bad.iter_mut().zip(&rows[(y + r + 1) * w..(y + r + 2) * w]) {
+                *b += 1 - t as u32;
+            }
+        }
+        if y >= r {
+            for (b, &t) in bad.iter_mut().zip(&rows[(y - r) * w..(y - r + 1) * w]) {
+                *b -= 1 - t as u32;
+            }
+        }
+    }
+    out
+}
+
+/// The band around the mask boundary (pixels within BAND_R, chessboard, of
+/// both classes) and the local object grey level (x16, as `smooth16`) at
+/// each band pixel: the mean smoothed grey of core mask pixels (whose
+/// CORE_R window is all mask, so clear of the blur ramp) within LEVEL_R,
+/// falling back to all mask pixels within LEVEL_R (thin parts), else 0.
 pub(crate) struct Levels {
-    /// Local object level x16, f32; 0 where unknown.
+    /// Band pixel indices, raster order.
+    pub band: Vec<u32>,
+    /// Local object level x16 per band pixel; 0 where unknown.
     pub object16: Vec<f32>,
-    /// 1 where the pixel is within BAND_R of the boundary.
-    pub band: Vec<u8>,
 }
 
 pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
     let (w, h) = (mask.width, mask.height);
-    let n = w * h;
-    let m: Vec<u32> = mask.data.iter().map(|&v| (v != 0) as u32).collect();
-    let (mut tmp, mut s) = (Vec::new(), Vec::new());
-    // band: window of BAND_R has both classes.
-    box_sum(&m, w, h, BAND_R, &mut tmp, &mut s);
-    let mut band = vec![0u8; n];
-    for y in 0..h {
-        let wy = (y + BAND_R + 1).min(h) - y.saturating_sub(BAND_R);
-        for x in 0..w {
-            let wx = (x + BAND_R + 1).min(w) - x.saturating_sub(BAND_R);
-            let c = s[y * w + x] as usize;
-            band[y * w + x] = (c != 0 && c != wx * wy) as u8;
+    let core = erode(&mask.data, w, h, CORE_R, true);
+    let (inner, outer) = if BAND_R == CORE_R {
+        (None, erode(&mask.data, w, h, BAND_R, false))
+    } else {
+        (Some(erode(&mask.data, w, h, BAND_R, true)), erode(&mask.data, w, h, BAND_R, false))
+    };
+    let inner = inner.as_deref().unwrap_or(&core);
+    let mut band = Vec::new();
+    for i in 0..w * h {
+        if inner[i] == 0 && outer[i] == 0 {
+            band.push(i as u32);
         }
     }
-    // core: the CORE_R window is entirely mask.
-    box_sum(&m, w, h, CORE_R, &mut tmp, &mut s);
-    let mut core = vec![0u32; n];
-    for y in 0..h {
-        let wy = (y + CORE_R + 1).min(h) - y.saturating_sub(CORE_R);
-        for x in 0..w {
-            let wx = (x + CORE_R + 1).min(w) - x.saturating_sub(CORE_R);
-            core[y * w + x] = (s[y * w + x] as usize == wx * wy && m[y * w + x] != 0) as u32;
-        }
-    }
-    let mut count = Vec::new();
-    box_sum(&core, w, h, LEVEL_R, &mut tmp, &mut count);
-    let gc: Vec<u32> = core.iter().zip(g16).map(|(&c, &g)| c * g as u32).collect();
-    let mut sum = Vec::new();
-    box_sum(&gc, w, h, LEVEL_R, &mut tmp, &mut sum);
-    let mut object16 = vec![0f32; n];
-    let mut need_fallback = false;
-    for i in 0..n {
-        if band[i] != 0 {
-            if count[i] > 0 {
-                object16[i] = sum[i] as f32 / count[i] as f32;
-            } else {
-                need_fallback = true;
+    let mut object16 = Vec::with_capacity(band.len());
+    for &i in &band {
+        let (x, y) = (i as usize % w, i as usize / w);
+        let (x0, x1) = (x.saturating_sub(LEVEL_R), (x + LEVEL_R + 1).min(w));
+        let (y0, y1) = (y.saturating_sub(LEVEL_R), (y + LEVEL_R + 1).min(h));
+        let (mut n, mut s, mut nm, mut sm) = (0u32, 0u32, 0u32, 0u32);
+        for yy in y0..y1 {
+            let row = yy * w;
+            for xx in x0..x1 {
+                let g = g16[row + xx] as u32;
+                let c = core[row + xx] as u32;
+                n += c;
+                s += c * g;
+                let m = (mask.data[row + xx] != 0) as u32;
+                nm += m;
+                sm += m * g;
             }
         }
+        object16.push(if n > 0 {
+            s as f32 / n as f32
+        } else if nm > 0 {
+            sm as f32 / nm as f32
+        } else {
+            0.0
+        });
     }
-    if need_fallback {
-        let mut cm = Vec::new();
-        box_sum(&m, w, h, LEVEL_R, &mut tmp, &mut cm);
-        let gm: Vec<u32> = m.iter().zip(g16).map(|(&c, &g)| c * g as u32).collect();
-        box_sum(&gm, w, h, LEVEL_R, &mut tmp, &mut sum);
-        for i in 0..n {
-            if band[i] != 0 && count[i] == 0 && cm[i] > 0 {
-                object16[i] = sum[i] as f32 / cm[i] as f32;
-            }
-        }
-    }
-    Levels { object16, band }
+    Levels { band, object16 }
 }
 
 /// Minimum contrast (grey levels) between the local object level and the
@@ -246,16 +238,12 @@ pub(crate) fn refine_midpoint(g16: &[u16], mask: &Mask, background: f64) -> Mask
     let lv = local_levels(g16, mask);
     let bg16 = (background * 16.0) as f32;
     let mut out = mask.clone();
-    for i in 0..out.data.len() {
-        if lv.band[i] == 0 {
-            continue;
-        }
-        let obj = lv.object16[i];
+    for (&i, &obj) in lv.band.iter().zip(&lv.object16) {
         if obj - bg16 < MIN_LOCAL_CONTRAST * 16.0 {
             continue;
         }
         let mid = 0.5 * (obj + bg16);
-        out.data[i] = (g16[i] as f32 > mid) as u8;
+        out.data[i as usize] = (g16[i as usize] as f32 > mid) as u8;
     }
     out
 }

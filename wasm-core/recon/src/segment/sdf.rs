@@ -37,12 +37,12 @@ struct Edt {
 }
 
 impl Edt {
-    fn new(w: usize, h: usize) -> Self {
+    fn new(w: usize, h: usize, features: bool) -> Self {
         Edt {
             w,
             h,
             col: vec![0; w * h],
-            col_site: vec![0; w * h],
+            col_site: if features { vec![0; w * h] } else { Vec::new() },
             f: vec![0; w],
             v: vec![0; w],
             z: vec![0.0; w + 1],
@@ -52,7 +52,7 @@ impl Edt {
     /// Runs the transform with sites where `site(mask_value)` holds and calls
     /// `emit(pixel, squared distance, nearest site index)` for every pixel
     /// that is not a site and has a site somewhere.
-    fn run(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
+    fn run<const FEATURES: bool>(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
         let (w, h) = (self.w, self.h);
         let is_site = |v: u8| (v != 0) == site_value;
         // Column pass, forward then backward, row by row (cache friendly).
@@ -61,10 +61,14 @@ impl Edt {
                 let i = y * w + x;
                 if is_site(mask[i]) {
                     self.col[i] = 0;
-                    self.col_site[i] = y as u32;
+                    if FEATURES {
+                        self.col_site[i] = y as u32;
+                    }
                 } else if y > 0 && self.col[i - w] != NONE {
                     self.col[i] = self.col[i - w] + 1;
-                    self.col_site[i] = self.col_site[i - w];
+                    if FEATURES {
+                        self.col_site[i] = self.col_site[i - w];
+                    }
                 } else {
                     self.col[i] = NONE;
                 }
@@ -76,7 +80,9 @@ impl Edt {
                 let below = self.col[i + w];
                 if below != NONE && (self.col[i] == NONE || below + 1 < self.col[i]) {
                     self.col[i] = below + 1;
-                    self.col_site[i] = self.col_site[i + w];
+                    if FEATURES {
+                        self.col_site[i] = self.col_site[i + w];
+                    }
                 }
             }
         }
@@ -132,7 +138,7 @@ impl Edt {
                 let q = self.v[k];
                 let dx = x as i64 - q as i64;
                 let d2 = dx * dx + self.f[q];
-                let site = self.col_site[row + q] as usize * w + q;
+                let site = if FEATURES { self.col_site[row + q] as usize * w + q } else { 0 };
                 emit(i, d2, site);
             }
         }
@@ -159,11 +165,21 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
     let (w, h) = (mask.width, mask.height);
     let big = far(w, h);
     let mut out: Vec<f32> = mask.data.iter().map(|&v| if v != 0 { big } else { -big }).collect();
-    let mut edt = Edt::new(w, h);
-    // Inside pixels: distance to the nearest outside pixel (sites = outside).
-    edt.run(&mask.data, false, |i, d2, _| out[i] = (d2 as f32).sqrt() - 0.5);
+    // Inside pixels: distance to the nearest outside pixel, computed in the
+    // mask's bounding box plus a 1 px ring (the nearest outside pixel of any
+    // inside pixel is in it: clamping a farther one to the ring only brings
+    // it closer).
+    if let Some(r) = bbox(mask, 1) {
+        let sub = crop(&mask.data, w, r);
+        let cw = r.width();
+        let mut edt = Edt::new(cw, r.height(), false);
+        edt.run::<false>(&sub, false, |c, d2, _| {
+            out[(r.y0 + c / cw) * w + r.x0 + c % cw] = (d2 as f32).sqrt() - 0.5
+        });
+    }
     // Outside pixels: distance to the nearest inside pixel.
-    edt.run(&mask.data, true, |i, d2, _| out[i] = 0.5 - (d2 as f32).sqrt());
+    let mut edt = Edt::new(w, h, false);
+    edt.run::<false>(&mask.data, true, |i, d2, _| out[i] = 0.5 - (d2 as f32).sqrt());
     out
 }
 
@@ -249,45 +265,52 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
     let lv = local_levels(&g16, &sub_mask);
     let bg16 = (seg.background * 16.0) as f32;
     let sm = &sub_mask.data;
-    for y in 0..ch {
-        for x in 0..cw {
-            let c = y * cw + x;
-            let inside = sm[c] != 0;
-            let mut boundary = false;
-            'n: for yy in y.saturating_sub(1)..=(y + 1).min(ch - 1) {
-                for xx in x.saturating_sub(1)..=(x + 1).min(cw - 1) {
-                    if (sm[yy * cw + xx] != 0) != inside {
-                        boundary = true;
-                        break 'n;
-                    }
+    for (&c, &obj) in lv.band.iter().zip(&lv.object16) {
+        let c = c as usize;
+        let (x, y) = (c % cw, c / cw);
+        let inside = sm[c] != 0;
+        let mut boundary = false;
+        'n: for yy in y.saturating_sub(1)..=(y + 1).min(ch - 1) {
+            for xx in x.saturating_sub(1)..=(x + 1).min(cw - 1) {
+                if (sm[yy * cw + xx] != 0) != inside {
+                    boundary = true;
+                    break 'n;
                 }
             }
-            if !boundary {
-                continue;
-            }
-            let i = (r.y0 + y) * w + r.x0 + x;
-            is_boundary[i] = 1;
-            let nominal = if inside { 0.5 } else { -0.5 };
-            let obj = lv.object16[c];
-            let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
-                boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside)
-                    .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
-                    .unwrap_or(nominal)
-            } else {
-                nominal
-            };
-            out[i] = sigma;
         }
+        if !boundary {
+            continue;
+        }
+        let i = (r.y0 + y) * w + r.x0 + x;
+        is_boundary[i] = 1;
+        let nominal = if inside { 0.5 } else { -0.5 };
+        let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
+            boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside)
+                .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
+                .unwrap_or(nominal)
+        } else {
+            nominal
+        };
+        out[i] = sigma;
     }
-    let mut edt = Edt::new(w, h);
     // Sites are always boundary pixels (the nearest pixel of the other class
     // is 8-adjacent to this class), so their sigma is already in `out`.
-    edt.run(m, false, |i, d2, s| {
-        if is_boundary[i] == 0 {
-            out[i] = (d2 as f32).sqrt() + out[s];
-        }
-    });
-    edt.run(m, true, |i, d2, s| {
+    // Inside pixels: in the bounding box plus a 1 px ring, as in
+    // `signed_distance`.
+    if let Some(r) = bbox(mask, 1) {
+        let sub = crop(m, w, r);
+        let cw = r.width();
+        let full = |c: usize| (r.y0 + c / cw) * w + r.x0 + c % cw;
+        let mut edt = Edt::new(cw, r.height(), true);
+        edt.run::<true>(&sub, false, |c, d2, s| {
+            let i = full(c);
+            if is_boundary[i] == 0 {
+                out[i] = (d2 as f32).sqrt() + out[full(s)];
+            }
+        });
+    }
+    let mut edt = Edt::new(w, h, true);
+    edt.run::<true>(m, true, |i, d2, s| {
         if is_boundary[i] == 0 {
             out[i] = -(d2 as f32).sqrt() + out[s];
         }
