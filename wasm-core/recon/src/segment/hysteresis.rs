@@ -124,6 +124,8 @@ pub(crate) const BAND_R: usize = 3;
 pub(crate) const CORE_R: usize = 3;
 /// Window half-width over which the local object level is averaged.
 pub(crate) const LEVEL_R: usize = 7;
+/// Sampling step within the level window.
+const LEVEL_STEP: usize = 2;
 
 /// Chessboard erosion: 1 where the (2r+1)^2 window (clipped to the image)
 /// holds only pixels equal to `value`. Separable running counts, O(pixels).
@@ -202,26 +204,29 @@ pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
         let (x, y) = (i as usize % w, i as usize / w);
         let (x0, x1) = (x.saturating_sub(LEVEL_R), (x + LEVEL_R + 1).min(w));
         let (y0, y1) = (y.saturating_sub(LEVEL_R), (y + LEVEL_R + 1).min(h));
-        let (mut n, mut s, mut nm, mut sm) = (0u32, 0u32, 0u32, 0u32);
-        for yy in y0..y1 {
+        // Every other row and column of the window: 64 samples average the
+        // noise well enough at a quarter of the cost.
+        let (mut n, mut s) = (0u32, 0u32);
+        for yy in (y0..y1).step_by(LEVEL_STEP) {
             let row = yy * w;
-            for xx in x0..x1 {
-                let g = g16[row + xx] as u32;
+            for xx in (x0..x1).step_by(LEVEL_STEP) {
                 let c = core[row + xx] as u32;
                 n += c;
-                s += c * g;
-                let m = (mask.data[row + xx] != 0) as u32;
-                nm += m;
-                sm += m * g;
+                s += c * g16[row + xx] as u32;
             }
         }
-        object16.push(if n > 0 {
-            s as f32 / n as f32
-        } else if nm > 0 {
-            sm as f32 / nm as f32
-        } else {
-            0.0
-        });
+        if n == 0 {
+            // Thin part: no core nearby, use every mask pixel of the window.
+            for yy in y0..y1 {
+                let row = yy * w;
+                for xx in x0..x1 {
+                    let m = (mask.data[row + xx] != 0) as u32;
+                    n += m;
+                    s += m * g16[row + xx] as u32;
+                }
+            }
+        }
+        object16.push(if n > 0 { s as f32 / n as f32 } else { 0.0 });
     }
     Levels { band, object16 }
 }
