@@ -43,6 +43,16 @@ fn sector_radius(m: &Mask, cx: f64, cy: f64, centre: f64, half: f64) -> f64 {
     (n as f64 / half).sqrt()
 }
 
+/// The ideal 50 %-coverage mask of a photo (its sector radii carry the same
+/// pixel-counting discretisation as any mask, about +-0.2 px here).
+fn ideal(p: &Photo) -> Mask {
+    let mut m = Mask::new(p.grey.width, p.grey.height);
+    for (o, &c) in m.data.iter_mut().zip(&p.coverage) {
+        *o = (c > 0.5) as u8;
+    }
+    m
+}
+
 fn seg(p: &Photo, mode: ThresholdMode) -> Segmentation {
     segment(&p.grey, mode, "synthetic.jpg").expect("segments")
 }
@@ -70,8 +80,14 @@ fn auto_keeps_the_shaded_side_otsu_loses_it() {
         );
         assert!(area_err.abs() < 0.01, "Auto area error {area_err}");
         assert!((r_eff - R).abs() < 0.25, "Auto radius {r_eff}");
-        assert!((r_dark - R).abs() < 0.25, "Auto dark-side radius {r_dark}");
-        assert!((r_lit - R).abs() < 0.25, "Auto lit-side radius {r_lit}");
+        // Per side, against the ideal mask's sector radius (same pixel
+        // counting): the edge is where the coverage is 50 %.
+        let id = ideal(&p);
+        let i_dark = sector_radius(&id, CX, CY, 0.0, PI / 4.0);
+        let i_lit = sector_radius(&id, CX, CY, PI, PI / 4.0);
+        assert!((r_dark - i_dark).abs() < 0.15, "Auto dark-side radius {r_dark} vs ideal {i_dark}");
+        assert!((r_lit - i_lit).abs() < 0.15, "Auto lit-side radius {r_lit} vs ideal {i_lit}");
+        assert!((r_dark - R).abs() < 0.3 && (r_lit - R).abs() < 0.3);
         assert!(!auto.touches_edge);
         assert!((auto.background - 12.0).abs() < 0.5 && (auto.noise - 3.0).abs() < 1.0);
         // Plain Otsu cuts the shaded side away.
@@ -248,4 +264,45 @@ fn largest_component_and_fill_holes() {
     let s = seg(&p, ThresholdMode::Auto);
     assert!(s.mask.get(155, 115));
     assert!((s.area_px as f64 / p.area - 1.0).abs() < 0.01);
+}
+
+/// Round trip through a real JPEG encoder (quality 75): block artefacts and
+/// ringing around the bright edge must not be taken as object, and the
+/// shaded side must survive.
+fn jpeg_round_trip(g: &Grey, quality: u8) -> Grey {
+    use image::ImageDecoder;
+    let mut buf = Vec::new();
+    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut buf, quality)
+        .encode(&g.data, g.width as u32, g.height as u32, image::ExtendedColorType::L8)
+        .unwrap();
+    let dec = image::codecs::jpeg::JpegDecoder::new(std::io::Cursor::new(&buf)).unwrap();
+    let mut data = vec![0u8; dec.total_bytes() as usize];
+    dec.read_image(&mut data).unwrap();
+    Grey { width: g.width, height: g.height, data }
+}
+
+#[test]
+fn auto_survives_jpeg() {
+    for (blur, q) in [(0.0, 75u8), (1.0, 60)] {
+        let p = render(W, H, &disk(), &Look::side_lit(blur, 21));
+        let g = jpeg_round_trip(&p.grey, q);
+        let s = segment(&g, ThresholdMode::Auto, "IMG.jpg").unwrap();
+        let err = s.area_px as f64 / p.area - 1.0;
+        let r_dark = sector_radius(&s.mask, CX, CY, 0.0, PI / 4.0);
+        let r_lit = sector_radius(&s.mask, CX, CY, PI, PI / 4.0);
+        eprintln!(
+            "JPEG q{q} blur {blur}: Auto area {:+.3}% dark {:+.3} lit {:+.3} px (low {:.1}, noise {:.2})",
+            100.0 * err, r_dark - R, r_lit - R, s.low_threshold.unwrap(), s.noise
+        );
+        assert!(err.abs() < 0.01, "area {err}");
+        assert!((r_dark - R).abs() < 0.4 && (r_lit - R).abs() < 0.4);
+        for y in 0..H {
+            for x in 0..W {
+                if s.mask.get(x, y) {
+                    let (dx, dy) = (x as f64 + 0.5 - CX, y as f64 + 0.5 - CY);
+                    assert!((dx * dx + dy * dy).sqrt() < R + 2.0, "kept ({x}, {y})");
+                }
+            }
+        }
+    }
 }

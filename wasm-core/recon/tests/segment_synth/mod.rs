@@ -253,6 +253,7 @@ pub fn zero_radius(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, theta: f64
 
 /// Radius errors of the zero level set of `sdf` against a disk of radius
 /// `r` at (cx, cy), over `n` rays in the sector |theta - centre| <= half.
+#[allow(clippy::too_many_arguments)] // a test helper; the names document the call sites
 pub fn radius_errors(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, centre: f64, half: f64, n: usize) -> (f64, f64) {
     let (mut sum, mut max) = (0.0, 0.0f64);
     for k in 0..n {
