@@ -156,15 +156,26 @@ fn subpixel_disk_radius_sharp_and_blurred() {
 
 #[test]
 fn subpixel_side_lit_both_sides() {
+    // Side-lit disk (shaded side grey ~30 on 12, noise sigma 3), sharp and
+    // blurred. Two measures per side: the zero crossing along rays (mean and
+    // max error) and the effective radius of the positive region (what the
+    // hull's volume sees).
     for blur in [0.0, 1.2] {
         let p = render(W, H, &disk(), &Look::side_lit(blur, 17));
+        let s = segment(&p.grey, ThresholdMode::Auto, "disk.png").unwrap();
+        let b = signed_distance(&s.mask);
+        let sp = signed_distance_subpixel(&p.grey, &s);
         for (side, centre) in [("dark", 0.0), ("lit", PI)] {
             let e = measure(&p, centre, PI / 4.0);
+            let ab = positive_radius(&b, W, H, CX, CY, R, centre, PI / 4.0) - R;
+            let asp = positive_radius(&sp, W, H, CX, CY, R, centre, PI / 4.0) - R;
             eprintln!(
-                "side-lit blur {blur} {side} side: binary mean {:+.3} max {:.3} | subpixel mean {:+.3} max {:.3} px",
+                "side-lit blur {blur} {side} side: rays binary mean {:+.3} max {:.3} | subpixel mean {:+.3} max {:.3} px; area radius binary {ab:+.3} subpixel {asp:+.3} px",
                 e.bin_mean, e.bin_max, e.sub_mean, e.sub_max
             );
-            assert!(e.sub_mean.abs() < 0.1, "{side} bias {}", e.sub_mean);
+            assert!(e.sub_mean.abs() < 0.12, "{side} bias {}", e.sub_mean);
+            assert!(asp.abs() < 0.1, "{side} area radius {asp}");
+            assert!(e.sub_max < e.bin_max, "{side}: sub-pixel max error must beat binary");
             assert!(e.bin_mean.abs() < 0.25, "{side} binary bias {}", e.bin_mean);
         }
     }

@@ -191,7 +191,6 @@ const SEARCH: i64 = 3;
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
 /// is inside), measured on the smoothed grey profile through `i` along the
 /// image axis closest to the grey gradient. `None` if no edge is found.
-#[allow(clippy::too_many_arguments)]
 fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside: bool) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     let at = |xx: i64, yy: i64| -> i32 {

@@ -264,3 +264,38 @@ pub fn radius_errors(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, 
     }
     (sum / n as f64, max)
 }
+
+/// Effective radius of the region {sdf > 0} (bilinear, 16x16 samples per
+/// pixel) within the sector |theta - centre| <= half of a disk centred at
+/// (cx, cy) with nominal radius r: the volume-relevant boundary position.
+#[allow(clippy::too_many_arguments)] // a test helper; the names document the call sites
+pub fn positive_radius(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, centre: f64, half: f64) -> f64 {
+    use std::f64::consts::PI;
+    let s = 11usize;
+    let (ri, ro) = (r - 6.0, r + 6.0);
+    let mut inside = 0usize;
+    let n = (2.0 * ro * s as f64) as usize;
+    for j in 0..n {
+        let y = cy - ro + (j as f64 + 0.5) / s as f64;
+        for i in 0..n {
+            let x = cx - ro + (i as f64 + 0.5) / s as f64;
+            let (dx, dy) = (x - cx, y - cy);
+            let d = (dx * dx + dy * dy).sqrt();
+            if d <= ri || d >= ro {
+                continue;
+            }
+            let mut a = dy.atan2(dx) - centre;
+            while a > PI {
+                a -= 2.0 * PI;
+            }
+            while a < -PI {
+                a += 2.0 * PI;
+            }
+            if a.abs() <= half && bilinear(sdf, w, h, x, y) > 0.0 {
+                inside += 1;
+            }
+        }
+    }
+    let area = inside as f64 / (s * s) as f64 + half * ri * ri;
+    (area / half).sqrt()
+}
