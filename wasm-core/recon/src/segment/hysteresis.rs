@@ -130,20 +130,27 @@ const LEVEL_STEP: usize = 2;
 /// Chessboard erosion: 1 where the (2r+1)^2 window (clipped to the image)
 /// holds only pixels equal to `value`. Separable running counts, O(pixels).
 pub(crate) fn erode(data: &[u8], w: usize, h: usize, r: usize, value: bool) -> Vec<u8> {
-    let is = |v: u8| ((v != 0) == value) as u32;
+    // Row pass by runs: in a run [a, b) of matching pixels, x is eroded iff
+    // its clipped window [max(0, x-r), min(w-1, x+r)] lies inside the run.
     let mut rows = vec![0u8; w * h];
     for y in 0..h {
         let s = &data[y * w..(y + 1) * w];
         let t = &mut rows[y * w..(y + 1) * w];
-        // Count of non-matching pixels in the window.
-        let mut bad: u32 = s[..(r + 1).min(w)].iter().map(|&v| 1 - is(v)).sum();
-        for x in 0..w {
-            t[x] = (bad == 0) as u8;
-            if x + r + 1 < w {
-                bad += 1 - is(s[x + r + 1]);
+        let mut x = 0;
+        while x < w {
+            if (s[x] != 0) != value {
+                x += 1;
+                continue;
             }
-            if x >= r {
-                bad -= 1 - is(s[x - r]);
+            let a = x;
+            while x < w && (s[x] != 0) == value {
+                x += 1;
+            }
+            let b = x;
+            let lo = if a == 0 { 0 } else { a + r };
+            let hi = if b == w { w } else { b.saturating_sub(r) };
+            if lo < hi {
+                t[lo..hi].fill(1);
             }
         }
     }
@@ -323,3 +330,54 @@ pub(crate) fn crop<T: Copy>(data: &[T], w: usize, r: Rect) -> Vec<T> {
 /// Margin around the mask's bounding box that the refinement and the local
 /// levels can read or change.
 pub(crate) const WORK_MARGIN: usize = BAND_R + CORE_R + LEVEL_R + 2;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn erode_matches_brute_force() {
+        let mut state = 12345u64;
+        for case in 0..40 {
+            let (w, h) = (1 + case % 13, 1 + (case * 7) % 11);
+            let data: Vec<u8> = (0..w * h)
+                .map(|_| {
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    ((state >> 33) % 10 < 7) as u8
+                })
+                .collect();
+            for r in 0..3 {
+                for value in [true, false] {
+                    let got = erode(&data, w, h, r, value);
+                    for y in 0..h {
+                        for x in 0..w {
+                            let mut ok = true;
+                            for yy in y.saturating_sub(r)..(y + r + 1).min(h) {
+                                for xx in x.saturating_sub(r)..(x + r + 1).min(w) {
+                                    ok &= (data[yy * w + xx] != 0) == value;
+                                }
+                            }
+                            assert_eq!(got[y * w + x], ok as u8, "{w}x{h} r{r} ({x},{y})");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn background_stats_ignore_a_brighter_object() {
+        // Background N(12, 3) plus a shaded object class at ~30.
+        let mut hist = vec![0u64; 256];
+        for v in 0..256usize {
+            let z = (v as f64 - 12.0) / 3.0;
+            hist[v] += (100000.0 * (-0.5 * z * z).exp()) as u64;
+            let z = (v as f64 - 30.0) / 4.0;
+            hist[v] += (30000.0 * (-0.5 * z * z).exp()) as u64;
+        }
+        let b = background_stats(&hist, 80, 1.0).unwrap();
+        assert!((b.level - 12.0).abs() < 0.2, "{b:?}");
+        assert!((b.noise - 3.0).abs() < 0.4, "{b:?}");
+        assert!(background_stats(&[0u64; 10], 5, 1.0).is_none());
+    }
+}
