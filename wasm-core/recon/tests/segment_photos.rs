@@ -109,7 +109,11 @@ fn auto_area_on_ellipse_and_limb() {
             let otsu = seg(&p, ThresholdMode::Otsu);
             let err = auto.area_px as f64 / p.area - 1.0;
             let oerr = otsu.area_px as f64 / p.area - 1.0;
-            eprintln!("{name} blur {blur}: Auto area {:+.3}%, Otsu {:+.1}%", 100.0 * err, 100.0 * oerr);
+            eprintln!(
+                "{name} blur {blur}: Auto area {:+.3}%, Otsu {:+.1}%",
+                100.0 * err,
+                100.0 * oerr
+            );
             assert!(err.abs() < 0.01, "{name} blur {blur}: area error {err}");
             assert!(oerr < -0.05, "{name} blur {blur}: Otsu should lose the shaded side ({oerr})");
         }
@@ -159,20 +163,36 @@ fn noise_speckle_dust_and_ringing_are_not_kept() {
 #[test]
 fn no_object_and_touching_edge() {
     // All dark, with noise.
-    let p = render(W, H, &Ellipse { cx: -100.0, cy: -100.0, a: 1.0, b: 1.0 }, &Look::flat(12.0, 0.0, 3.0, 1));
+    let p = render(
+        W,
+        H,
+        &Ellipse { cx: -100.0, cy: -100.0, a: 1.0, b: 1.0 },
+        &Look::flat(12.0, 0.0, 3.0, 1),
+    );
     for mode in [ThresholdMode::Auto, ThresholdMode::Otsu, ThresholdMode::Fixed(60)] {
         let e = segment(&p.grey, mode, "IMG_0001.jpg").unwrap_err().to_string();
         assert!(e.starts_with("IMG_0001.jpg: no object found against the background"), "{e}");
     }
     // Pure black and constant images.
     let black = Grey::new(64, 48);
-    assert!(segment(&black, ThresholdMode::Auto, "b.png").unwrap_err().to_string().contains("no object found"));
+    assert!(segment(&black, ThresholdMode::Auto, "b.png")
+        .unwrap_err()
+        .to_string()
+        .contains("no object found"));
     let mut grey = Grey::new(64, 48);
     grey.data.fill(128);
     assert!(segment(&grey, ThresholdMode::Auto, "c.png").is_err());
     // A tiny object (< 0.1 % of the image).
-    let tiny = render(W, H, &Ellipse { cx: 100.0, cy: 100.0, a: 3.0, b: 3.0 }, &Look::flat(200.0, 0.0, 2.0, 2));
-    assert!(segment(&tiny.grey, ThresholdMode::Auto, "t.jpg").unwrap_err().to_string().contains("no object"));
+    let tiny = render(
+        W,
+        H,
+        &Ellipse { cx: 100.0, cy: 100.0, a: 3.0, b: 3.0 },
+        &Look::flat(200.0, 0.0, 2.0, 2),
+    );
+    assert!(segment(&tiny.grey, ThresholdMode::Auto, "t.jpg")
+        .unwrap_err()
+        .to_string()
+        .contains("no object"));
     // Empty image.
     assert!(segment(&Grey::new(0, 0), ThresholdMode::Auto, "e.jpg").is_err());
 
@@ -182,7 +202,9 @@ fn no_object_and_touching_edge() {
     for mode in [ThresholdMode::Auto, ThresholdMode::Otsu, ThresholdMode::Fixed(50)] {
         assert!(seg(&p, mode).touches_edge);
     }
-    assert!(!seg(&render(W, H, &disk(), &Look::side_lit(0.0, 9)), ThresholdMode::Auto).touches_edge);
+    assert!(
+        !seg(&render(W, H, &disk(), &Look::side_lit(0.0, 9)), ThresholdMode::Auto).touches_edge
+    );
 }
 
 #[test]

@@ -18,7 +18,8 @@ fn brute(m: &Mask) -> Vec<f32> {
             for yy in 0..h {
                 for xx in 0..w {
                     if m.get(xx, yy) != inside {
-                        let d = ((x as f64 - xx as f64).powi(2) + (y as f64 - yy as f64).powi(2)).sqrt();
+                        let d = ((x as f64 - xx as f64).powi(2) + (y as f64 - yy as f64).powi(2))
+                            .sqrt();
                         best = best.min(d);
                     }
                 }
@@ -44,7 +45,12 @@ fn exact_against_brute_force() {
         let got = signed_distance(&m);
         let want = brute(&m);
         for i in 0..w * h {
-            assert!((got[i] - want[i]).abs() < 1e-4, "case {case} {w}x{h} pixel {i}: {} vs {}", got[i], want[i]);
+            assert!(
+                (got[i] - want[i]).abs() < 1e-4,
+                "case {case} {w}x{h} pixel {i}: {} vs {}",
+                got[i],
+                want[i]
+            );
         }
     }
 }
@@ -190,7 +196,13 @@ fn subpixel_on_straight_antialiased_edge() {
         let mut g = Grey::new(w, h);
         for y in 0..h {
             for x in 0..w {
-                let c = if x < 40 { 1.0 } else if x == 40 { frac } else { 0.0 };
+                let c = if x < 40 {
+                    1.0
+                } else if x == 40 {
+                    frac
+                } else {
+                    0.0
+                };
                 g.data[y * w + x] = (12.0 + c * 168.0_f64).round() as u8;
             }
         }
@@ -247,4 +259,38 @@ fn timing_3mp() {
         "{}x{} ({:.1} MP): segment Otsu {:.1} ms, Auto {:.1} ms, signed_distance {:.1} ms, subpixel {:.1} ms (total {:.0} ms for {reps} reps)",
         w, h, (w * h) as f64 / 1e6, ms[0] / r, ms[1] / r, ms[2] / r, ms[3] / r, t.elapsed().as_secs_f64() * 1e3
     );
+}
+
+#[test]
+fn subpixel_equals_binary_on_a_pixel_aligned_sharp_object() {
+    // A sharp, pixel-aligned rectangle (no partial pixels): the 50 % edge is
+    // the pixel boundary, so the sub-pixel map must equal the binary one,
+    // near the edge and (through the feature transform) far from it.
+    let (w, h) = (120, 90);
+    let mut g = Grey::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            g.data[y * w + x] =
+                if (30..85).contains(&x) && (20..70).contains(&y) { 200 } else { 12 };
+        }
+    }
+    let s = segment(&g, ThresholdMode::Auto, "rect.png").unwrap();
+    assert_eq!(s.area_px, 55 * 50);
+    let b = signed_distance(&s.mask);
+    let sp = signed_distance_subpixel(&g, &s);
+    let mut worst = 0f32;
+    for y in 0..h {
+        for x in 0..w {
+            // Compare where the nearest edge pixel is on a straight side:
+            // corner pixels get their own, diagonal, estimate (which also
+            // differs from the binary's), and it propagates along the
+            // diagonals.
+            let facing = (34..81).contains(&x) || (24..66).contains(&y);
+            if facing {
+                let d = (b[y * w + x] - sp[y * w + x]).abs();
+                worst = worst.max(d);
+            }
+        }
+    }
+    assert!(worst < 0.02, "largest difference {worst}");
 }

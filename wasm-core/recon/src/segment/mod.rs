@@ -38,7 +38,9 @@ pub use sdf::{signed_distance, signed_distance_subpixel};
 
 use crate::grid::{Grey, Mask};
 use crate::{ReconError, Result};
-use hysteresis::{background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN};
+use hysteresis::{
+    background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN,
+};
 
 /// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -149,7 +151,9 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
     let area_px = mask.count();
     if (area_px as f64) < MIN_OBJECT_FRACTION * n as f64 || area_px == 0 {
         let why = match mode {
-            ThresholdMode::Fixed(t) => format!("only {area_px} pixels brighter than the threshold {t}"),
+            ThresholdMode::Fixed(t) => {
+                format!("only {area_px} pixels brighter than the threshold {t}")
+            }
             _ => format!("the largest bright region has only {area_px} of {n} pixels"),
         };
         return Err(no_object(name, why));
@@ -188,7 +192,8 @@ fn refine(g16: &[u16], grown: &Mask, background: f64) -> Mask {
     }
     let mut out = Mask::new(w, h);
     for y in 0..r.height() {
-        out.data[(r.y0 + y) * w + r.x0..(r.y0 + y) * w + r.x1].copy_from_slice(&m.data[y * r.width()..(y + 1) * r.width()]);
+        out.data[(r.y0 + y) * w + r.x0..(r.y0 + y) * w + r.x1]
+            .copy_from_slice(&m.data[y * r.width()..(y + 1) * r.width()]);
     }
     out
 }
@@ -200,7 +205,13 @@ fn clean(mask: &Mask) -> Mask {
 
 /// Errors out when the histogram shows no object brighter than the
 /// background.
-fn check_histogram(hist: &[u64; 256], otsu: f64, bg: &Background, n: usize, name: &str) -> Result<()> {
+fn check_histogram(
+    hist: &[u64; 256],
+    otsu: f64,
+    bg: &Background,
+    n: usize,
+    name: &str,
+) -> Result<()> {
     let t = otsu as usize;
     let (mut cnt, mut sum) = (0u64, 0f64);
     for (v, &c) in hist.iter().enumerate().skip(t + 1) {

@@ -17,7 +17,9 @@
 //! nearest boundary site s of the other class, as in the anti-aliased EDT of
 //! Gustavson & Strand (2011), where the binary map uses sigma = -+0.5.
 
-use super::hysteresis::{bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN};
+use super::hysteresis::{
+    bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN,
+};
 use super::Segmentation;
 use crate::grid::{Grey, Mask};
 
@@ -52,37 +54,63 @@ impl Edt {
     /// Runs the transform with sites where `site(mask_value)` holds and calls
     /// `emit(pixel, squared distance, nearest site index)` for every pixel
     /// that is not a site and has a site somewhere.
-    fn run<const FEATURES: bool>(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
+    fn run<const FEATURES: bool>(
+        &mut self,
+        mask: &[u8],
+        site_value: bool,
+        mut emit: impl FnMut(usize, i64, usize),
+    ) {
         let (w, h) = (self.w, self.h);
         let is_site = |v: u8| (v != 0) == site_value;
-        // Column pass, forward then backward, row by row (cache friendly).
+        // Column pass, forward then backward, row by row (cache friendly,
+        // branch-free so it vectorises; NONE saturates).
         for y in 0..h {
-            for x in 0..w {
-                let i = y * w + x;
-                if is_site(mask[i]) {
-                    self.col[i] = 0;
-                    if FEATURES {
-                        self.col_site[i] = y as u32;
-                    }
-                } else if y > 0 && self.col[i - w] != NONE {
-                    self.col[i] = self.col[i - w] + 1;
-                    if FEATURES {
-                        self.col_site[i] = self.col_site[i - w];
-                    }
+            let (before, rest) = self.col.split_at_mut(y * w);
+            let cur = &mut rest[..w];
+            let mrow = &mask[y * w..(y + 1) * w];
+            if y == 0 {
+                for (c, &m) in cur.iter_mut().zip(mrow) {
+                    *c = if is_site(m) { 0 } else { NONE };
+                }
+            } else {
+                let prev = &before[(y - 1) * w..];
+                for ((c, &m), &p) in cur.iter_mut().zip(mrow).zip(prev) {
+                    *c = if is_site(m) { 0 } else { p.saturating_add(1) };
+                }
+            }
+            if FEATURES {
+                let (sb, sr) = self.col_site.split_at_mut(y * w);
+                let scur = &mut sr[..w];
+                if y == 0 {
+                    scur.fill(0);
                 } else {
-                    self.col[i] = NONE;
+                    let sprev = &sb[(y - 1) * w..];
+                    for ((sc, &m), &sp) in scur.iter_mut().zip(mrow).zip(sprev) {
+                        *sc = if is_site(m) { y as u32 } else { sp };
+                    }
                 }
             }
         }
         for y in (0..h.saturating_sub(1)).rev() {
-            for x in 0..w {
-                let i = y * w + x;
-                let below = self.col[i + w];
-                if below != NONE && (self.col[i] == NONE || below + 1 < self.col[i]) {
-                    self.col[i] = below + 1;
-                    if FEATURES {
-                        self.col_site[i] = self.col_site[i + w];
+            let (head, tail) = self.col.split_at_mut((y + 1) * w);
+            let cur = &mut head[y * w..];
+            let below = &tail[..w];
+            if FEATURES {
+                let (sh, st) = self.col_site.split_at_mut((y + 1) * w);
+                let scur = &mut sh[y * w..];
+                let sbelow = &st[..w];
+                for (((c, &b), sc), &sb) in
+                    cur.iter_mut().zip(below).zip(scur.iter_mut()).zip(sbelow)
+                {
+                    let nb = b.saturating_add(1);
+                    if nb < *c {
+                        *c = nb;
+                        *sc = sb;
                     }
+                }
+            } else {
+                for (c, &b) in cur.iter_mut().zip(below) {
+                    *c = (*c).min(b.saturating_add(1));
                 }
             }
         }
@@ -110,7 +138,8 @@ impl Edt {
                 let mut s;
                 loop {
                     let p = self.v[k] as i64;
-                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64 / (2 * (qi - p)) as f64;
+                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64
+                        / (2 * (qi - p)) as f64;
                     if s <= self.z[k] {
                         // z[0] = -inf, so k > 0 here.
                         k -= 1;
@@ -191,7 +220,14 @@ const SEARCH: i64 = 3;
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
 /// is inside), measured on the smoothed grey profile through `i` along the
 /// image axis closest to the grey gradient. `None` if no edge is found.
-fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside: bool) -> Option<f32> {
+fn boundary_sigma(
+    g16: &[u16],
+    w: usize,
+    h: usize,
+    i: usize,
+    mid16: f32,
+    inside: bool,
+) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     let at = |xx: i64, yy: i64| -> i32 {
         let xx = xx.clamp(0, w as i64 - 1) as usize;
@@ -221,7 +257,15 @@ fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside:
     for k in -SEARCH..SEARCH {
         let (ax, ay) = (x + k * ux, y + k * uy);
         let (bx, by) = (ax + ux, ay + uy);
-        if ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= w as i64 || bx >= w as i64 || ay >= h as i64 || by >= h as i64 {
+        if ax < 0
+            || ay < 0
+            || bx < 0
+            || by < 0
+            || ax >= w as i64
+            || bx >= w as i64
+            || ay >= h as i64
+            || by >= h as i64
+        {
             continue;
         }
         let a = at(ax, ay) as f32;
@@ -245,7 +289,11 @@ fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside:
 /// contrast is too low or no crossing is found.
 pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
     let mask = &seg.mask;
-    if !valid(mask) || grey.width != mask.width || grey.height != mask.height || grey.data.len() != mask.data.len() {
+    if !valid(mask)
+        || grey.width != mask.width
+        || grey.height != mask.height
+        || grey.data.len() != mask.data.len()
+    {
         return signed_distance(mask);
     }
     let (w, h) = (mask.width, mask.height);

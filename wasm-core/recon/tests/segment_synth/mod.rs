@@ -125,10 +125,26 @@ impl Look {
     /// The brief's side-lit case: background 12, shaded side ~30, lit side
     /// ~190, sensor noise sigma 3.
     pub fn side_lit(blur_sigma: f64, seed: u64) -> Self {
-        Look { background: 12.0, albedo: 200.0, ambient: 0.15, light_deg: 70.0, blur_sigma, noise_sigma: 3.0, seed }
+        Look {
+            background: 12.0,
+            albedo: 200.0,
+            ambient: 0.15,
+            light_deg: 70.0,
+            blur_sigma,
+            noise_sigma: 3.0,
+            seed,
+        }
     }
     pub fn flat(level: f64, blur_sigma: f64, noise_sigma: f64, seed: u64) -> Self {
-        Look { background: 12.0, albedo: level, ambient: 1.0, light_deg: 0.0, blur_sigma, noise_sigma, seed }
+        Look {
+            background: 12.0,
+            albedo: level,
+            ambient: 1.0,
+            light_deg: 0.0,
+            blur_sigma,
+            noise_sigma,
+            seed,
+        }
     }
     pub fn object_grey(&self, n: [f64; 3]) -> f64 {
         let a = self.light_deg.to_radians();
@@ -254,7 +270,17 @@ pub fn zero_radius(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, theta: f64
 /// Radius errors of the zero level set of `sdf` against a disk of radius
 /// `r` at (cx, cy), over `n` rays in the sector |theta - centre| <= half.
 #[allow(clippy::too_many_arguments)] // a test helper; the names document the call sites
-pub fn radius_errors(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, centre: f64, half: f64, n: usize) -> (f64, f64) {
+pub fn radius_errors(
+    sdf: &[f32],
+    w: usize,
+    h: usize,
+    cx: f64,
+    cy: f64,
+    r: f64,
+    centre: f64,
+    half: f64,
+    n: usize,
+) -> (f64, f64) {
     let (mut sum, mut max) = (0.0, 0.0f64);
     for k in 0..n {
         let th = centre - half + 2.0 * half * (k as f64 + 0.5) / n as f64;
@@ -269,7 +295,16 @@ pub fn radius_errors(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, 
 /// pixel) within the sector |theta - centre| <= half of a disk centred at
 /// (cx, cy) with nominal radius r: the volume-relevant boundary position.
 #[allow(clippy::too_many_arguments)] // a test helper; the names document the call sites
-pub fn positive_radius(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, centre: f64, half: f64) -> f64 {
+pub fn positive_radius(
+    sdf: &[f32],
+    w: usize,
+    h: usize,
+    cx: f64,
+    cy: f64,
+    r: f64,
+    centre: f64,
+    half: f64,
+) -> f64 {
     use std::f64::consts::PI;
     let s = 11usize;
     let (ri, ro) = (r - 6.0, r + 6.0);
