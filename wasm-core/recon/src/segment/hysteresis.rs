@@ -370,11 +370,11 @@ mod tests {
     fn background_stats_ignore_a_brighter_object() {
         // Background N(12, 3) plus a shaded object class at ~30.
         let mut hist = vec![0u64; 256];
-        for v in 0..256usize {
+        for (v, c) in hist.iter_mut().enumerate() {
             let z = (v as f64 - 12.0) / 3.0;
-            hist[v] += (100000.0 * (-0.5 * z * z).exp()) as u64;
+            *c += (100000.0 * (-0.5 * z * z).exp()) as u64;
             let z = (v as f64 - 30.0) / 4.0;
-            hist[v] += (30000.0 * (-0.5 * z * z).exp()) as u64;
+            *c += (30000.0 * (-0.5 * z * z).exp()) as u64;
         }
         let b = background_stats(&hist, 80, 1.0).unwrap();
         assert!((b.level - 12.0).abs() < 0.2, "{b:?}");
