@@ -188,6 +188,29 @@ fn subpixel_side_lit_both_sides() {
 }
 
 #[test]
+fn uneven_background_uses_the_local_level() {
+    // The background rises from 6 (left, lit side) to 18 (right, shaded
+    // side, grey ~30). The low threshold must not take the background's
+    // spread for noise (it then rises above the shaded side, which is lost:
+    // -40 % area before the noise came from neighbour differences), and the
+    // midpoint must use the local background, not the global one (~12).
+    let mut look = Look::side_lit(0.8, 23);
+    look.background_ramp = 6.0 / 160.0;
+    let p = render(W, H, &disk(), &look);
+    let s = segment(&p.grey, ThresholdMode::Auto, "ramp.jpg").unwrap();
+    let err = s.area_px as f64 / p.area - 1.0;
+    let sp = signed_distance_subpixel(&p.grey, &s);
+    let dark = positive_radius(&sp, W, H, CX, CY, R, 0.0, PI / 4.0) - R;
+    let lit = positive_radius(&sp, W, H, CX, CY, R, PI, PI / 4.0) - R;
+    eprintln!(
+        "uneven background: Auto area {:+.3}%, sub-pixel dark {dark:+.3} lit {lit:+.3} px",
+        100.0 * err
+    );
+    assert!(err.abs() < 0.01);
+    assert!(dark.abs() < 0.12 && lit.abs() < 0.12, "{dark} {lit}");
+}
+
+#[test]
 fn subpixel_on_straight_antialiased_edge() {
     // Edge at x = 40.3 (coverage of the column 40 is 0.3), object 180,
     // background 12: the sub-pixel zero is at 40.3, the binary at 40 or 41.

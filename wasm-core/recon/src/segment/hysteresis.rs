@@ -183,12 +183,28 @@ pub(crate) fn erode(data: &[u8], w: usize, h: usize, r: usize, value: bool) -> V
 /// both classes) and the local object grey level (x16, as `smooth16`) at
 /// each band pixel: the mean smoothed grey of core mask pixels (whose
 /// CORE_R window is all mask, so clear of the blur ramp) within LEVEL_R,
-/// falling back to all mask pixels within LEVEL_R (thin parts), else 0.
+/// falling back to all mask pixels within LEVEL_R (thin parts), else 0;
+/// and the local background level likewise from pixels at least BAND_R + 1
+/// px outside the mask (NaN where there are none: use the global level).
 pub(crate) struct Levels {
     /// Band pixel indices, raster order.
     pub band: Vec<u32>,
     /// Local object level x16 per band pixel; 0 where unknown.
     pub object16: Vec<f32>,
+    /// Local background level x16 per band pixel; NaN where unknown.
+    pub background16: Vec<f32>,
+}
+
+impl Levels {
+    /// The local background x16 at band entry `k`, else `global16`.
+    pub fn background_or(&self, k: usize, global16: f32) -> f32 {
+        let b = self.background16[k];
+        if b.is_nan() {
+            global16
+        } else {
+            b
+        }
+    }
 }
 
 pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
@@ -207,21 +223,27 @@ pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
         }
     }
     let mut object16 = Vec::with_capacity(band.len());
+    let mut background16 = Vec::with_capacity(band.len());
     for &i in &band {
         let (x, y) = (i as usize % w, i as usize / w);
         let (x0, x1) = (x.saturating_sub(LEVEL_R), (x + LEVEL_R + 1).min(w));
         let (y0, y1) = (y.saturating_sub(LEVEL_R), (y + LEVEL_R + 1).min(h));
         // Every other row and column of the window: 64 samples average the
         // noise well enough at a quarter of the cost.
-        let (mut n, mut s) = (0u32, 0u32);
+        let (mut n, mut s, mut nb, mut sb) = (0u32, 0u32, 0u32, 0u32);
         for yy in (y0..y1).step_by(LEVEL_STEP) {
             let row = yy * w;
             for xx in (x0..x1).step_by(LEVEL_STEP) {
+                let g = g16[row + xx] as u32;
                 let c = core[row + xx] as u32;
                 n += c;
-                s += c * g16[row + xx] as u32;
+                s += c * g;
+                let o = outer[row + xx] as u32;
+                nb += o;
+                sb += o * g;
             }
         }
+        background16.push(if nb > 0 { sb as f32 / nb as f32 } else { f32::NAN });
         if n == 0 {
             // Thin part: no core nearby, use every mask pixel of the window.
             for yy in y0..y1 {
@@ -235,7 +257,7 @@ pub(crate) fn local_levels(g16: &[u16], mask: &Mask) -> Levels {
         }
         object16.push(if n > 0 { s as f32 / n as f32 } else { 0.0 });
     }
-    Levels { band, object16 }
+    Levels { band, object16, background16 }
 }
 
 /// Minimum contrast (grey levels) between the local object level and the
@@ -248,9 +270,10 @@ pub(crate) const MIN_LOCAL_CONTRAST: f32 = 4.0;
 /// value. Returns the new raw mask (not yet cleaned).
 pub(crate) fn refine_midpoint(g16: &[u16], mask: &Mask, background: f64) -> Mask {
     let lv = local_levels(g16, mask);
-    let bg16 = (background * 16.0) as f32;
+    let global16 = (background * 16.0) as f32;
     let mut out = mask.clone();
-    for (&i, &obj) in lv.band.iter().zip(&lv.object16) {
+    for (k, (&i, &obj)) in lv.band.iter().zip(&lv.object16).enumerate() {
+        let bg16 = lv.background_or(k, global16);
         if obj - bg16 < MIN_LOCAL_CONTRAST * 16.0 {
             continue;
         }

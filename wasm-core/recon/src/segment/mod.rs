@@ -124,7 +124,13 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         ThresholdMode::Fixed(t) => t as usize,
         _ => otsu as usize,
     };
-    let bg = background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+    let mut bg =
+        background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+    // The noise from neighbour differences is not inflated by an uneven
+    // background; the histogram's spread is the fallback.
+    if let Some(n) = difference_noise_of(grey, |i| grey.data[i] as u16, 1.0, split as f64) {
+        bg.noise = n;
+    }
 
     let (mask, threshold, low_threshold) = match mode {
         ThresholdMode::Fixed(t) => {
@@ -142,7 +148,8 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
                     h16[g as usize] += 1;
                 }
                 let bg16 = background_stats(&h16, split * 16 + 15, 16.0).unwrap_or(bg);
-                let low = (bg16.level + (LOW_K * bg16.noise).max(LOW_MARGIN)).min(otsu);
+                let noise16 = difference_noise(grey, &g16, otsu).unwrap_or(bg16.noise);
+                let low = (bg16.level + (LOW_K * noise16).max(LOW_MARGIN)).min(otsu);
                 let grown = fill_holes(&hysteresis(grey, &g16, otsu, low));
                 (refine(&g16, &grown, bg.level), otsu, Some(low))
             }
@@ -167,6 +174,61 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         noise: bg.noise,
         area_px,
     })
+}
+
+/// Lag between the pixels whose differences measure the noise: beyond the
+/// 3x3 smoothing's reach, so the differences of white noise are
+/// uncorrelated, and short enough that a background gradient adds little.
+const NOISE_LAG: usize = 4;
+
+/// Noise sigma of the smoothed image (grey levels) from the median absolute
+/// horizontal difference at NOISE_LAG between dark-class pixels: unlike
+/// the spread of the background histogram, it is not inflated by an uneven
+/// background (vignetting, a cloth lit unevenly). `None` if there are no
+/// such pairs.
+fn difference_noise(grey: &Grey, g16: &[u16], split: f64) -> Option<f64> {
+    difference_noise_of(grey, |i| g16[i], 16.0, split)
+}
+
+/// As `difference_noise` for any per-pixel value `v(i)` in `scale` units
+/// per grey level (values up to 4080).
+fn difference_noise_of(
+    grey: &Grey,
+    v: impl Fn(usize) -> u16,
+    scale: f64,
+    split: f64,
+) -> Option<f64> {
+    let (w, h) = (grey.width, grey.height);
+    if w <= NOISE_LAG {
+        return None;
+    }
+    let mut hist = vec![0u64; 16 * 255 + 1];
+    let mut total = 0u64;
+    for y in 0..h {
+        let row = y * w;
+        let gr = &grey.data[row..row + w];
+        for x in 0..w - NOISE_LAG {
+            if (gr[x] as f64) <= split && (gr[x + NOISE_LAG] as f64) <= split {
+                let d = v(row + x).abs_diff(v(row + x + NOISE_LAG)).min(16 * 255);
+                hist[d as usize] += 1;
+                total += 1;
+            }
+        }
+    }
+    if total == 0 {
+        return None;
+    }
+    let mut acc = 0u64;
+    let mut med = 0usize;
+    for (d, &c) in hist.iter().enumerate() {
+        acc += c;
+        if 2 * acc >= total {
+            med = d;
+            break;
+        }
+    }
+    // MAD of a difference of two independent values = sqrt(2) x theirs.
+    Some((1.4826 * med as f64 / std::f64::consts::SQRT_2 / scale).max(0.5 / scale))
 }
 
 fn threshold_mask(grey: &Grey, t: f64) -> Mask {

@@ -310,10 +310,11 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
     let sub_mask = Mask { width: cw, height: ch, data: crop(m, w, r) };
     let g16 = smooth16(&sub_grey);
     let lv = local_levels(&g16, &sub_mask);
-    let bg16 = (seg.background * 16.0) as f32;
+    let global16 = (seg.background * 16.0) as f32;
     let sm = &sub_mask.data;
-    for (&c, &obj) in lv.band.iter().zip(&lv.object16) {
+    for (k, (&c, &obj)) in lv.band.iter().zip(&lv.object16).enumerate() {
         let c = c as usize;
+        let bg16 = lv.background_or(k, global16);
         let (x, y) = (c % cw, c / cw);
         let inside = sm[c] != 0;
         let mut boundary = false;

@@ -120,6 +120,9 @@ pub struct Look {
     pub blur_sigma: f64,
     pub noise_sigma: f64,
     pub seed: u64,
+    /// Background gradient, grey levels per px along +x from the image
+    /// centre (uneven black cloth, vignetting).
+    pub background_ramp: f64,
 }
 impl Look {
     /// The brief's side-lit case: background 12, shaded side ~30, lit side
@@ -133,6 +136,7 @@ impl Look {
             blur_sigma,
             noise_sigma: 3.0,
             seed,
+            background_ramp: 0.0,
         }
     }
     pub fn flat(level: f64, blur_sigma: f64, noise_sigma: f64, seed: u64) -> Self {
@@ -144,6 +148,7 @@ impl Look {
             blur_sigma,
             noise_sigma,
             seed,
+            background_ramp: 0.0,
         }
     }
     pub fn object_grey(&self, n: [f64; 3]) -> f64 {
@@ -192,7 +197,8 @@ pub fn render(w: usize, h: usize, shape: &dyn Shape, look: &Look) -> Photo {
                 (cov, if c > 0 { o / c as f64 } else { 0.0 })
             };
             coverage[j * w + i] = cov;
-            img[j * w + i] = cov * obj + (1.0 - cov) * look.background;
+            let bg = look.background + look.background_ramp * (i as f64 + 0.5 - w as f64 / 2.0);
+            img[j * w + i] = cov * obj + (1.0 - cov) * bg;
         }
     }
     if look.blur_sigma > 0.0 {
