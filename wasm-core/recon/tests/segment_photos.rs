@@ -328,3 +328,26 @@ fn auto_survives_jpeg() {
         }
     }
 }
+
+#[test]
+fn auto_at_the_dim_end_of_the_brief() {
+    // Shaded side grey 25 on 12 with noise sigma 4, sharp and blurred.
+    for blur in [0.0, 1.2] {
+        let mut look = Look::side_lit(blur, 5);
+        look.noise_sigma = 4.0;
+        look.ambient = 0.125;
+        let p = render(W, H, &disk(), &look);
+        let s = seg(&p, ThresholdMode::Auto);
+        let err = s.area_px as f64 / p.area - 1.0;
+        let id = ideal(&p);
+        let r_dark = sector_radius(&s.mask, CX, CY, 0.0, PI / 4.0);
+        let i_dark = sector_radius(&id, CX, CY, 0.0, PI / 4.0);
+        eprintln!(
+            "dim shaded side blur {blur}: area {:+.3}%, dark radius vs ideal {:+.3} px",
+            100.0 * err,
+            r_dark - i_dark
+        );
+        assert!(err.abs() < 0.01, "{err}");
+        assert!((r_dark - i_dark).abs() < 0.2, "{r_dark} vs {i_dark}");
+    }
+}
