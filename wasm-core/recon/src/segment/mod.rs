@@ -204,7 +204,8 @@ fn difference_noise_of(
     }
     let mut hist = vec![0u64; 16 * 255 + 1];
     let mut total = 0u64;
-    for y in 0..h {
+    // Every other row: plenty of pairs, half the cost.
+    for y in (0..h).step_by(2) {
         let row = y * w;
         let gr = &grey.data[row..row + w];
         for x in 0..w - NOISE_LAG {
