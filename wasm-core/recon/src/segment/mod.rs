@@ -38,7 +38,9 @@ pub use sdf::{signed_distance, signed_distance_subpixel};
 
 use crate::grid::{Grey, Mask};
 use crate::{ReconError, Result};
-use hysteresis::{background_stats, hysteresis, refine_midpoint, smooth16, Background};
+use hysteresis::{
+    background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN,
+};
 
 /// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -122,7 +124,13 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         ThresholdMode::Fixed(t) => t as usize,
         _ => otsu as usize,
     };
-    let bg = background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+    let mut bg =
+        background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+    // The noise from neighbour differences is not inflated by an uneven
+    // background; the histogram's spread is the fallback.
+    if let Some(n) = difference_noise_of(grey, |i| grey.data[i] as u16, 1.0, split as f64) {
+        bg.noise = n;
+    }
 
     let (mask, threshold, low_threshold) = match mode {
         ThresholdMode::Fixed(t) => {
@@ -140,19 +148,19 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
                     h16[g as usize] += 1;
                 }
                 let bg16 = background_stats(&h16, split * 16 + 15, 16.0).unwrap_or(bg);
-                let low = (bg16.level + (LOW_K * bg16.noise).max(LOW_MARGIN)).min(otsu);
-                let mut m = fill_holes(&hysteresis(grey, &g16, otsu, low));
-                for _ in 0..2 {
-                    m = clean(&refine_midpoint(&g16, &m, bg.level));
-                }
-                (m, otsu, Some(low))
+                let noise16 = difference_noise(grey, &g16, otsu).unwrap_or(bg16.noise);
+                let low = (bg16.level + (LOW_K * noise16).max(LOW_MARGIN)).min(otsu);
+                let grown = fill_holes(&hysteresis(grey, &g16, otsu, low));
+                (refine(&g16, &grown, bg.level), otsu, Some(low))
             }
         }
     };
     let area_px = mask.count();
     if (area_px as f64) < MIN_OBJECT_FRACTION * n as f64 || area_px == 0 {
         let why = match mode {
-            ThresholdMode::Fixed(t) => format!("only {area_px} pixels brighter than the threshold {t}"),
+            ThresholdMode::Fixed(t) => {
+                format!("only {area_px} pixels brighter than the threshold {t}")
+            }
             _ => format!("the largest bright region has only {area_px} of {n} pixels"),
         };
         return Err(no_object(name, why));
@@ -168,12 +176,89 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
     })
 }
 
+/// Lag between the pixels whose differences measure the noise: beyond the
+/// 3x3 smoothing's reach, so the differences of white noise are
+/// uncorrelated, and short enough that a background gradient adds little.
+const NOISE_LAG: usize = 4;
+
+/// Noise sigma of the smoothed image (grey levels) from the median absolute
+/// horizontal difference at NOISE_LAG between dark-class pixels: unlike
+/// the spread of the background histogram, it is not inflated by an uneven
+/// background (vignetting, a cloth lit unevenly). `None` if there are no
+/// such pairs.
+fn difference_noise(grey: &Grey, g16: &[u16], split: f64) -> Option<f64> {
+    difference_noise_of(grey, |i| g16[i], 16.0, split)
+}
+
+/// As `difference_noise` for any per-pixel value `v(i)` in `scale` units
+/// per grey level (values up to 4080).
+fn difference_noise_of(
+    grey: &Grey,
+    v: impl Fn(usize) -> u16,
+    scale: f64,
+    split: f64,
+) -> Option<f64> {
+    let (w, h) = (grey.width, grey.height);
+    if w <= NOISE_LAG {
+        return None;
+    }
+    let mut hist = vec![0u64; 16 * 255 + 1];
+    let mut total = 0u64;
+    // Every other row: plenty of pairs, half the cost.
+    for y in (0..h).step_by(2) {
+        let row = y * w;
+        let gr = &grey.data[row..row + w];
+        for x in 0..w - NOISE_LAG {
+            if (gr[x] as f64) <= split && (gr[x + NOISE_LAG] as f64) <= split {
+                let d = v(row + x).abs_diff(v(row + x + NOISE_LAG)).min(16 * 255);
+                hist[d as usize] += 1;
+                total += 1;
+            }
+        }
+    }
+    if total == 0 {
+        return None;
+    }
+    let mut acc = 0u64;
+    let mut med = 0usize;
+    for (d, &c) in hist.iter().enumerate() {
+        acc += c;
+        if 2 * acc >= total {
+            med = d;
+            break;
+        }
+    }
+    // MAD of a difference of two independent values = sqrt(2) x theirs.
+    Some((1.4826 * med as f64 / std::f64::consts::SQRT_2 / scale).max(0.5 / scale))
+}
+
 fn threshold_mask(grey: &Grey, t: f64) -> Mask {
     let mut m = Mask::new(grey.width, grey.height);
     for (o, &g) in m.data.iter_mut().zip(&grey.data) {
         *o = (g as f64 > t) as u8;
     }
     m
+}
+
+/// The midpoint refinement (twice) and cleaning, done in the mask's
+/// bounding box plus a margin: nothing outside it can change (the grown mask
+/// is one component, the band is within BAND_R of it), and hole filling in
+/// the crop agrees with the whole image because the crop's border is either
+/// background connected to the outside or the image border.
+fn refine(g16: &[u16], grown: &Mask, background: f64) -> Mask {
+    let (w, h) = (grown.width, grown.height);
+    let Some(r) = bbox(grown, WORK_MARGIN) else { return grown.clone() };
+    let sub_g = crop(g16, w, r);
+    let mut m = Mask { width: r.width(), height: r.height(), data: crop(&grown.data, w, r) };
+    for _ in 0..2 {
+        m = clean(&refine_midpoint(&sub_g, &m, background));
+    }
+    let mut out = Mask::new(w, h);
+    for y in 0..r.height() {
+        out.data[(r.y0 + y) * w + r.x0..(r.y0 + y) * w + r.x1]
+            .copy_from_slice(&m.data[y * r.width()..(y + 1) * r.width()]);
+    }
+    out
 }
 
 /// Largest component, holes filled.
@@ -183,7 +268,13 @@ fn clean(mask: &Mask) -> Mask {
 
 /// Errors out when the histogram shows no object brighter than the
 /// background.
-fn check_histogram(hist: &[u64; 256], otsu: f64, bg: &Background, n: usize, name: &str) -> Result<()> {
+fn check_histogram(
+    hist: &[u64; 256],
+    otsu: f64,
+    bg: &Background,
+    n: usize,
+    name: &str,
+) -> Result<()> {
     let t = otsu as usize;
     let (mut cnt, mut sum) = (0u64, 0f64);
     for (v, &c) in hist.iter().enumerate().skip(t + 1) {

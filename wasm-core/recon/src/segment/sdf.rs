@@ -17,7 +17,9 @@
 //! nearest boundary site s of the other class, as in the anti-aliased EDT of
 //! Gustavson & Strand (2011), where the binary map uses sigma = -+0.5.
 
-use super::hysteresis::{local_levels, smooth16, MIN_LOCAL_CONTRAST};
+use super::hysteresis::{
+    bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN,
+};
 use super::Segmentation;
 use crate::grid::{Grey, Mask};
 
@@ -37,12 +39,12 @@ struct Edt {
 }
 
 impl Edt {
-    fn new(w: usize, h: usize) -> Self {
+    fn new(w: usize, h: usize, features: bool) -> Self {
         Edt {
             w,
             h,
             col: vec![0; w * h],
-            col_site: vec![0; w * h],
+            col_site: if features { vec![0; w * h] } else { Vec::new() },
             f: vec![0; w],
             v: vec![0; w],
             z: vec![0.0; w + 1],
@@ -52,31 +54,63 @@ impl Edt {
     /// Runs the transform with sites where `site(mask_value)` holds and calls
     /// `emit(pixel, squared distance, nearest site index)` for every pixel
     /// that is not a site and has a site somewhere.
-    fn run(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
+    fn run<const FEATURES: bool>(
+        &mut self,
+        mask: &[u8],
+        site_value: bool,
+        mut emit: impl FnMut(usize, i64, usize),
+    ) {
         let (w, h) = (self.w, self.h);
         let is_site = |v: u8| (v != 0) == site_value;
-        // Column pass, forward then backward, row by row (cache friendly).
+        // Column pass, forward then backward, row by row (cache friendly,
+        // branch-free so it vectorises; NONE saturates).
         for y in 0..h {
-            for x in 0..w {
-                let i = y * w + x;
-                if is_site(mask[i]) {
-                    self.col[i] = 0;
-                    self.col_site[i] = y as u32;
-                } else if y > 0 && self.col[i - w] != NONE {
-                    self.col[i] = self.col[i - w] + 1;
-                    self.col_site[i] = self.col_site[i - w];
+            let (before, rest) = self.col.split_at_mut(y * w);
+            let cur = &mut rest[..w];
+            let mrow = &mask[y * w..(y + 1) * w];
+            if y == 0 {
+                for (c, &m) in cur.iter_mut().zip(mrow) {
+                    *c = if is_site(m) { 0 } else { NONE };
+                }
+            } else {
+                let prev = &before[(y - 1) * w..];
+                for ((c, &m), &p) in cur.iter_mut().zip(mrow).zip(prev) {
+                    *c = if is_site(m) { 0 } else { p.saturating_add(1) };
+                }
+            }
+            if FEATURES {
+                let (sb, sr) = self.col_site.split_at_mut(y * w);
+                let scur = &mut sr[..w];
+                if y == 0 {
+                    scur.fill(0);
                 } else {
-                    self.col[i] = NONE;
+                    let sprev = &sb[(y - 1) * w..];
+                    for ((sc, &m), &sp) in scur.iter_mut().zip(mrow).zip(sprev) {
+                        *sc = if is_site(m) { y as u32 } else { sp };
+                    }
                 }
             }
         }
         for y in (0..h.saturating_sub(1)).rev() {
-            for x in 0..w {
-                let i = y * w + x;
-                let below = self.col[i + w];
-                if below != NONE && (self.col[i] == NONE || below + 1 < self.col[i]) {
-                    self.col[i] = below + 1;
-                    self.col_site[i] = self.col_site[i + w];
+            let (head, tail) = self.col.split_at_mut((y + 1) * w);
+            let cur = &mut head[y * w..];
+            let below = &tail[..w];
+            if FEATURES {
+                let (sh, st) = self.col_site.split_at_mut((y + 1) * w);
+                let scur = &mut sh[y * w..];
+                let sbelow = &st[..w];
+                for (((c, &b), sc), &sb) in
+                    cur.iter_mut().zip(below).zip(scur.iter_mut()).zip(sbelow)
+                {
+                    let nb = b.saturating_add(1);
+                    if nb < *c {
+                        *c = nb;
+                        *sc = sb;
+                    }
+                }
+            } else {
+                for (c, &b) in cur.iter_mut().zip(below) {
+                    *c = (*c).min(b.saturating_add(1));
                 }
             }
         }
@@ -104,7 +138,8 @@ impl Edt {
                 let mut s;
                 loop {
                     let p = self.v[k] as i64;
-                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64 / (2 * (qi - p)) as f64;
+                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64
+                        / (2 * (qi - p)) as f64;
                     if s <= self.z[k] {
                         // z[0] = -inf, so k > 0 here.
                         k -= 1;
@@ -132,7 +167,7 @@ impl Edt {
                 let q = self.v[k];
                 let dx = x as i64 - q as i64;
                 let d2 = dx * dx + self.f[q];
-                let site = self.col_site[row + q] as usize * w + q;
+                let site = if FEATURES { self.col_site[row + q] as usize * w + q } else { 0 };
                 emit(i, d2, site);
             }
         }
@@ -159,11 +194,21 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
     let (w, h) = (mask.width, mask.height);
     let big = far(w, h);
     let mut out: Vec<f32> = mask.data.iter().map(|&v| if v != 0 { big } else { -big }).collect();
-    let mut edt = Edt::new(w, h);
-    // Inside pixels: distance to the nearest outside pixel (sites = outside).
-    edt.run(&mask.data, false, |i, d2, _| out[i] = (d2 as f32).sqrt() - 0.5);
+    // Inside pixels: distance to the nearest outside pixel, computed in the
+    // mask's bounding box plus a 1 px ring (the nearest outside pixel of any
+    // inside pixel is in it: clamping a farther one to the ring only brings
+    // it closer).
+    if let Some(r) = bbox(mask, 1) {
+        let sub = crop(&mask.data, w, r);
+        let cw = r.width();
+        let mut edt = Edt::new(cw, r.height(), false);
+        edt.run::<false>(&sub, false, |c, d2, _| {
+            out[(r.y0 + c / cw) * w + r.x0 + c % cw] = (d2 as f32).sqrt() - 0.5
+        });
+    }
     // Outside pixels: distance to the nearest inside pixel.
-    edt.run(&mask.data, true, |i, d2, _| out[i] = 0.5 - (d2 as f32).sqrt());
+    let mut edt = Edt::new(w, h, false);
+    edt.run::<false>(&mask.data, true, |i, d2, _| out[i] = 0.5 - (d2 as f32).sqrt());
     out
 }
 
@@ -175,8 +220,14 @@ const SEARCH: i64 = 3;
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
 /// is inside), measured on the smoothed grey profile through `i` along the
 /// image axis closest to the grey gradient. `None` if no edge is found.
-#[allow(clippy::too_many_arguments)]
-fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside: bool) -> Option<f32> {
+fn boundary_sigma(
+    g16: &[u16],
+    w: usize,
+    h: usize,
+    i: usize,
+    mid16: f32,
+    inside: bool,
+) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     let at = |xx: i64, yy: i64| -> i32 {
         let xx = xx.clamp(0, w as i64 - 1) as usize;
@@ -206,7 +257,15 @@ fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside:
     for k in -SEARCH..SEARCH {
         let (ax, ay) = (x + k * ux, y + k * uy);
         let (bx, by) = (ax + ux, ay + uy);
-        if ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= w as i64 || bx >= w as i64 || ay >= h as i64 || by >= h as i64 {
+        if ax < 0
+            || ay < 0
+            || bx < 0
+            || by < 0
+            || ax >= w as i64
+            || bx >= w as i64
+            || ay >= h as i64
+            || by >= h as i64
+        {
             continue;
         }
         let a = at(ax, ay) as f32;
@@ -230,56 +289,76 @@ fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside:
 /// contrast is too low or no crossing is found.
 pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
     let mask = &seg.mask;
-    if !valid(mask) || grey.width != mask.width || grey.height != mask.height || grey.data.len() != mask.data.len() {
+    if !valid(mask)
+        || grey.width != mask.width
+        || grey.height != mask.height
+        || grey.data.len() != mask.data.len()
+    {
         return signed_distance(mask);
     }
     let (w, h) = (mask.width, mask.height);
-    let g16 = smooth16(grey);
-    let lv = local_levels(&g16, mask);
-    let bg16 = (seg.background * 16.0) as f32;
     let big = far(w, h);
     let m = &mask.data;
-    // Boundary pixels get their own sigma; the rest is filled below.
     let mut out: Vec<f32> = m.iter().map(|&v| if v != 0 { big } else { -big }).collect();
     let mut is_boundary = vec![0u8; w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let i = y * w + x;
-            let inside = m[i] != 0;
-            let mut boundary = false;
-            'n: for yy in y.saturating_sub(1)..=(y + 1).min(h - 1) {
-                for xx in x.saturating_sub(1)..=(x + 1).min(w - 1) {
-                    if (m[yy * w + xx] != 0) != inside {
-                        boundary = true;
-                        break 'n;
-                    }
+    // Boundary pixels get their own sigma; the rest is filled below. All of
+    // them, and everything the local levels read, lie in the mask's
+    // bounding box plus a margin (the whole image if the mask is empty).
+    let r = bbox(mask, WORK_MARGIN).unwrap_or(Rect { x0: 0, y0: 0, x1: w, y1: h });
+    let (cw, ch) = (r.width(), r.height());
+    let sub_grey = Grey { width: cw, height: ch, data: crop(&grey.data, w, r) };
+    let sub_mask = Mask { width: cw, height: ch, data: crop(m, w, r) };
+    let g16 = smooth16(&sub_grey);
+    let lv = local_levels(&g16, &sub_mask);
+    let global16 = (seg.background * 16.0) as f32;
+    let sm = &sub_mask.data;
+    for (k, (&c, &obj)) in lv.band.iter().zip(&lv.object16).enumerate() {
+        let c = c as usize;
+        let bg16 = lv.background_or(k, global16);
+        let (x, y) = (c % cw, c / cw);
+        let inside = sm[c] != 0;
+        let mut boundary = false;
+        'n: for yy in y.saturating_sub(1)..=(y + 1).min(ch - 1) {
+            for xx in x.saturating_sub(1)..=(x + 1).min(cw - 1) {
+                if (sm[yy * cw + xx] != 0) != inside {
+                    boundary = true;
+                    break 'n;
                 }
             }
-            if !boundary {
-                continue;
-            }
-            is_boundary[i] = 1;
-            let nominal = if inside { 0.5 } else { -0.5 };
-            let obj = lv.object16[i];
-            let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
-                boundary_sigma(&g16, w, h, i, 0.5 * (obj + bg16), inside)
-                    .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
-                    .unwrap_or(nominal)
-            } else {
-                nominal
-            };
-            out[i] = sigma;
         }
+        if !boundary {
+            continue;
+        }
+        let i = (r.y0 + y) * w + r.x0 + x;
+        is_boundary[i] = 1;
+        let nominal = if inside { 0.5 } else { -0.5 };
+        let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
+            boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside)
+                .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
+                .unwrap_or(nominal)
+        } else {
+            nominal
+        };
+        out[i] = sigma;
     }
-    let mut edt = Edt::new(w, h);
     // Sites are always boundary pixels (the nearest pixel of the other class
     // is 8-adjacent to this class), so their sigma is already in `out`.
-    edt.run(m, false, |i, d2, s| {
-        if is_boundary[i] == 0 {
-            out[i] = (d2 as f32).sqrt() + out[s];
-        }
-    });
-    edt.run(m, true, |i, d2, s| {
+    // Inside pixels: in the bounding box plus a 1 px ring, as in
+    // `signed_distance`.
+    if let Some(r) = bbox(mask, 1) {
+        let sub = crop(m, w, r);
+        let cw = r.width();
+        let full = |c: usize| (r.y0 + c / cw) * w + r.x0 + c % cw;
+        let mut edt = Edt::new(cw, r.height(), true);
+        edt.run::<true>(&sub, false, |c, d2, s| {
+            let i = full(c);
+            if is_boundary[i] == 0 {
+                out[i] = (d2 as f32).sqrt() + out[full(s)];
+            }
+        });
+    }
+    let mut edt = Edt::new(w, h, true);
+    edt.run::<true>(m, true, |i, d2, s| {
         if is_boundary[i] == 0 {
             out[i] = -(d2 as f32).sqrt() + out[s];
         }
