@@ -217,6 +217,7 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
 const SEARCH: i64 = 3;
 
 /// Signed distance from the centre of boundary pixel `i` to the 50 %
+/// Signed distance from the centre of boundary pixel `i` to the 50 %
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
 /// is inside), measured on the smoothed grey profile through `i` along the
 /// image axis closest to the grey gradient. `None` if no edge is found.
@@ -281,6 +282,72 @@ fn boundary_sigma(
     best.map(|t| -t * cosang)
 }
 
+/// Signed distance (px) from pixel `i` to the edge, from pixel coverage:
+/// along the image axis closest to the grey gradient, the edge lies where
+/// the summed coverage of the pixels crossing it says. Coverage is
+/// (grey - background) / (object grey at the edge), the object grey being
+/// extrapolated from the first two inside pixels: under frontal light the
+/// brightness falls steeply towards the silhouette (the surface turns away),
+/// so a level read deeper inside puts the edge too far in.
+#[allow(clippy::too_many_arguments)]
+fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: usize, bg: f32, noise: f32) -> Option<f32> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    let at16 = |xx: i64, yy: i64| -> i32 {
+        let xx = xx.clamp(0, w as i64 - 1) as usize;
+        let yy = yy.clamp(0, h as i64 - 1) as usize;
+        g16[yy * w + xx] as i32
+    };
+    let gx = (at16(x + 1, y - 1) + 2 * at16(x + 1, y) + at16(x + 1, y + 1))
+        - (at16(x - 1, y - 1) + 2 * at16(x - 1, y) + at16(x - 1, y + 1));
+    let gy = (at16(x - 1, y + 1) + 2 * at16(x, y + 1) + at16(x + 1, y + 1))
+        - (at16(x - 1, y - 1) + 2 * at16(x, y - 1) + at16(x + 1, y - 1));
+    if gx == 0 && gy == 0 {
+        return None;
+    }
+    let (fx, fy) = (gx as f32, gy as f32);
+    let norm = (fx * fx + fy * fy).sqrt();
+    let (ux, uy, cosang) = if gx.abs() >= gy.abs() {
+        (gx.signum() as i64, 0i64, fx.abs() / norm)
+    } else {
+        (0i64, gy.signum() as i64, fy.abs() / norm)
+    };
+    let inb = |k: i64| -> Option<usize> {
+        let (xx, yy) = (x + k * ux, y + k * uy);
+        (xx >= 0 && yy >= 0 && xx < w as i64 && yy < h as i64).then(|| yy as usize * w + xx as usize)
+    };
+    let is_in = |k: i64| inb(k).is_some_and(|j| mask[j] != 0);
+    let g = |k: i64| -> Option<f32> { inb(k).map(|j| grey[j] as f32) };
+    // p: the outermost pixel with object signal, just outside or at the
+    // mask's edge; q = p + 1 must be inside.
+    let signal = (3.0 * noise).max(2.0);
+    let mut p = None;
+    for k in -SEARCH..SEARCH {
+        if g(k)? - bg > signal && is_in(k + 1) {
+            p = Some(k);
+            break;
+        }
+    }
+    let p = p?;
+    let gq = g(p + 1)?;
+    let gq2 = g(p + 2).unwrap_or(gq);
+    // Object grey at the edge: the next pixel in, stepped half a pixel back
+    // along the shading ramp.
+    let edge_level = gq - 0.5 * (gq2 - gq).max(0.0);
+    let span = edge_level - bg;
+    if span < MIN_LOCAL_CONTRAST {
+        return None;
+    }
+    // Only for sharp edges: a ramp of partial pixels means blur.
+    if g(p - 1).is_none_or(|v| v - bg > (0.05 * span).max(signal)) {
+        return None;
+    }
+    let alpha = ((g(p)? - bg) / span).clamp(0.0, 1.0);
+    // Edge position along u, relative to this pixel's centre.
+    let e = p as f32 + 0.5 - alpha;
+    Some(-e * cosang)
+}
+
+
 /// Sub-pixel signed distance: as [`signed_distance`], but every boundary
 /// pixel's distance to the edge is measured where the smoothed grey crosses
 /// the local midpoint between the background level and the local object
@@ -333,7 +400,10 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
         is_boundary[i] = 1;
         let nominal = if inside { 0.5 } else { -0.5 };
         let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
-            boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside)
+            // A sharp edge (one partial pixel, then the object) is placed by
+            // that pixel's coverage; a blurred one at the local midpoint.
+            coverage_sigma(&g16, &sub_grey.data, sm, cw, ch, c, bg16 / 16.0, seg.noise as f32)
+                .or_else(|| boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside))
                 .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
                 .unwrap_or(nominal)
         } else {
