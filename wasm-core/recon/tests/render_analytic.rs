@@ -385,3 +385,20 @@ fn side_light_leaves_the_far_side_in_shade_above_the_background() {
 fn cam_row(c: &Camera, pose: &ViewPose, y: f64) -> usize {
     c.project([0.0, y, 0.0], pose).v as usize
 }
+
+#[test]
+fn sensor_noise_has_the_requested_sigma_and_no_bias() {
+    let mut s = RenderSettings::new(pinhole(0.0, 0.0));
+    s.noise_sigma = 3.0;
+    s.background = 40.0;
+    // Nothing in view: the photo is background plus noise.
+    let solid = Solid::Cylinder(Cylinder { radius: 1.0, height: 1.0, centre_xz: [5000.0, 0.0] });
+    let g = render_view(&solid, &s, 0);
+    let n = g.data.len() as f64;
+    let mean = g.data.iter().map(|&v| v as f64).sum::<f64>() / n;
+    let var = g.data.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / n;
+    // Rounding to integers adds 1/12 to the variance.
+    assert!((mean - 40.0).abs() < 0.05, "mean {mean}");
+    assert!((var - 9.0 - 1.0 / 12.0).abs() < 0.3, "variance {var}");
+    assert!((recon::render::inverse_normal_cdf(0.975) - 1.959_963_985).abs() < 1e-8);
+}

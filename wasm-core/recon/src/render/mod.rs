@@ -385,17 +385,79 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
 }
 
 /// Render one photo (grey, 8 bit): shading, blur, then seeded sensor noise.
+/// The noise of row j depends only on (seed, view, j), so the photo is the
+/// same whatever the thread count.
 pub fn render_view(solid: &Solid, s: &RenderSettings, view: usize) -> Grey {
     let img = render_view_f32(solid, s, view);
-    let mut rng = Rng::new(s.seed ^ (view as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    let data = img
-        .iter()
-        .map(|&v| {
-            let n = if s.noise_sigma > 0.0 { s.noise_sigma * rng.gauss() } else { 0.0 };
-            (v as f64 + n).round().clamp(0.0, 255.0) as u8
-        })
-        .collect();
-    Grey { width: s.camera.width, height: s.camera.height, data }
+    let (w, h) = (s.camera.width, s.camera.height);
+    let mut data = vec![0u8; w * h];
+    let table = gauss_table();
+    let sigma = s.noise_sigma as f32;
+    let threads = if s.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { s.threads }
+        .clamp(1, 64);
+    let rows_per = h.div_ceil(threads).max(1);
+    std::thread::scope(|sc| {
+        for (ci, chunk) in data.chunks_mut(rows_per * w).enumerate() {
+            let img = &img;
+            sc.spawn(move || {
+                for (k, row) in chunk.chunks_mut(w).enumerate() {
+                    let j = ci * rows_per + k;
+                    let src = &img[j * w..(j + 1) * w];
+                    if sigma > 0.0 {
+                        let mut rng = Rng::new(
+                            s.seed
+                                ^ (view as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                                ^ (j as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F),
+                        );
+                        let mut bits = 0u64;
+                        for (i, px) in row.iter_mut().enumerate() {
+                            if i % 4 == 0 {
+                                bits = rng.next_u64();
+                            }
+                            let n = table[(bits & 0xFFFF) as usize];
+                            bits >>= 16;
+                            *px = (src[i] + sigma * n).round().clamp(0.0, 255.0) as u8;
+                        }
+                    } else {
+                        for (px, &v) in row.iter_mut().zip(src) {
+                            *px = v.round().clamp(0.0, 255.0) as u8;
+                        }
+                    }
+                }
+            });
+        }
+    });
+    Grey { width: w, height: h, data }
+}
+
+/// Standard normal quantiles at (i + 0.5) / 65536: a 16-bit random index
+/// gives a Gaussian sample (tails cut at 4.3 sigma), much faster than
+/// Box-Muller for 12-megapixel photos.
+fn gauss_table() -> &'static [f32] {
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| (0..65536).map(|i| inverse_normal_cdf((i as f64 + 0.5) / 65536.0) as f32).collect())
+}
+
+/// Acklam's rational approximation (relative error < 1.2e-9).
+pub fn inverse_normal_cdf(p: f64) -> f64 {
+    const A: [f64; 6] = [-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02, 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00];
+    const B: [f64; 5] = [-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02, 6.680131188771972e+01, -1.328068155288572e+01];
+    const C: [f64; 6] = [-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00, -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00];
+    const D: [f64; 4] = [7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00];
+    let p_low = 0.02425;
+    let x = if p < p_low {
+        let q = (-2.0 * p.ln()).sqrt();
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    } else if p <= 1.0 - p_low {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+    } else {
+        let q = (-2.0 * (1.0 - p).ln()).sqrt();
+        -(((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    x
 }
 
 /// Separable Gaussian blur, edges clamped.

@@ -96,9 +96,14 @@ pub fn truth(solid: &Solid, levels_mm: &[f64]) -> Result<Truth> {
     Ok(Truth { height_mm: height, volume_mm3: volume, volume_ml: volume / 1000.0, levels })
 }
 
-/// A plane section of the closed mesh at height y, via `recon::measure`.
-fn mesh_level(_mesh: &crate::grid::Mesh, _y: f64) -> Option<LevelTruth> {
-    // recon::measure::section is still a stub on branch `mesh`; wired up when
-    // it lands.
-    None
+/// A plane section of the closed mesh at height y, via `recon::measure`
+/// (circumference: perimeter of the outer contour; area: outer minus holes).
+fn mesh_level(mesh: &crate::grid::Mesh, y: f64) -> Option<LevelTruth> {
+    crate::measure::section(mesh, y).map(|s| LevelTruth {
+        height_mm: s.height_mm,
+        circumference_mm: s.circumference_mm,
+        area_mm2: s.area_mm2,
+        width_a_mm: s.width_a_mm,
+        width_b_mm: s.width_b_mm,
+    })
 }
