@@ -402,3 +402,31 @@ fn sensor_noise_has_the_requested_sigma_and_no_bias() {
     assert!((var - 9.0 - 1.0 / 12.0).abs() < 0.3, "variance {var}");
     assert!((recon::render::inverse_normal_cdf(0.975) - 1.959_963_985).abs() < 1e-8);
 }
+
+#[test]
+fn the_visibility_rasteriser_gives_the_same_photo_as_one_ray_per_pixel() {
+    // A non-convex closed mesh (two frustums side by side, one in front of
+    // the other in some views) under perspective with offset and tilt, and
+    // orthographic too.
+    let mut a = frustum_mesh(40.0, 25.0, 180.0, 96);
+    let b = frustum_mesh(30.0, 30.0, 120.0, 64);
+    let off = a.positions.len() as u32;
+    a.positions.extend(b.positions.iter().map(|p| [p[0] + 45.0, p[1], p[2] + 30.0]));
+    a.triangles.extend(b.triangles.iter().map(|t| [t[0] + off, t[1] + off, t[2] + off]));
+    let solid = Solid::Mesh(MeshSolid::new(a));
+    let ortho = Camera { projection: Projection::Orthographic { mm_per_px: 1.1 }, ..pinhole(4.0, 0.6) };
+    for cam in [pinhole(4.0, 0.6), ortho] {
+        let mut s = RenderSettings::new(cam);
+        s.light = Light::side(-1.0);
+        for view in [0, 2, 5] {
+            s.raster = true;
+            let fast = render_view_f32(&solid, &s, view);
+            s.raster = false;
+            let slow = render_view_f32(&solid, &s, view);
+            let differ = fast.iter().zip(&slow).filter(|(x, y)| (*x - *y).abs() > 1e-3).count();
+            let on: usize = slow.iter().filter(|&&v| v > 13.0).count();
+            assert!(on > 2000, "view {view}: the solid is in the photo");
+            assert!(differ <= on / 2000, "view {view}: {differ} of {on} pixels differ");
+        }
+    }
+}

@@ -140,17 +140,28 @@ fn time_a_12_megapixel_photo_of_the_mean_limb() {
                 s.supersample = ss;
                 s.threads = threads;
                 s.noise_sigma = 3.0;
+                let c0 = cpu_seconds();
                 let t1 = std::time::Instant::now();
                 let f = recon::render::render_view_f32(&solid, &s, 1);
                 let trace = t1.elapsed().as_secs_f64();
+                let cpu_trace = cpu_seconds() - c0;
                 drop(f);
                 let t1 = std::time::Instant::now();
                 let g = render_view(&solid, &s, 1);
                 let secs = t1.elapsed().as_secs_f64();
-                eprint!("(trace {trace:.3} s) ");
+                eprint!("(trace {trace:.3} s wall, {cpu_trace:.2} s CPU) ");
                 let lit = g.data.iter().filter(|&&v| v > 20).count();
                 eprintln!("{n} triangles (BVH {build:.3} s), supersample {ss}, {threads} threads: {secs:.3} s per 12 MP photo, {:.1}% of pixels on the limb", 100.0 * lit as f64 / g.data.len() as f64);
             }
         }
     }
+}
+
+/// CPU seconds used by this process so far (Linux; 0 elsewhere).
+fn cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else { return 0.0 };
+    let Some(rest) = stat.rsplit(')').next() else { return 0.0 };
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
+    (ticks(11) + ticks(12)) / 100.0
 }

@@ -20,6 +20,7 @@
 
 pub mod bvh;
 pub mod encode;
+pub mod raster;
 pub mod shapes;
 pub mod solid;
 pub mod truth;
@@ -161,6 +162,11 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Worker threads (0 = all cores).
     pub threads: usize,
+    /// Meshes: find the surface at pixel centres with the visibility
+    /// rasteriser (same answer as one ray per pixel, up to rounding, and ~10x
+    /// faster); silhouette pixels are always supersampled with rays. False:
+    /// one ray per pixel everywhere.
+    pub raster: bool,
 }
 
 impl RenderSettings {
@@ -181,6 +187,7 @@ impl RenderSettings {
             noise_sigma: 0.0,
             seed: 1,
             threads: 0,
+            raster: true,
         }
     }
 
@@ -300,6 +307,31 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
     // Pass 1: pixel centres. NaN marks background.
     let mut centre = vec![f32::NAN; bw * bh];
     let rows_per = bh.div_ceil(threads * 4).max(1);
+    let visible = match (solid, s.raster) {
+        (Solid::Mesh(m), true) => raster::visible_triangles(m, cam, &pose, (x0, y0, bw, bh), threads),
+        _ => None,
+    };
+    let normals: Vec<[f64; 3]> = match (&visible, solid) {
+        (Some(_), Solid::Mesh(m)) => m
+            .mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let p = |i: u32| {
+                    let q = m.mesh.positions[i as usize];
+                    [q[0] as f64, q[1] as f64, q[2] as f64]
+                };
+                let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+                shapes::normalize(shapes::cross(shapes::sub(b, a), shapes::sub(c, a)))
+            })
+            .collect(),
+        _ => Vec::new(),
+    };
+    let lambert = |n: [f64; 3], d: [f64; 3]| -> f32 {
+        let n = if shapes::dot(n, d) > 0.0 { [-n[0], -n[1], -n[2]] } else { n };
+        let lam = shapes::dot(n, l).max(0.0);
+        (255.0 * s.albedo * (s.ambient + (1.0 - s.ambient) * lam)) as f32
+    };
     let chunks: Vec<_> = centre.chunks_mut(rows_per * bw).enumerate().collect();
     let next = std::sync::Mutex::new(chunks.into_iter());
     std::thread::scope(|sc| {
@@ -311,9 +343,21 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
                 };
                 let Some((ci, chunk)) = job else { break };
                 for (k, px) in chunk.iter_mut().enumerate() {
-                    let j = y0 + ci * rows_per + k / bw;
-                    let i = x0 + k % bw;
-                    *px = shade(i as f64 + 0.5, j as f64 + 0.5).unwrap_or(f32::NAN);
+                    let jj = ci * rows_per + k / bw;
+                    let ii = k % bw;
+                    let (u, v) = ((x0 + ii) as f64 + 0.5, (y0 + jj) as f64 + 0.5);
+                    *px = match &visible {
+                        Some(ids) => {
+                            let id = ids[jj * bw + ii];
+                            if id == u32::MAX {
+                                f32::NAN
+                            } else {
+                                let (_, d) = cam.ray(u, v, &pose);
+                                lambert(normals[id as usize], d)
+                            }
+                        }
+                        None => shade(u, v).unwrap_or(f32::NAN),
+                    };
                 }
             });
         }
