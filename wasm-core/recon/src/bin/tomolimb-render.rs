@@ -276,6 +276,14 @@ fn run(args: &[String]) -> Result<String, Fail> {
     let focal_35 = focal_px.map(|f| focal_35mm_from_px(f, width, height));
     let exif_35 = focal_35.map(|f| f.round().clamp(1.0, 65535.0) as u16);
     let info = ExifInfo { orientation: orientation as u16, focal_35mm: exif_35 };
+    if let (Some(f), Some(e)) = (focal_px, exif_35) {
+        let back = focal_px_from_35mm(e as f64, width, height);
+        if (back / f - 1.0).abs() > 1e-3 {
+            eprintln!(
+                "tomolimb-render: note: EXIF holds whole millimetres, so the photos say {e} mm (focal {back:.1} px) for the {f:.1} px rendered; truth.json has both (use --focal-35mm for an exact EXIF focal length)"
+            );
+        }
+    }
 
     let t = truth(&solid, &levels)?;
     std::fs::create_dir_all(&out).map_err(|e| Fail::Input(format!("{}: cannot be created ({e})", out.display())))?;
