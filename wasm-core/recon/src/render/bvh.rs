@@ -29,6 +29,8 @@ struct Tri {
 pub struct Bvh {
     nodes: Vec<Node>,
     tris: Vec<Tri>,
+    /// Original triangle index of each sorted slot.
+    order: Vec<u32>,
     pub min: [f64; 3],
     pub max: [f64; 3],
 }
@@ -66,11 +68,21 @@ impl Bvh {
         }
         let sorted: Vec<Tri> = order.iter().map(|&i| tris[i as usize]).collect();
         let (min, max) = nodes.first().map_or(([0.0; 3], [0.0; 3]), |n| (n.min, n.max));
-        Bvh { nodes, tris: sorted, min, max }
+        Bvh { nodes, tris: sorted, order, min, max }
     }
 
-    /// Nearest hit of the ray (o, d) with d a unit vector.
+    /// Nearest hit of the ray (o, d) with d a unit vector; the normal is the
+    /// triangle's (right-hand rule, outward for an outward mesh).
     pub fn intersect(&self, o: [f64; 3], d: [f64; 3]) -> Option<Hit> {
+        self.intersect_slot(o, d).map(|(t, i)| Hit { t, normal: self.tris[i].n })
+    }
+
+    /// Nearest hit: distance and the index of the triangle in the mesh.
+    pub fn intersect_id(&self, o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
+        self.intersect_slot(o, d).map(|(t, i)| (t, self.order[i] as usize))
+    }
+
+    fn intersect_slot(&self, o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
         if self.nodes.is_empty() {
             return None;
         }
@@ -124,7 +136,7 @@ impl Bvh {
             // Pop, skipping nodes now farther than the best hit.
             loop {
                 if sp == 0 {
-                    return best.map(|i| Hit { t: best_t, normal: self.tris[i].n });
+                    return best.map(|i| (best_t, i));
                 }
                 sp -= 1;
                 let c = stack[sp] as usize;

@@ -35,13 +35,117 @@ pub use shapes::{Cylinder, Ellipsoid, Frustum, Hit};
 pub struct MeshSolid {
     pub mesh: Mesh,
     pub bvh: bvh::Bvh,
+    /// Unit shading normal at each corner of each triangle (area-weighted
+    /// over neighbours within 60 degrees: smooth skin, sharp cap rim).
+    pub corner_normals: Vec<[[f64; 3]; 3]>,
+    /// Shade with normals interpolated across triangles (a smooth limb, no
+    /// facets); false: flat triangle normals. Silhouettes are the same.
+    pub smooth: bool,
 }
 
 impl MeshSolid {
     pub fn new(mesh: Mesh) -> Self {
         let bvh = bvh::Bvh::build(&mesh);
-        MeshSolid { mesh, bvh }
+        // Per-corner normals: area-weighted over the triangles around the
+        // vertex that lie within 60 degrees of this one, so creases (the cap
+        // rim) stay sharp.
+        let nv = mesh.positions.len();
+        let face: Vec<[f64; 3]> = mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let (a, b, c) = (self_p(&mesh, t[0]), self_p(&mesh, t[1]), self_p(&mesh, t[2]));
+                shapes::cross(shapes::sub(b, a), shapes::sub(c, a))
+            })
+            .collect();
+        let mut start = vec![0usize; nv + 1];
+        for t in &mesh.triangles {
+            for &i in t {
+                if (i as usize) < nv {
+                    start[i as usize + 1] += 1;
+                }
+            }
+        }
+        for i in 0..nv {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut around = vec![0u32; start[nv]];
+        for (f, t) in mesh.triangles.iter().enumerate() {
+            for &i in t {
+                if (i as usize) < nv {
+                    around[fill[i as usize]] = f as u32;
+                    fill[i as usize] += 1;
+                }
+            }
+        }
+        let cos_crease = 0.5;
+        let corner_normals = mesh
+            .triangles
+            .iter()
+            .enumerate()
+            .map(|(f, t)| {
+                let nf = shapes::normalize(face[f]);
+                t.map(|i| {
+                    let i = i as usize;
+                    if i >= nv {
+                        return nf;
+                    }
+                    let mut acc = [0.0; 3];
+                    for &g in &around[start[i]..start[i + 1]] {
+                        let ng = face[g as usize];
+                        if shapes::dot(shapes::normalize(ng), nf) >= cos_crease {
+                            for k in 0..3 {
+                                acc[k] += ng[k];
+                            }
+                        }
+                    }
+                    let n = shapes::normalize(acc);
+                    if shapes::dot(n, n) > 0.5 { n } else { nf }
+                })
+            })
+            .collect();
+        MeshSolid { mesh, bvh, corner_normals, smooth: true }
     }
+
+    /// Shading normal where the ray (o, d) meets triangle `tri`, turned
+    /// towards the ray's origin by the triangle's own facing.
+    pub fn shading_normal(&self, tri: usize, o: [f64; 3], d: [f64; 3]) -> [f64; 3] {
+        let Some(t) = self.mesh.triangles.get(tri) else { return [0.0, 1.0, 0.0] };
+        let (a, b, c) = (self_p(&self.mesh, t[0]), self_p(&self.mesh, t[1]), self_p(&self.mesh, t[2]));
+        let (e1, e2) = (shapes::sub(b, a), shapes::sub(c, a));
+        let face = shapes::normalize(shapes::cross(e1, e2));
+        let sign = if shapes::dot(face, d) > 0.0 { -1.0 } else { 1.0 };
+        if !self.smooth {
+            return [sign * face[0], sign * face[1], sign * face[2]];
+        }
+        // Barycentric coordinates of the hit (Moller-Trumbore), clamped.
+        let p = shapes::cross(d, e2);
+        let det = shapes::dot(e1, p);
+        let (mut u, mut v) = (1.0 / 3.0, 1.0 / 3.0);
+        if det.abs() > 1e-18 {
+            let sv = shapes::sub(o, a);
+            u = (shapes::dot(sv, p) / det).clamp(0.0, 1.0);
+            let q = shapes::cross(sv, e1);
+            v = (shapes::dot(d, q) / det).clamp(0.0, 1.0 - u);
+        }
+        let w = 1.0 - u - v;
+        let [n0, n1, n2] = self.corner_normals.get(tri).copied().unwrap_or([face; 3]);
+        let n = shapes::normalize([
+            w * n0[0] + u * n1[0] + v * n2[0],
+            w * n0[1] + u * n1[1] + v * n2[1],
+            w * n0[2] + u * n1[2] + v * n2[2],
+        ]);
+        if !(shapes::dot(n, n) > 0.5) {
+            return [sign * face[0], sign * face[1], sign * face[2]];
+        }
+        [sign * n[0], sign * n[1], sign * n[2]]
+    }
+}
+
+fn self_p(m: &Mesh, i: u32) -> [f64; 3] {
+    let q = m.positions.get(i as usize).copied().unwrap_or([0.0; 3]);
+    [q[0] as f64, q[1] as f64, q[2] as f64]
 }
 
 /// A solid standing on the turntable, in the turntable frame at view 0.
@@ -55,12 +159,14 @@ pub enum Solid {
 
 impl Solid {
     /// Nearest hit of the ray (origin, unit direction), turntable frame.
+    /// Analytic solids: the exact outward normal. Meshes: the shading normal
+    /// (see [`MeshSolid::shading_normal`]), already facing the ray origin.
     pub fn intersect(&self, o: [f64; 3], d: [f64; 3]) -> Option<Hit> {
         match self {
             Solid::Cylinder(c) => c.as_frustum().intersect(o, d),
             Solid::Frustum(f) => f.intersect(o, d),
             Solid::Ellipsoid(e) => e.intersect(o, d),
-            Solid::Mesh(m) => m.bvh.intersect(o, d),
+            Solid::Mesh(m) => m.bvh.intersect_id(o, d).map(|(t, id)| Hit { t, normal: m.shading_normal(id, o, d) }),
         }
     }
 
@@ -292,11 +398,13 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
     }
     .clamp(1, 64);
 
+    let is_mesh = matches!(solid, Solid::Mesh(_));
     let shade = |u: f64, v: f64| -> Option<f32> {
         let (o, d) = cam.ray(u, v, &pose);
         solid.intersect(o, d).map(|hit| {
             let mut n = hit.normal;
-            if shapes::dot(n, d) > 0.0 {
+            // Mesh shading normals already face the camera (by their triangle).
+            if !is_mesh && shapes::dot(n, d) > 0.0 {
                 n = [-n[0], -n[1], -n[2]];
             }
             let lam = shapes::dot(n, l).max(0.0);
@@ -311,24 +419,7 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
         (Solid::Mesh(m), true) => raster::visible_triangles(m, cam, &pose, (x0, y0, bw, bh), threads),
         _ => None,
     };
-    let normals: Vec<[f64; 3]> = match (&visible, solid) {
-        (Some(_), Solid::Mesh(m)) => m
-            .mesh
-            .triangles
-            .iter()
-            .map(|t| {
-                let p = |i: u32| {
-                    let q = m.mesh.positions[i as usize];
-                    [q[0] as f64, q[1] as f64, q[2] as f64]
-                };
-                let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
-                shapes::normalize(shapes::cross(shapes::sub(b, a), shapes::sub(c, a)))
-            })
-            .collect(),
-        _ => Vec::new(),
-    };
-    let lambert = |n: [f64; 3], d: [f64; 3]| -> f32 {
-        let n = if shapes::dot(n, d) > 0.0 { [-n[0], -n[1], -n[2]] } else { n };
+    let lambert = |n: [f64; 3]| -> f32 {
         let lam = shapes::dot(n, l).max(0.0);
         (255.0 * s.albedo * (s.ambient + (1.0 - s.ambient) * lam)) as f32
     };
@@ -346,17 +437,17 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
                     let jj = ci * rows_per + k / bw;
                     let ii = k % bw;
                     let (u, v) = ((x0 + ii) as f64 + 0.5, (y0 + jj) as f64 + 0.5);
-                    *px = match &visible {
-                        Some(ids) => {
+                    *px = match (&visible, solid) {
+                        (Some(ids), Solid::Mesh(m)) => {
                             let id = ids[jj * bw + ii];
                             if id == u32::MAX {
                                 f32::NAN
                             } else {
-                                let (_, d) = cam.ray(u, v, &pose);
-                                lambert(normals[id as usize], d)
+                                let (o, d) = cam.ray(u, v, &pose);
+                                lambert(m.shading_normal(id as usize, o, d))
                             }
                         }
-                        None => shade(u, v).unwrap_or(f32::NAN),
+                        _ => shade(u, v).unwrap_or(f32::NAN),
                     };
                 }
             });
