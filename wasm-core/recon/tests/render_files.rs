@@ -154,3 +154,37 @@ fn pillow_reads_the_exif_and_transposes_to_the_upright_photo() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn colour_photos_are_the_grey_photo_tinted_and_keep_their_exif() {
+    use recon::render::encode::{encode_jpeg_photo, encode_png_photo, Photo};
+    use recon::render::{render_view_rgb, tint};
+    let cam = Camera {
+        width: 320,
+        height: 240,
+        projection: Projection::Pinhole { focal_px: 300.0, distance_mm: 750.0 },
+        camera_height_mm: 120.0,
+        axis_offset_mm: 0.0,
+        axis_tilt_rad: 0.0,
+    };
+    let s = RenderSettings::new(cam);
+    let solid = Solid::Frustum(Frustum::new(55.0, 30.0, 230.0));
+    let g = render_view(&solid, &s, 0);
+    let c = render_view_rgb(&solid, &s, 0, tint::SKIN);
+    let luma = 0.299 * tint::SKIN[0] + 0.587 * tint::SKIN[1] + 0.114 * tint::SKIN[2];
+    let mut worst = 0.0f64;
+    for (i, &gv) in g.data.iter().enumerate() {
+        let y = 0.299 * c.data[3 * i] as f64 + 0.587 * c.data[3 * i + 1] as f64 + 0.114 * c.data[3 * i + 2] as f64;
+        let expect = s.background + (gv as f64 - s.background) * luma;
+        worst = worst.max((y - expect).abs());
+    }
+    assert!(worst < 1.5, "BT.601 grey of the colour photo differs by {worst}");
+    let info = ExifInfo { orientation: 8, focal_35mm: Some(27) };
+    let j = encode_jpeg_photo(Photo::Rgb(&c), 90, &info).unwrap();
+    assert_eq!(jpeg_exif(&j), (Some(8), Some(27)));
+    let d = image::load_from_memory(&j).unwrap();
+    assert_eq!((d.width(), d.height(), d.color().channel_count()), (240, 320, 3));
+    let p = encode_png_photo(Photo::Rgb(&c), &info).unwrap();
+    let d = image::load_from_memory(&p).unwrap().rotate270().to_rgb8();
+    assert_eq!(d.as_raw(), &c.data);
+}

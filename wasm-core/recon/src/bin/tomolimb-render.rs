@@ -3,10 +3,10 @@
 
 use recon::camera::{focal_px_from_35mm, Camera, Direction, Projection};
 use recon::error::ReconError;
-use recon::render::encode::{encode_jpeg, encode_png, focal_35mm_from_px, ExifInfo};
+use recon::render::encode::{encode_jpeg, encode_jpeg_photo, encode_png, encode_png_photo, focal_35mm_from_px, ExifInfo, Photo};
 use recon::render::solid::{prepare_limb, PrepareOptions};
 use recon::render::truth::{truth, Truth};
-use recon::render::{render_view, Cylinder, Ellipsoid, Frustum, Light, RenderSettings, Solid};
+use recon::render::{render_view, render_view_rgb, tint, Cylinder, Ellipsoid, Frustum, Light, RenderSettings, Solid};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -16,7 +16,7 @@ const USAGE: &str = "usage: tomolimb-render (--shape cylinder:r=50,h=300[,x=,z=]
     [--focal-px F | --focal-35mm F35 (default 28) | --mm-per-px M (at the axis)] [--width 4000] [--height 3000]
     [--axis-offset-mm 0] [--tilt-deg 0] [--direction ccw|cw] [--light front|side|left|right] [--ambient 0.15] [--albedo 0.8]
     [--background 12] [--noise 0] [--blur 0] [--supersample 2] [--format jpg|png] [--quality 90] [--orientation 1|6|8]
-    [--levels-mm 20,40,...] [--seed 1] [--threads 0] --out DIR";
+    [--colour grey|plaster|skin] [--levels-mm 20,40,...] [--seed 1] [--threads 0] --out DIR";
 
 enum Fail {
     Usage(String),
@@ -59,7 +59,7 @@ const FLAGS: &[&str] = &[
     "shape", "stl", "scale-mm", "margin-mm", "yaw-deg", "views", "distance-mm", "camera-height-mm", "focal-px",
     "focal-35mm", "mm-per-px", "width", "height", "axis-offset-mm", "tilt-deg", "direction", "light", "ambient",
     "albedo", "background", "noise", "blur", "supersample", "format", "quality", "orientation", "levels-mm", "seed",
-    "threads", "out",
+    "threads", "out", "colour",
 ];
 
 fn parse_args(args: &[String]) -> Result<(HashMap<String, String>, bool), Fail> {
@@ -257,6 +257,13 @@ fn run(args: &[String]) -> Result<String, Fail> {
     if ![1, 6, 8].contains(&orientation) {
         return Err(Fail::Usage("--orientation must be 1, 6 or 8".into()));
     }
+    let colour_name = m.get("colour").cloned().unwrap_or_else(|| "grey".into());
+    let colour = match colour_name.as_str() {
+        "grey" | "gray" => None,
+        "plaster" => Some(tint::PLASTER),
+        "skin" => Some(tint::SKIN),
+        other => return Err(Fail::Usage(format!("--colour: '{other}' is not grey, plaster or skin"))),
+    };
     let levels: Vec<f64> = match m.get("levels-mm") {
         None => {
             // Every 20 mm up to the top.
@@ -306,8 +313,20 @@ fn run(args: &[String]) -> Result<String, Fail> {
                 if k >= one.views {
                     break;
                 }
-                let img = render_view(&solid, &one, k);
-                let bytes = if format == "jpg" { encode_jpeg(&img, quality as u8, &info) } else { encode_png(&img, &info) };
+                let bytes = match colour {
+                    None => {
+                        let img = render_view(&solid, &one, k);
+                        if format == "jpg" { encode_jpeg(&img, quality as u8, &info) } else { encode_png(&img, &info) }
+                    }
+                    Some(t) => {
+                        let img = render_view_rgb(&solid, &one, k, t);
+                        if format == "jpg" {
+                            encode_jpeg_photo(Photo::Rgb(&img), quality as u8, &info)
+                        } else {
+                            encode_png_photo(Photo::Rgb(&img), &info)
+                        }
+                    }
+                };
                 let path = out.join(&names[k]);
                 let res = bytes
                     .map_err(Fail::from)
@@ -328,7 +347,7 @@ fn run(args: &[String]) -> Result<String, Fail> {
     }
     let secs = start.elapsed().as_secs_f64();
 
-    let json = truth_json(&t, &s, &source, focal_px, focal_35, exif_35, tilt_deg, &light_name, &format, quality, orientation, &names);
+    let json = truth_json(&t, &s, &source, focal_px, focal_35, exif_35, tilt_deg, &light_name, &colour_name, &format, quality, orientation, &names);
     let tp = out.join("truth.json");
     std::fs::write(&tp, json).map_err(|e| Fail::Input(format!("{}: cannot be written ({e})", tp.display())))?;
     Ok(format!(
@@ -376,6 +395,7 @@ fn truth_json(
     exif_35: Option<u16>,
     tilt_deg: f64,
     light: &str,
+    colour: &str,
     format: &str,
     quality: usize,
     orientation: usize,
@@ -404,7 +424,7 @@ fn truth_json(
 \"calibration\": {{\n    \"projection\": {},\n    \"distance_mm\": {},\n    \"camera_height_mm\": {},\n    \"focal_px\": {},\n    \
 \"focal_35mm\": {},\n    \"exif_focal_35mm\": {},\n    \"focal_px_from_exif\": {},\n    \"views\": {},\n    \"direction\": {},\n    \
 \"axis_offset_mm\": {},\n    \"tilt_deg\": {},\n    \"width\": {},\n    \"height\": {},\n    \"mm_per_px\": {}\n  }},\n  \
-\"render\": {{\"light\": {}, \"ambient\": {}, \"albedo\": {}, \"background\": {}, \"noise\": {}, \"blur_px\": {}, \"supersample\": {}, \
+\"render\": {{\"light\": {}, \"colour\": {}, \"ambient\": {}, \"albedo\": {}, \"background\": {}, \"noise\": {}, \"blur_px\": {}, \"supersample\": {}, \
 \"seed\": {}, \"format\": {}, \"quality\": {}, \"orientation\": {}}},\n  \"files\": [{}]\n}}\n",
         jstr(source),
         jnum(t.height_mm),
@@ -426,6 +446,7 @@ fn truth_json(
         c.height,
         jnum(c.mm_per_px_at_axis()),
         jstr(light),
+        jstr(colour),
         jnum(s.ambient),
         jnum(s.albedo),
         jnum(s.background),

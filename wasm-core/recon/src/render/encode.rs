@@ -5,6 +5,7 @@
 
 use crate::error::{ReconError, Result};
 use crate::grid::Grey;
+use super::Rgb;
 use image::ImageEncoder;
 
 /// CIPA DC-008 diagonal of the 36 x 24 mm frame.
@@ -59,22 +60,45 @@ pub fn tiff_block(info: &ExifInfo) -> Vec<u8> {
     t
 }
 
+/// Pixels to encode: grey or RGB, upright.
+#[derive(Clone, Copy, Debug)]
+pub enum Photo<'a> {
+    Grey(&'a Grey),
+    Rgb(&'a Rgb),
+}
+
+impl Photo<'_> {
+    fn parts(&self) -> (usize, usize, usize, &[u8]) {
+        match self {
+            Photo::Grey(g) => (g.width, g.height, 1, &g.data),
+            Photo::Rgb(c) => (c.width, c.height, 3, &c.data),
+        }
+    }
+}
+
 /// Rotate the upright image so that a viewer applying `orientation` shows it
 /// upright again (6: stored turned 90° counter-clockwise; 8: clockwise).
 pub fn store_rotated(img: &Grey, orientation: u16) -> Result<Grey> {
-    let (w, h) = (img.width, img.height);
+    let (w, h, data) = rotate_pixels(Photo::Grey(img), orientation)?;
+    Ok(Grey { width: w, height: h, data })
+}
+
+/// (stored width, stored height, pixels) for an orientation.
+fn rotate_pixels(photo: Photo<'_>, orientation: u16) -> Result<(usize, usize, Vec<u8>)> {
+    let (w, h, ch, src) = photo.parts();
     match orientation {
-        1 => Ok(img.clone()),
+        1 => Ok((w, h, src.to_vec())),
         6 | 8 => {
-            let mut out = Grey::new(h, w);
+            let mut out = vec![0u8; w * h * ch];
             for y in 0..h {
                 for x in 0..w {
                     // Stored pixel (sx, sy) in an h-wide, w-high image.
                     let (sx, sy) = if orientation == 6 { (y, w - 1 - x) } else { (h - 1 - y, x) };
-                    out.data[sy * h + sx] = img.data[y * w + x];
+                    let (d, s) = ((sy * h + sx) * ch, (y * w + x) * ch);
+                    out[d..d + ch].copy_from_slice(&src[s..s + ch]);
                 }
             }
-            Ok(out)
+            Ok((h, w, out))
         }
         _ => Err(ReconError::parameter("orientation", "must be 1, 6 or 8")),
     }
@@ -83,13 +107,19 @@ pub fn store_rotated(img: &Grey, orientation: u16) -> Result<Grey> {
 /// JPEG of an upright grey image, stored as `info.orientation` says, with
 /// the EXIF APP1 right after SOI.
 pub fn encode_jpeg(img: &Grey, quality: u8, info: &ExifInfo) -> Result<Vec<u8>> {
+    encode_jpeg_photo(Photo::Grey(img), quality, info)
+}
+
+/// [`encode_jpeg`] for grey or RGB pixels.
+pub fn encode_jpeg_photo(photo: Photo<'_>, quality: u8, info: &ExifInfo) -> Result<Vec<u8>> {
     if !(1..=100).contains(&quality) {
         return Err(ReconError::parameter("quality", "must be between 1 and 100"));
     }
-    let stored = store_rotated(img, info.orientation)?;
+    let (sw, sh, data) = rotate_pixels(photo, info.orientation)?;
+    let kind = if matches!(photo, Photo::Grey(_)) { image::ExtendedColorType::L8 } else { image::ExtendedColorType::Rgb8 };
     let mut jpg = Vec::new();
     image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpg, quality)
-        .write_image(&stored.data, stored.width as u32, stored.height as u32, image::ExtendedColorType::L8)
+        .write_image(&data, sw as u32, sh as u32, kind)
         .map_err(|e| ReconError::input("jpeg", format!("could not be encoded ({e})")))?;
     if jpg.len() < 2 || jpg[0] != 0xFF || jpg[1] != 0xD8 {
         return Err(ReconError::input("jpeg", "encoder produced no SOI marker"));
@@ -108,10 +138,16 @@ pub fn encode_jpeg(img: &Grey, quality: u8, info: &ExifInfo) -> Result<Vec<u8>> 
 /// PNG of an upright grey image, stored as `info.orientation` says, with an
 /// `eXIf` chunk after IHDR.
 pub fn encode_png(img: &Grey, info: &ExifInfo) -> Result<Vec<u8>> {
-    let stored = store_rotated(img, info.orientation)?;
+    encode_png_photo(Photo::Grey(img), info)
+}
+
+/// [`encode_png`] for grey or RGB pixels.
+pub fn encode_png_photo(photo: Photo<'_>, info: &ExifInfo) -> Result<Vec<u8>> {
+    let (sw, sh, data) = rotate_pixels(photo, info.orientation)?;
+    let kind = if matches!(photo, Photo::Grey(_)) { image::ExtendedColorType::L8 } else { image::ExtendedColorType::Rgb8 };
     let mut png = Vec::new();
     image::codecs::png::PngEncoder::new(&mut png)
-        .write_image(&stored.data, stored.width as u32, stored.height as u32, image::ExtendedColorType::L8)
+        .write_image(&data, sw as u32, sh as u32, kind)
         .map_err(|e| ReconError::input("png", format!("could not be encoded ({e})")))?;
     // Signature (8) + IHDR chunk (4 + 4 + 13 + 4 = 25).
     let at = 8 + 25;

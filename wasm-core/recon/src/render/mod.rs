@@ -524,45 +524,80 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
 /// same whatever the thread count.
 pub fn render_view(solid: &Solid, s: &RenderSettings, view: usize) -> Grey {
     let img = render_view_f32(solid, s, view);
+    let data = finish(&img, s, view, None);
+    Grey { width: s.camera.width, height: s.camera.height, data }
+}
+
+/// An 8-bit RGB photo, row-major, `data[(y * width + x) * 3 + c]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rgb {
+    pub width: usize,
+    pub height: usize,
+    pub data: Vec<u8>,
+}
+
+/// Surface colours for colour photos (channel reflectance relative to the
+/// albedo; the background stays neutral black).
+pub mod tint {
+    pub const PLASTER: [f64; 3] = [1.0, 0.97, 0.90];
+    pub const SKIN: [f64; 3] = [1.0, 0.80, 0.68];
+}
+
+/// Render one colour photo: the grey rendering's surface tinted per channel
+/// (`tint`, 0..1 each) over a neutral background, with independent seeded
+/// noise per channel. Its BT.601 grey is the grey photo scaled by the luma
+/// of the tint, plus noise.
+pub fn render_view_rgb(solid: &Solid, s: &RenderSettings, view: usize, tint: [f64; 3]) -> Rgb {
+    let img = render_view_f32(solid, s, view);
+    let t = [tint[0] as f32, tint[1] as f32, tint[2] as f32];
+    let data = finish(&img, s, view, Some(t));
+    Rgb { width: s.camera.width, height: s.camera.height, data }
+}
+
+/// Tint (optional), noise and quantise, in parallel over row bands.
+fn finish(img: &[f32], s: &RenderSettings, view: usize, tint: Option<[f32; 3]>) -> Vec<u8> {
     let (w, h) = (s.camera.width, s.camera.height);
-    let mut data = vec![0u8; w * h];
+    let ch = if tint.is_some() { 3 } else { 1 };
+    let tint = tint.unwrap_or([1.0; 3]);
+    let mut data = vec![0u8; w * h * ch];
     let table = gauss_table();
     let sigma = s.noise_sigma as f32;
+    let bg = s.background as f32;
     let threads = if s.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { s.threads }
         .clamp(1, 64);
     let rows_per = h.div_ceil(threads).max(1);
     std::thread::scope(|sc| {
-        for (ci, chunk) in data.chunks_mut(rows_per * w).enumerate() {
-            let img = &img;
+        for (ci, chunk) in data.chunks_mut(rows_per * w * ch).enumerate() {
             sc.spawn(move || {
-                for (k, row) in chunk.chunks_mut(w).enumerate() {
+                for (k, row) in chunk.chunks_mut(w * ch).enumerate() {
                     let j = ci * rows_per + k;
                     let src = &img[j * w..(j + 1) * w];
-                    if sigma > 0.0 {
-                        let mut rng = Rng::new(
-                            s.seed
-                                ^ (view as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                                ^ (j as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F),
-                        );
-                        let mut bits = 0u64;
-                        for (i, px) in row.iter_mut().enumerate() {
-                            if i % 4 == 0 {
+                    let mut rng = Rng::new(
+                        s.seed
+                            ^ (view as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                            ^ (j as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F),
+                    );
+                    let mut bits = 0u64;
+                    for (q, px) in row.iter_mut().enumerate() {
+                        let (i, c) = (q / ch, q % ch);
+                        let v = if ch == 1 { src[i] } else { bg + (src[i] - bg) * tint[c] };
+                        let n = if sigma > 0.0 {
+                            if q % 4 == 0 {
                                 bits = rng.next_u64();
                             }
                             let n = table[(bits & 0xFFFF) as usize];
                             bits >>= 16;
-                            *px = (src[i] + sigma * n).round().clamp(0.0, 255.0) as u8;
-                        }
-                    } else {
-                        for (px, &v) in row.iter_mut().zip(src) {
-                            *px = v.round().clamp(0.0, 255.0) as u8;
-                        }
+                            sigma * n
+                        } else {
+                            0.0
+                        };
+                        *px = (v + n).round().clamp(0.0, 255.0) as u8;
                     }
                 }
             });
         }
     });
-    Grey { width: w, height: h, data }
+    data
 }
 
 /// Standard normal quantiles at (i + 0.5) / 65536: a 16-bit random index
