@@ -165,3 +165,23 @@ fn cpu_seconds() -> f64 {
     let ticks = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
     (ticks(11) + ticks(12)) / 100.0
 }
+
+#[test]
+fn virtual_patients_with_tip_defects_are_repaired_and_closed() {
+    for name in ["102m.stl", "102p.stl", "1m20.stl", "1p20.stl"] {
+        let Some(path) = data(name) else { return };
+        let mesh = recon::stl::read(&std::fs::read(&path).unwrap(), name).unwrap();
+        let prep = prepare_limb_report(&mesh, 381.0, &PrepareOptions::default()).unwrap();
+        let Solid::Mesh(m) = &prep.solid else { panic!() };
+        recon::mesh::check_closed(&m.mesh).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let t = truth(&prep.solid, &[]).unwrap();
+        assert!((0.5..4.0).contains(&(t.volume_ml / 1000.0)), "{name}: {} ml", t.volume_ml);
+        assert!((150.0..400.0).contains(&t.height_mm), "{name}: {} mm", t.height_mm);
+        let ymin = m.mesh.positions.iter().map(|p| p[1]).fold(f32::INFINITY, f32::min);
+        assert!(ymin.abs() < 1e-4, "{name}: lowest point {ymin}");
+        eprintln!(
+            "{name}: {:.1} ml, {:.1} mm, welded {}, reoriented {}, holes filled {}",
+            t.volume_ml, t.height_mm, prep.welded_vertices, prep.reoriented_triangles, prep.filled_holes
+        );
+    }
+}

@@ -47,6 +47,13 @@ pub struct Prepared {
     pub cap_loops: usize,
     /// Triangles removed below the plane.
     pub removed_triangles: usize,
+    /// Triangles of the input whose winding was flipped to agree with
+    /// their neighbours.
+    pub reoriented_triangles: usize,
+    /// Vertices merged into a neighbour closer than 1% of the median edge.
+    pub welded_vertices: usize,
+    /// Small holes (other than the open end) closed with a fan.
+    pub filled_holes: usize,
 }
 
 pub fn prepare_limb(mesh: &Mesh, scale: f64, options: &PrepareOptions) -> Result<Solid> {
@@ -76,7 +83,13 @@ pub fn prepare_limb_report(mesh: &Mesh, scale: f64, options: &PrepareOptions) ->
         .iter()
         .map(|p| [p[0] as f64 * scale, p[2] as f64 * scale, -(p[1] as f64) * scale])
         .collect();
-    let tris = &skin.triangles;
+    // Weld near-coincident vertices (some OpenLimb virtual patients have
+    // cracks of ~0.01 mm near the tip), then make the winding consistent.
+    let (pos, welded_tris, welded) = weld(&pos, &skin.triangles);
+    let (tris, reoriented) = orient_consistently(&welded_tris)?;
+    // Fill every hole except the open proximal end (the longest boundary).
+    let (pos, tris, filled) = fill_small_holes(pos, tris)?;
+    let tris = &tris;
 
     // Area-weighted centroid and covariance of the surface.
     let mut area_sum = 0.0;
@@ -109,14 +122,15 @@ pub fn prepare_limb_report(mesh: &Mesh, scale: f64, options: &PrepareOptions) ->
     }
     let mut axis = principal_axis(cov);
 
-    // Open rim: directed edges whose reverse is missing.
-    let mut directed: HashMap<(u32, u32), ()> = HashMap::with_capacity(tris.len() * 3);
+    // Open rim: edges used by one triangle only.
+    let mut uses: HashMap<(u32, u32), u32> = HashMap::with_capacity(tris.len() * 3);
     for t in tris {
         for k in 0..3 {
-            directed.insert((t[k], t[(k + 1) % 3]), ());
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
         }
     }
-    let rim: Vec<u32> = directed.keys().filter(|(a, b)| !directed.contains_key(&(*b, *a))).map(|e| e.0).collect();
+    let rim: Vec<u32> = uses.iter().filter(|(_, &n)| n == 1).map(|(e, _)| e.0).collect();
     if rim.is_empty() {
         return Err(ReconError::input("mesh", "has no open end to stand on (it is already closed)"));
     }
@@ -283,7 +297,13 @@ pub fn prepare_limb_report(mesh: &Mesh, scale: f64, options: &PrepareOptions) ->
             *v = remap[i];
         }
     }
-    let solid_mesh = Mesh { positions, triangles: out_tris };
+    let mut solid_mesh = Mesh { positions, triangles: out_tris };
+    if crate::measure::volume_mm3(&solid_mesh) < 0.0 {
+        // The whole skin was wound inwards: turn it outwards.
+        for t in solid_mesh.triangles.iter_mut() {
+            t.swap(1, 2);
+        }
+    }
     crate::mesh::check_closed(&solid_mesh)
         .map_err(|why| ReconError::input("mesh", format!("is not closed after capping ({why})")))?;
     Ok(Prepared {
@@ -292,7 +312,185 @@ pub fn prepare_limb_report(mesh: &Mesh, scale: f64, options: &PrepareOptions) ->
         rim_span_mm: rmax - rmin,
         cap_loops: loops.len(),
         removed_triangles: removed,
+        reoriented_triangles: reoriented,
+        welded_vertices: welded,
+        filled_holes: filled,
     })
+}
+
+/// Merge vertices closer than 1% of the median edge length; drop triangles
+/// that collapse. Returns (positions, triangles, number merged).
+fn weld(pos: &[[f64; 3]], tris: &[[u32; 3]]) -> (Vec<[f64; 3]>, Vec<[u32; 3]>, usize) {
+    let mut edges: Vec<f64> = tris
+        .iter()
+        .filter_map(|t| Some(norm(sub(*pos.get(t[0] as usize)?, *pos.get(t[1] as usize)?))))
+        .collect();
+    if edges.is_empty() {
+        return (pos.to_vec(), tris.to_vec(), 0);
+    }
+    let mid = edges.len() / 2;
+    edges.select_nth_unstable_by(mid, f64::total_cmp);
+    let tol = 0.01 * edges[mid];
+    if !(tol > 0.0) {
+        return (pos.to_vec(), tris.to_vec(), 0);
+    }
+    let cell = |p: [f64; 3]| [(p[0] / tol).floor() as i64, (p[1] / tol).floor() as i64, (p[2] / tol).floor() as i64];
+    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::with_capacity(pos.len());
+    let mut remap = vec![0u32; pos.len()];
+    let mut out: Vec<[f64; 3]> = Vec::with_capacity(pos.len());
+    let mut merged = 0;
+    for (i, &p) in pos.iter().enumerate() {
+        let c = cell(p);
+        let mut found = None;
+        'search: for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    if let Some(list) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
+                        for &j in list {
+                            if norm(sub(out[j as usize], p)) <= tol {
+                                found = Some(j);
+                                break 'search;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        remap[i] = match found {
+            Some(j) => {
+                merged += 1;
+                j
+            }
+            None => {
+                out.push(p);
+                let j = (out.len() - 1) as u32;
+                grid.entry(c).or_default().push(j);
+                j
+            }
+        };
+    }
+    let t2: Vec<[u32; 3]> = tris
+        .iter()
+        .filter_map(|t| {
+            let r = [*remap.get(t[0] as usize)?, *remap.get(t[1] as usize)?, *remap.get(t[2] as usize)?];
+            (r[0] != r[1] && r[1] != r[2] && r[2] != r[0]).then_some(r)
+        })
+        .collect();
+    (out, t2, merged)
+}
+
+/// Close every boundary except the longest (the open end): simple loops
+/// get a fan around their centroid; tangled ones (a vertex with several open
+/// edges) first lose the triangles around them, up to a few rings.
+/// Returns (positions, triangles, holes filled).
+fn fill_small_holes(mut pos: Vec<[f64; 3]>, mut tris: Vec<[u32; 3]>) -> Result<(Vec<[f64; 3]>, Vec<[u32; 3]>, usize)> {
+    let mut filled = 0;
+    for _round in 0..8 {
+        let mut uses: HashMap<(u32, u32), u32> = HashMap::with_capacity(tris.len() * 3);
+        for t in &tris {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+            }
+        }
+        // Directed open edges (as the surface runs them).
+        let open: Vec<(u32, u32)> = tris
+            .iter()
+            .flat_map(|t| (0..3).map(move |k| (t[k], t[(k + 1) % 3])))
+            .filter(|(a, b)| uses.get(&((*a).min(*b), (*a).max(*b))) == Some(&1))
+            .collect();
+        if open.is_empty() {
+            return Err(ReconError::input("mesh", "has no open end to stand on (it is already closed)"));
+        }
+        // Boundary components (union-find over open edges).
+        let mut parent: HashMap<u32, u32> = HashMap::new();
+        fn find(p: &mut HashMap<u32, u32>, x: u32) -> u32 {
+            let mut r = x;
+            while let Some(&q) = p.get(&r) {
+                if q == r {
+                    break;
+                }
+                r = q;
+            }
+            p.insert(x, r);
+            r
+        }
+        for &(a, b) in &open {
+            parent.entry(a).or_insert(a);
+            parent.entry(b).or_insert(b);
+            let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+            if ra != rb {
+                parent.insert(ra, rb);
+            }
+        }
+        let mut comps: HashMap<u32, Vec<(u32, u32)>> = HashMap::new();
+        for &(a, b) in &open {
+            let r = find(&mut parent, a);
+            comps.entry(r).or_default().push((a, b));
+        }
+        let length = |es: &Vec<(u32, u32)>| -> f64 { es.iter().map(|&(a, b)| norm(sub(pos[a as usize], pos[b as usize]))).sum() };
+        let mut keys: Vec<u32> = comps.keys().copied().collect();
+        keys.sort_unstable();
+        let Some(&rim) = keys.iter().max_by(|&&a, &&b| length(&comps[&a]).total_cmp(&length(&comps[&b]))) else {
+            break;
+        };
+        if keys.len() == 1 {
+            return Ok((pos, tris, filled));
+        }
+        let mut remove: HashMap<u32, ()> = HashMap::new();
+        let mut new_tris = Vec::new();
+        for k in keys.iter().filter(|&&k| k != rim) {
+            let es = &comps[k];
+            let mut next: HashMap<u32, u32> = HashMap::new();
+            let simple = es.iter().all(|&(a, b)| next.insert(a, b).is_none());
+            // One loop through every vertex of the component?
+            let is_loop = simple && {
+                let st = es[0].0;
+                let mut cur = st;
+                let mut n = 0;
+                loop {
+                    match next.get(&cur) {
+                        Some(&nx) => {
+                            cur = nx;
+                            n += 1;
+                        }
+                        None => break false,
+                    }
+                    if cur == st {
+                        break n == es.len();
+                    }
+                    if n > es.len() {
+                        break false;
+                    }
+                }
+            };
+            if is_loop {
+                let mut c = [0.0; 3];
+                for &(a, _) in es {
+                    for q in 0..3 {
+                        c[q] += pos[a as usize][q] / es.len() as f64;
+                    }
+                }
+                pos.push(c);
+                let ci = (pos.len() - 1) as u32;
+                for &(a, b) in es {
+                    // The surface runs a -> b along the hole; the patch runs b -> a.
+                    new_tris.push([b, a, ci]);
+                }
+                filled += 1;
+            } else {
+                for &(a, b) in es {
+                    remove.insert(a, ());
+                    remove.insert(b, ());
+                }
+            }
+        }
+        if !remove.is_empty() {
+            tris.retain(|t| !t.iter().any(|v| remove.contains_key(v)));
+        }
+        tris.extend(new_tris);
+    }
+    Err(ReconError::input("mesh", "has holes that could not be closed (besides its open end)"))
 }
 
 fn norm(a: [f64; 3]) -> f64 {
@@ -405,4 +603,52 @@ fn ear_clip(p: &[[f64; 2]]) -> Option<Vec<[usize; 3]>> {
     }
     out.push([idx[0], idx[1], idx[2]]);
     Some(out)
+}
+
+/// Flip triangles so that every manifold edge is traversed once in each
+/// direction (breadth-first from the first triangle of each connected
+/// patch). Errors on edges shared by more than two triangles.
+fn orient_consistently(tris: &[[u32; 3]]) -> Result<(Vec<[u32; 3]>, usize)> {
+    let mut edge_tris: HashMap<(u32, u32), Vec<usize>> = HashMap::with_capacity(tris.len() * 3);
+    for (f, t) in tris.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edge_tris.entry((a.min(b), a.max(b))).or_default().push(f);
+        }
+    }
+    if edge_tris.values().any(|v| v.len() > 2) {
+        return Err(ReconError::input("mesh", "has edges shared by more than two triangles (not a surface)"));
+    }
+    let has_dir = |t: &[u32; 3], a: u32, b: u32| (0..3).any(|k| t[k] == a && t[(k + 1) % 3] == b);
+    let mut out = tris.to_vec();
+    let mut done = vec![false; tris.len()];
+    let mut flipped = 0usize;
+    let mut queue = std::collections::VecDeque::new();
+    for seed in 0..tris.len() {
+        if done[seed] {
+            continue;
+        }
+        done[seed] = true;
+        queue.push_back(seed);
+        while let Some(f) = queue.pop_front() {
+            let t = out[f];
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let Some(nb) = edge_tris.get(&(a.min(b), a.max(b))) else { continue };
+                for &g in nb {
+                    if g == f || done[g] {
+                        continue;
+                    }
+                    // A consistent neighbour runs the shared edge b -> a.
+                    if has_dir(&out[g], a, b) {
+                        out[g].swap(1, 2);
+                        flipped += 1;
+                    }
+                    done[g] = true;
+                    queue.push_back(g);
+                }
+            }
+        }
+    }
+    Ok((out, flipped))
 }
