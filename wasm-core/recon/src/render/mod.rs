@@ -18,6 +18,9 @@
 //! - [`solid::prepare_limb`] closes an OpenLimbTT skin into a standing solid;
 //!   [`truth::truth`] measures the exact answer.
 
+// `!(x > 0.0)` is used on purpose: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod bvh;
 pub mod encode;
 pub mod raster;
