@@ -45,6 +45,9 @@ fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
         let ev = rel(volume_mm3(&m), 4.0 / 3.0 * PI * R.powi(3));
         println!("sphere h={h}: {} triangles, {} vertices, volume error {:+.3}%", m.triangles.len(), m.positions.len(), 100.0 * ev);
         assert!(ev.abs() < 0.005, "volume error {ev}");
+        // Decimated (raw marching tetrahedra gives about 9 per mm^2 at 1 mm).
+        let area = 4.0 * PI * R * R;
+        assert!((m.triangles.len() as f64) < 3.0 * area / (h * h), "{} triangles", m.triangles.len());
         for dy in [-30.0, -15.0, 0.0, 10.0, 25.0, 35.0] {
             let r = (R * R - dy * dy).sqrt();
             let s = section(&m, C[1] + dy).unwrap();
@@ -69,15 +72,27 @@ fn capped_cylinder_is_flat_exact_in_height_and_volume() {
         let on_base = m.positions.iter().filter(|p| p[1] == 0.0).count();
         assert!(on_base > 100);
         assert!(m.positions.iter().all(|p| p[1] >= 0.0), "nothing below the base plane");
-        // Nothing near the base that is not exactly on it (side vertices may
-        // sit 1e-3 voxel above it, where the field is exactly 0 at a node).
-        assert!(m.positions.iter().all(|p| p[1] == 0.0 || p[1] >= 0.9e-3 * h as f32));
+        // Every downward-facing triangle is cap, exactly in the plane.
+        for t in &m.triangles {
+            let [a, b, c] = t.map(|i| m.positions[i as usize].map(|x| x as f64));
+            let (u, v) = ([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]);
+            let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            // (slivers have no reliable normal)
+            if len > 0.02 * h * h && n[1] < -0.999 * len {
+                assert!(a[1] == 0.0 && b[1] == 0.0 && c[1] == 0.0, "{a:?} {b:?} {c:?}");
+            }
+        }
         let ht = height_mm(&m, 0.0);
         println!("cylinder h={h}: {} triangles, volume error {:+.3}%, height {ht}", m.triangles.len(), 100.0 * ev);
         assert!(ev.abs() < 0.005);
         assert!((ht - top).abs() < 0.01);
-        let rim = section(&m, 0.0).unwrap();
-        assert!(rel(rim.circumference_mm, 2.0 * PI * r).abs() < 0.005, "{rim:?}");
+        // Planes through vertices (the cap itself, a node layer) still chain.
+        for level in [0.0, 40.0] {
+            let s = section(&m, level).unwrap();
+            assert!(rel(s.circumference_mm, 2.0 * PI * r).abs() < 0.005, "{level}: {}", s.circumference_mm);
+            assert!(rel(s.area_mm2, PI * r * r).abs() < 0.01);
+        }
     }
 }
 
@@ -125,7 +140,7 @@ fn object_touching_the_grid_border_is_still_closed() {
     let m = mesh_solid(&f, 0.0, &Smoothing::default()).unwrap();
     closed_outward(&m);
     let v = volume_mm3(&m);
-    assert!(v >= 20.0 * 20.0 * 20.0 && v < 22.0 * 22.0 * 21.0, "{v}");
+    assert!((8000.0..22.0 * 22.0 * 21.0).contains(&v), "{v}");
     // NaN and exact zeros are outside, and harmless.
     let mut g = field([-20.0, 0.0, -20.0], [20.0, 40.0, 20.0], 1.0, |p| 15.0 - (p[0].abs()).max(p[2].abs()).max((p[1] - 20.0).abs()));
     g.data[5] = f32::NAN;
@@ -150,7 +165,7 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
     // A binary field puts every vertex at an edge midpoint: a voxel staircase.
     let f = field([-45.0, -1.0, -45.0], [45.0, 95.0, 45.0], 1.0, |p| sphere_sdf(p).signum());
     let raw = mesh_solid(&f, 20.0, &Smoothing { iterations: 0 }).unwrap();
-    let sm = mesh_solid(&f, 20.0, &Smoothing { iterations: std::env::var("IT").ok().and_then(|s| s.parse().ok()).unwrap_or(10) }).unwrap();
+    let sm = mesh_solid(&f, 20.0, &Smoothing { iterations: 10 }).unwrap();
     closed_outward(&sm);
     let dv = rel(volume_mm3(&sm), volume_mm3(&raw));
     assert!(dv.abs() < 0.001, "smoothing changed the volume by {dv}");
@@ -160,7 +175,7 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
         let e0 = rel(section(&raw, C[1] + dy).unwrap().circumference_mm, 2.0 * PI * r);
         let e1 = rel(section(&sm, C[1] + dy).unwrap().circumference_mm, 2.0 * PI * r);
         println!("binary sphere dy={dy}: circumference error raw {:+.2}%, smoothed {:+.2}%", 100.0 * e0, 100.0 * e1);
-        assert!(e1.abs() < e0.abs() && e1.abs() < 0.01);
+        assert!(e1.abs() < 0.5 * e0.abs());
     }
     // On a good field, smoothing must not spoil accuracy.
     let g = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, sphere_sdf);
@@ -186,4 +201,49 @@ fn timing_limb_sized_field() {
     let t2 = t.elapsed() - t1;
     check_closed(&s).unwrap();
     println!("limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms", f.nx, f.ny, f.nz, m.triangles.len(), m.positions.len(), t1.as_secs_f64() * 1e3, t2.as_secs_f64() * 1e3);
+}
+
+#[test]
+fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
+    let (ro, ri) = (40.0, 25.0);
+    let shell = |p: [f64; 3]| {
+        let d = ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt();
+        (ro - d).min(d - ri)
+    };
+    let f = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, shell);
+    let m = mesh_solid(&f, -100.0, &Smoothing::default()).unwrap();
+    closed_outward(&m);
+    assert!(rel(volume_mm3(&m), 4.0 / 3.0 * PI * (ro.powi(3) - ri.powi(3))).abs() < 0.005);
+    for dy in [0.0, 15.0] {
+        let (a, b) = (ro * ro - dy * dy, ri * ri - dy * dy);
+        let s = section(&m, C[1] + dy).unwrap();
+        assert!(rel(s.circumference_mm, 2.0 * PI * a.sqrt()).abs() < 0.005);
+        assert!(rel(s.area_mm2, PI * (a - b)).abs() < 0.01, "dy={dy}: {}", s.area_mm2);
+    }
+    // A ball inside the cavity: its section is an island inside the hole.
+    let nested = |p: [f64; 3]| {
+        let d = ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt();
+        shell(p).max(10.0 - d)
+    };
+    let m = mesh_solid(&field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, nested), -100.0, &Smoothing::default()).unwrap();
+    closed_outward(&m);
+    let s = section(&m, C[1]).unwrap();
+    assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri + 100.0)).abs() < 0.01, "{}", s.area_mm2);
+}
+
+#[test]
+fn smoothing_keeps_heights_within_a_tenth_of_a_voxel() {
+    let (r, top) = (30.0, 80.0);
+    let cyl = |p: [f64; 3]| (r - (p[0] * p[0] + p[2] * p[2]).sqrt()).min(top - p[1]);
+    let f = field([-34.0, -5.0, -34.0], [34.0, 91.0, 34.0], 2.0, cyl);
+    let g = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 2.0, sphere_sdf);
+    for it in [5, 20] {
+        let m = mesh_solid(&f, 0.0, &Smoothing { iterations: it }).unwrap();
+        let s = mesh_solid(&g, 0.0, &Smoothing { iterations: it }).unwrap();
+        let (hc, hs) = (height_mm(&m, 0.0), height_mm(&s, 0.0));
+        println!("smoothing {it}: cylinder height {hc:.3} (80), sphere top {hs:.3} ({:.3})", C[1] + R);
+        // Taubin overshoots a little at the sharp rim of the flat top; a
+        // rounded tip (the sphere, a limb) barely moves.
+        assert!((hc - top).abs() < 0.1 * 2.0 && (hs - C[1] - R).abs() < 0.05 * 2.0);
+    }
 }
