@@ -430,3 +430,17 @@ fn the_visibility_rasteriser_gives_the_same_photo_as_one_ray_per_pixel() {
         }
     }
 }
+
+#[test]
+fn clockwise_view_k_is_counter_clockwise_view_n_minus_k() {
+    let mut s = flat(pinhole(3.0, 0.4), 2);
+    let solid = Solid::Ellipsoid(Ellipsoid { rx: 40.0, ry: 100.0, rz: 25.0, centre_xz: [20.0, 12.0] });
+    s.direction = Direction::Cw;
+    let cw = render_view_f32(&solid, &s, 3);
+    s.direction = Direction::Ccw;
+    let ccw = render_view_f32(&solid, &s, s.views - 3);
+    let worst = cw.iter().zip(&ccw).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-3, "{worst}");
+    let other = render_view_f32(&solid, &s, 3);
+    assert!(other.iter().zip(&cw).any(|(a, b)| (a - b).abs() > 10.0), "the direction matters");
+}
