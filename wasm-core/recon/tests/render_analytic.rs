@@ -98,31 +98,34 @@ fn cylinder_silhouette_edges_match_the_analytic_projection_with_offset_and_tilt(
 
 #[test]
 fn cylinder_silhouette_height_matches_the_projected_rims() {
-    let cam = pinhole(5.0, 0.0);
-    let s = flat(cam, 4);
-    let cyl = Cylinder { radius: 40.0, height: 200.0, centre_xz: [0.0, 0.0] };
-    let solid = Solid::Cylinder(cyl);
-    let pose = s.pose(0);
-    let cov = coverage(&solid, &s, 0);
-    // Extreme rows of the top and bottom rims, found numerically.
-    let rim = |y: f64| -> Vec<(f64, f64)> {
-        (0..200_000)
-            .map(|k| {
-                let a = k as f64 * std::f64::consts::TAU / 200_000.0;
-                let p = cam.project([cyl.radius * a.cos(), y, cyl.radius * a.sin()], &pose);
-                (p.u, p.v)
-            })
-            .collect()
-    };
-    let top = rim(cyl.height).into_iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    let bot = rim(0.0).into_iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    let vmid = cam.project([0.0, 100.0, 0.0], &pose).v as usize;
-    let col = |u: f64| u as usize;
-    let measured_top = vmid as f64 - (0..vmid).map(|j| cov[j * W + col(top.0)]).sum::<f64>();
-    let measured_bot = vmid as f64 + (vmid..H).map(|j| cov[j * W + col(bot.0)]).sum::<f64>();
-    assert!((measured_top - top.1).abs() < 0.5, "top {measured_top} vs {}", top.1);
-    assert!((measured_bot - bot.1).abs() < 0.5, "bottom {measured_bot} vs {}", bot.1);
-    assert!((measured_top - top.1).abs() < 0.2 && (measured_bot - bot.1).abs() < 0.2);
+    for (offset, tilt) in [(5.0, 0.0), (-4.0, 0.5), (0.0, -1.0)] {
+        let cam = pinhole(offset, tilt);
+        let s = flat(cam, 4);
+        let cyl = Cylinder { radius: 40.0, height: 200.0, centre_xz: [0.0, 0.0] };
+        let solid = Solid::Cylinder(cyl);
+        let pose = s.pose(0);
+        let cov = coverage(&solid, &s, 0);
+        // Extreme rows of the top and bottom rims, found numerically.
+        let rim = |y: f64| -> Vec<(f64, f64)> {
+            (0..200_000)
+                .map(|k| {
+                    let a = k as f64 * std::f64::consts::TAU / 200_000.0;
+                    let p = cam.project([cyl.radius * a.cos(), y, cyl.radius * a.sin()], &pose);
+                    (p.u, p.v)
+                })
+                .collect()
+        };
+        let top = rim(cyl.height).into_iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        let bot = rim(0.0).into_iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        // The outline is flat at its extremes: measure in the column through each.
+        let vmid = cam.project([0.0, 100.0, 0.0], &pose).v as usize;
+        let col = |u: f64| u as usize;
+        let measured_top = vmid as f64 - (0..vmid).map(|j| cov[j * W + col(top.0)]).sum::<f64>();
+        let measured_bot = vmid as f64 + (vmid..H).map(|j| cov[j * W + col(bot.0)]).sum::<f64>();
+        let (et, eb) = ((measured_top - top.1).abs(), (measured_bot - bot.1).abs());
+        assert!(et < 0.5 && eb < 0.5, "offset {offset}, tilt {tilt}: top {measured_top} vs {}, bottom {measured_bot} vs {}", top.1, bot.1);
+        assert!(et < 0.2 && eb < 0.2, "offset {offset}, tilt {tilt}: errors {et}, {eb} px");
+    }
 }
 
 #[test]
