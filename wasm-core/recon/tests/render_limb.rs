@@ -185,3 +185,39 @@ fn virtual_patients_with_tip_defects_are_repaired_and_closed() {
         );
     }
 }
+
+#[test]
+fn orthographic_silhouette_widths_of_the_limb_equal_the_truth_widths() {
+    // With a level orthographic camera the image row at height y is the
+    // section at y seen edge-on: its silhouette width is width_a in view 0
+    // and width_b a quarter turn later (ccw).
+    let Some(path) = data("Mean_Skin_Shape.stl") else { return };
+    let mesh = recon::stl::read(&std::fs::read(&path).unwrap(), "limb").unwrap();
+    let solid = recon::render::solid::prepare_limb(&mesh, 381.0, &PrepareOptions::default()).unwrap();
+    let (w, h, mpp) = (400usize, 600usize, 0.5);
+    let cam = recon::camera::Camera {
+        width: w,
+        height: h,
+        projection: recon::camera::Projection::Orthographic { mm_per_px: mpp },
+        camera_height_mm: 130.0,
+        axis_offset_mm: 0.0,
+        axis_tilt_rad: 0.0,
+    };
+    let mut s = RenderSettings::new(cam);
+    s.views = 4;
+    s.ambient = 1.0;
+    s.supersample = 4;
+    let fg = 255.0 * s.albedo;
+    for (view, which) in [(0usize, 'a'), (1, 'b')] {
+        let img = recon::render::render_view_f32(&solid, &s, view);
+        for j in [180usize, 300, 420] {
+            let y = cam.camera_height_mm - (j as f64 + 0.5 - cam.cy()) * mpp;
+            let t = truth(&solid, &[y]).unwrap();
+            let l = t.levels[0];
+            let expect = if which == 'a' { l.width_a_mm } else { l.width_b_mm };
+            let px: f64 = img[j * w..(j + 1) * w].iter().map(|&g| (g as f64 - s.background) / (fg - s.background)).sum();
+            let got = px * mpp;
+            assert!((got - expect).abs() < 0.25, "view {view}, y {y:.1}: silhouette {got:.3} mm vs width_{which} {expect:.3} mm");
+        }
+    }
+}
