@@ -447,3 +447,16 @@ fn clockwise_view_k_is_counter_clockwise_view_n_minus_k() {
     let other = render_view_f32(&solid, &s, 3);
     assert!(other.iter().zip(&cw).any(|(a, b)| (a - b).abs() > 10.0), "the direction matters");
 }
+
+#[test]
+fn blurring_only_around_the_solid_equals_blurring_the_whole_photo() {
+    let mut s = RenderSettings::new(pinhole(0.0, 0.0));
+    s.blur_sigma_px = 1.3;
+    let solid = Solid::Frustum(Frustum::new(50.0, 30.0, 220.0));
+    let fast = render_view_f32(&solid, &s, 0);
+    s.blur_sigma_px = 0.0;
+    let mut full = render_view_f32(&solid, &s, 0);
+    recon::render::gaussian_blur(&mut full, W, H, 1.3);
+    let worst = fast.iter().zip(&full).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-3, "{worst}");
+}

@@ -517,7 +517,21 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
         img[row + x0..row + x1].copy_from_slice(&out[jj * bw..(jj + 1) * bw]);
     }
     if s.blur_sigma_px > 0.0 {
-        gaussian_blur(&mut img, w, h, s.blur_sigma_px);
+        // Outside the box the photo is flat background, which blurring leaves
+        // unchanged: blur only the box grown by the kernel radius (edges
+        // clamp, like the whole-image blur).
+        let r = (3.0 * s.blur_sigma_px).ceil() as usize + 1;
+        let (bx0, bx1) = (x0.saturating_sub(r), (x1 + r).min(w));
+        let (by0, by1) = (y0.saturating_sub(r), (y1 + r).min(h));
+        let (rw, rh) = (bx1 - bx0, by1 - by0);
+        let mut sub = vec![0.0f32; rw * rh];
+        for j in 0..rh {
+            sub[j * rw..(j + 1) * rw].copy_from_slice(&img[(by0 + j) * w + bx0..(by0 + j) * w + bx1]);
+        }
+        gaussian_blur(&mut sub, rw, rh, s.blur_sigma_px);
+        for j in 0..rh {
+            img[(by0 + j) * w + bx0..(by0 + j) * w + bx1].copy_from_slice(&sub[j * rw..(j + 1) * rw]);
+        }
     }
     img
 }
