@@ -134,7 +134,7 @@ fn time_a_12_megapixel_photo_of_the_mean_limb() {
             axis_offset_mm: 0.0,
             axis_tilt_rad: 0.0,
         };
-        for ss in [1usize, 2] {
+        for ss in [1usize, 4] {
             for threads in [2usize] {
                 let mut s = RenderSettings::new(cam);
                 s.supersample = ss;

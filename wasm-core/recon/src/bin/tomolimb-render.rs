@@ -15,7 +15,7 @@ const USAGE: &str = "usage: tomolimb-render (--shape cylinder:r=50,h=300[,x=,z=]
     [--views 36] [--distance-mm 750 | --orthographic] [--camera-height-mm H (default: half the solid's height)]
     [--focal-px F | --focal-35mm F35 (default 28) | --mm-per-px M (at the axis)] [--width 4000] [--height 3000]
     [--axis-offset-mm 0] [--tilt-deg 0] [--direction ccw|cw] [--light front|side|left|right] [--ambient 0.15] [--albedo 0.8]
-    [--background 12] [--noise 0] [--blur 0] [--supersample 2] [--format jpg|png] [--quality 90] [--orientation 1|6|8]
+    [--background 12] [--noise 0] [--blur 0] [--supersample 4] [--format jpg|png] [--quality 90] [--orientation 1|6|8]
     [--colour grey|plaster|skin] [--levels-mm 20,40,...] [--seed 1] [--threads 0] --out DIR";
 
 enum Fail {
@@ -241,7 +241,7 @@ fn run(args: &[String]) -> Result<String, Fail> {
     }
     s.noise_sigma = num(&m, "noise")?.unwrap_or(0.0);
     s.blur_sigma_px = num(&m, "blur")?.unwrap_or(0.0);
-    s.supersample = uint(&m, "supersample")?.unwrap_or(2);
+    s.supersample = uint(&m, "supersample")?.unwrap_or(4);
     s.seed = uint(&m, "seed")?.unwrap_or(1) as u64;
     let threads = uint(&m, "threads")?.unwrap_or(0);
     s.validate()?;

@@ -280,7 +280,7 @@ pub struct RenderSettings {
 
 impl RenderSettings {
     /// Clinic-like defaults around a camera: 36 views ccw, front light,
-    /// albedo 0.8, ambient 0.15 (shade ~31 over a background of 12), 2x2
+    /// albedo 0.8, ambient 0.15 (shade ~31 over a background of 12), 4x4
     /// edge supersampling, no blur, no noise.
     pub fn new(camera: Camera) -> Self {
         RenderSettings {
@@ -291,7 +291,7 @@ impl RenderSettings {
             ambient: 0.15,
             albedo: 0.8,
             background: 12.0,
-            supersample: 2,
+            supersample: 4,
             blur_sigma_px: 0.0,
             noise_sigma: 0.0,
             seed: 1,
