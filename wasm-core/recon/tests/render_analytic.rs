@@ -98,31 +98,34 @@ fn cylinder_silhouette_edges_match_the_analytic_projection_with_offset_and_tilt(
 
 #[test]
 fn cylinder_silhouette_height_matches_the_projected_rims() {
-    let cam = pinhole(5.0, 0.0);
-    let s = flat(cam, 4);
-    let cyl = Cylinder { radius: 40.0, height: 200.0, centre_xz: [0.0, 0.0] };
-    let solid = Solid::Cylinder(cyl);
-    let pose = s.pose(0);
-    let cov = coverage(&solid, &s, 0);
-    // Extreme rows of the top and bottom rims, found numerically.
-    let rim = |y: f64| -> Vec<(f64, f64)> {
-        (0..200_000)
-            .map(|k| {
-                let a = k as f64 * std::f64::consts::TAU / 200_000.0;
-                let p = cam.project([cyl.radius * a.cos(), y, cyl.radius * a.sin()], &pose);
-                (p.u, p.v)
-            })
-            .collect()
-    };
-    let top = rim(cyl.height).into_iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    let bot = rim(0.0).into_iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    let vmid = cam.project([0.0, 100.0, 0.0], &pose).v as usize;
-    let col = |u: f64| u as usize;
-    let measured_top = vmid as f64 - (0..vmid).map(|j| cov[j * W + col(top.0)]).sum::<f64>();
-    let measured_bot = vmid as f64 + (vmid..H).map(|j| cov[j * W + col(bot.0)]).sum::<f64>();
-    assert!((measured_top - top.1).abs() < 0.5, "top {measured_top} vs {}", top.1);
-    assert!((measured_bot - bot.1).abs() < 0.5, "bottom {measured_bot} vs {}", bot.1);
-    assert!((measured_top - top.1).abs() < 0.2 && (measured_bot - bot.1).abs() < 0.2);
+    for (offset, tilt) in [(5.0, 0.0), (-4.0, 0.5), (0.0, -1.0)] {
+        let cam = pinhole(offset, tilt);
+        let s = flat(cam, 4);
+        let cyl = Cylinder { radius: 40.0, height: 200.0, centre_xz: [0.0, 0.0] };
+        let solid = Solid::Cylinder(cyl);
+        let pose = s.pose(0);
+        let cov = coverage(&solid, &s, 0);
+        // Extreme rows of the top and bottom rims, found numerically.
+        let rim = |y: f64| -> Vec<(f64, f64)> {
+            (0..200_000)
+                .map(|k| {
+                    let a = k as f64 * std::f64::consts::TAU / 200_000.0;
+                    let p = cam.project([cyl.radius * a.cos(), y, cyl.radius * a.sin()], &pose);
+                    (p.u, p.v)
+                })
+                .collect()
+        };
+        let top = rim(cyl.height).into_iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        let bot = rim(0.0).into_iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        // The outline is flat at its extremes: measure in the column through each.
+        let vmid = cam.project([0.0, 100.0, 0.0], &pose).v as usize;
+        let col = |u: f64| u as usize;
+        let measured_top = vmid as f64 - (0..vmid).map(|j| cov[j * W + col(top.0)]).sum::<f64>();
+        let measured_bot = vmid as f64 + (vmid..H).map(|j| cov[j * W + col(bot.0)]).sum::<f64>();
+        let (et, eb) = ((measured_top - top.1).abs(), (measured_bot - bot.1).abs());
+        assert!(et < 0.5 && eb < 0.5, "offset {offset}, tilt {tilt}: top {measured_top} vs {}, bottom {measured_bot} vs {}", top.1, bot.1);
+        assert!(et < 0.2 && eb < 0.2, "offset {offset}, tilt {tilt}: errors {et}, {eb} px");
+    }
 }
 
 #[test]
@@ -384,4 +387,76 @@ fn side_light_leaves_the_far_side_in_shade_above_the_background() {
 
 fn cam_row(c: &Camera, pose: &ViewPose, y: f64) -> usize {
     c.project([0.0, y, 0.0], pose).v as usize
+}
+
+#[test]
+fn sensor_noise_has_the_requested_sigma_and_no_bias() {
+    let mut s = RenderSettings::new(pinhole(0.0, 0.0));
+    s.noise_sigma = 3.0;
+    s.background = 40.0;
+    // Nothing in view: the photo is background plus noise.
+    let solid = Solid::Cylinder(Cylinder { radius: 1.0, height: 1.0, centre_xz: [5000.0, 0.0] });
+    let g = render_view(&solid, &s, 0);
+    let n = g.data.len() as f64;
+    let mean = g.data.iter().map(|&v| v as f64).sum::<f64>() / n;
+    let var = g.data.iter().map(|&v| (v as f64 - mean).powi(2)).sum::<f64>() / n;
+    // Rounding to integers adds 1/12 to the variance.
+    assert!((mean - 40.0).abs() < 0.05, "mean {mean}");
+    assert!((var - 9.0 - 1.0 / 12.0).abs() < 0.3, "variance {var}");
+    assert!((recon::render::inverse_normal_cdf(0.975) - 1.959_963_985).abs() < 1e-8);
+}
+
+#[test]
+fn the_visibility_rasteriser_gives_the_same_photo_as_one_ray_per_pixel() {
+    // A non-convex closed mesh (two frustums side by side, one in front of
+    // the other in some views) under perspective with offset and tilt, and
+    // orthographic too.
+    let mut a = frustum_mesh(40.0, 25.0, 180.0, 96);
+    let b = frustum_mesh(30.0, 30.0, 120.0, 64);
+    let off = a.positions.len() as u32;
+    a.positions.extend(b.positions.iter().map(|p| [p[0] + 45.0, p[1], p[2] + 30.0]));
+    a.triangles.extend(b.triangles.iter().map(|t| [t[0] + off, t[1] + off, t[2] + off]));
+    let solid = Solid::Mesh(MeshSolid::new(a));
+    let ortho = Camera { projection: Projection::Orthographic { mm_per_px: 1.1 }, ..pinhole(4.0, 0.6) };
+    for cam in [pinhole(4.0, 0.6), ortho] {
+        let mut s = RenderSettings::new(cam);
+        s.light = Light::side(-1.0);
+        for view in [0, 2, 5] {
+            s.raster = true;
+            let fast = render_view_f32(&solid, &s, view);
+            s.raster = false;
+            let slow = render_view_f32(&solid, &s, view);
+            let differ = fast.iter().zip(&slow).filter(|(x, y)| (*x - *y).abs() > 1e-3).count();
+            let on: usize = slow.iter().filter(|&&v| v > 13.0).count();
+            assert!(on > 2000, "view {view}: the solid is in the photo");
+            assert!(differ <= on / 2000, "view {view}: {differ} of {on} pixels differ");
+        }
+    }
+}
+
+#[test]
+fn clockwise_view_k_is_counter_clockwise_view_n_minus_k() {
+    let mut s = flat(pinhole(3.0, 0.4), 2);
+    let solid = Solid::Ellipsoid(Ellipsoid { rx: 40.0, ry: 100.0, rz: 25.0, centre_xz: [20.0, 12.0] });
+    s.direction = Direction::Cw;
+    let cw = render_view_f32(&solid, &s, 3);
+    s.direction = Direction::Ccw;
+    let ccw = render_view_f32(&solid, &s, s.views - 3);
+    let worst = cw.iter().zip(&ccw).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-3, "{worst}");
+    let other = render_view_f32(&solid, &s, 3);
+    assert!(other.iter().zip(&cw).any(|(a, b)| (a - b).abs() > 10.0), "the direction matters");
+}
+
+#[test]
+fn blurring_only_around_the_solid_equals_blurring_the_whole_photo() {
+    let mut s = RenderSettings::new(pinhole(0.0, 0.0));
+    s.blur_sigma_px = 1.3;
+    let solid = Solid::Frustum(Frustum::new(50.0, 30.0, 220.0));
+    let fast = render_view_f32(&solid, &s, 0);
+    s.blur_sigma_px = 0.0;
+    let mut full = render_view_f32(&solid, &s, 0);
+    recon::render::gaussian_blur(&mut full, W, H, 1.3);
+    let worst = fast.iter().zip(&full).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    assert!(worst < 1e-3, "{worst}");
 }

@@ -18,8 +18,12 @@
 //! - [`solid::prepare_limb`] closes an OpenLimbTT skin into a standing solid;
 //!   [`truth::truth`] measures the exact answer.
 
+// `!(x > 0.0)` is used on purpose: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod bvh;
 pub mod encode;
+pub mod raster;
 pub mod shapes;
 pub mod solid;
 pub mod truth;
@@ -34,13 +38,117 @@ pub use shapes::{Cylinder, Ellipsoid, Frustum, Hit};
 pub struct MeshSolid {
     pub mesh: Mesh,
     pub bvh: bvh::Bvh,
+    /// Unit shading normal at each corner of each triangle (area-weighted
+    /// over neighbours within 60 degrees: smooth skin, sharp cap rim).
+    pub corner_normals: Vec<[[f64; 3]; 3]>,
+    /// Shade with normals interpolated across triangles (a smooth limb, no
+    /// facets); false: flat triangle normals. Silhouettes are the same.
+    pub smooth: bool,
 }
 
 impl MeshSolid {
     pub fn new(mesh: Mesh) -> Self {
         let bvh = bvh::Bvh::build(&mesh);
-        MeshSolid { mesh, bvh }
+        // Per-corner normals: area-weighted over the triangles around the
+        // vertex that lie within 60 degrees of this one, so creases (the cap
+        // rim) stay sharp.
+        let nv = mesh.positions.len();
+        let face: Vec<[f64; 3]> = mesh
+            .triangles
+            .iter()
+            .map(|t| {
+                let (a, b, c) = (self_p(&mesh, t[0]), self_p(&mesh, t[1]), self_p(&mesh, t[2]));
+                shapes::cross(shapes::sub(b, a), shapes::sub(c, a))
+            })
+            .collect();
+        let mut start = vec![0usize; nv + 1];
+        for t in &mesh.triangles {
+            for &i in t {
+                if (i as usize) < nv {
+                    start[i as usize + 1] += 1;
+                }
+            }
+        }
+        for i in 0..nv {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut around = vec![0u32; start[nv]];
+        for (f, t) in mesh.triangles.iter().enumerate() {
+            for &i in t {
+                if (i as usize) < nv {
+                    around[fill[i as usize]] = f as u32;
+                    fill[i as usize] += 1;
+                }
+            }
+        }
+        let cos_crease = 0.5;
+        let corner_normals = mesh
+            .triangles
+            .iter()
+            .enumerate()
+            .map(|(f, t)| {
+                let nf = shapes::normalize(face[f]);
+                t.map(|i| {
+                    let i = i as usize;
+                    if i >= nv {
+                        return nf;
+                    }
+                    let mut acc = [0.0; 3];
+                    for &g in &around[start[i]..start[i + 1]] {
+                        let ng = face[g as usize];
+                        if shapes::dot(shapes::normalize(ng), nf) >= cos_crease {
+                            for k in 0..3 {
+                                acc[k] += ng[k];
+                            }
+                        }
+                    }
+                    let n = shapes::normalize(acc);
+                    if shapes::dot(n, n) > 0.5 { n } else { nf }
+                })
+            })
+            .collect();
+        MeshSolid { mesh, bvh, corner_normals, smooth: true }
     }
+
+    /// Shading normal where the ray (o, d) meets triangle `tri`, turned
+    /// towards the ray's origin by the triangle's own facing.
+    pub fn shading_normal(&self, tri: usize, o: [f64; 3], d: [f64; 3]) -> [f64; 3] {
+        let Some(t) = self.mesh.triangles.get(tri) else { return [0.0, 1.0, 0.0] };
+        let (a, b, c) = (self_p(&self.mesh, t[0]), self_p(&self.mesh, t[1]), self_p(&self.mesh, t[2]));
+        let (e1, e2) = (shapes::sub(b, a), shapes::sub(c, a));
+        let face = shapes::normalize(shapes::cross(e1, e2));
+        let sign = if shapes::dot(face, d) > 0.0 { -1.0 } else { 1.0 };
+        if !self.smooth {
+            return [sign * face[0], sign * face[1], sign * face[2]];
+        }
+        // Barycentric coordinates of the hit (Moller-Trumbore), clamped.
+        let p = shapes::cross(d, e2);
+        let det = shapes::dot(e1, p);
+        let (mut u, mut v) = (1.0 / 3.0, 1.0 / 3.0);
+        if det.abs() > 1e-18 {
+            let sv = shapes::sub(o, a);
+            u = (shapes::dot(sv, p) / det).clamp(0.0, 1.0);
+            let q = shapes::cross(sv, e1);
+            v = (shapes::dot(d, q) / det).clamp(0.0, 1.0 - u);
+        }
+        let w = 1.0 - u - v;
+        let [n0, n1, n2] = self.corner_normals.get(tri).copied().unwrap_or([face; 3]);
+        let n = shapes::normalize([
+            w * n0[0] + u * n1[0] + v * n2[0],
+            w * n0[1] + u * n1[1] + v * n2[1],
+            w * n0[2] + u * n1[2] + v * n2[2],
+        ]);
+        if !(shapes::dot(n, n) > 0.5) {
+            return [sign * face[0], sign * face[1], sign * face[2]];
+        }
+        [sign * n[0], sign * n[1], sign * n[2]]
+    }
+}
+
+fn self_p(m: &Mesh, i: u32) -> [f64; 3] {
+    let q = m.positions.get(i as usize).copied().unwrap_or([0.0; 3]);
+    [q[0] as f64, q[1] as f64, q[2] as f64]
 }
 
 /// A solid standing on the turntable, in the turntable frame at view 0.
@@ -54,12 +162,14 @@ pub enum Solid {
 
 impl Solid {
     /// Nearest hit of the ray (origin, unit direction), turntable frame.
+    /// Analytic solids: the exact outward normal. Meshes: the shading normal
+    /// (see [`MeshSolid::shading_normal`]), already facing the ray origin.
     pub fn intersect(&self, o: [f64; 3], d: [f64; 3]) -> Option<Hit> {
         match self {
             Solid::Cylinder(c) => c.as_frustum().intersect(o, d),
             Solid::Frustum(f) => f.intersect(o, d),
             Solid::Ellipsoid(e) => e.intersect(o, d),
-            Solid::Mesh(m) => m.bvh.intersect(o, d),
+            Solid::Mesh(m) => m.bvh.intersect_id(o, d).map(|(t, id)| Hit { t, normal: m.shading_normal(id, o, d) }),
         }
     }
 
@@ -161,11 +271,16 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Worker threads (0 = all cores).
     pub threads: usize,
+    /// Meshes: find the surface at pixel centres with the visibility
+    /// rasteriser (same answer as one ray per pixel, up to rounding, and ~10x
+    /// faster); silhouette pixels are always supersampled with rays. False:
+    /// one ray per pixel everywhere.
+    pub raster: bool,
 }
 
 impl RenderSettings {
     /// Clinic-like defaults around a camera: 36 views ccw, front light,
-    /// albedo 0.8, ambient 0.15 (shade ~31 over a background of 12), 2x2
+    /// albedo 0.8, ambient 0.15 (shade ~31 over a background of 12), 4x4
     /// edge supersampling, no blur, no noise.
     pub fn new(camera: Camera) -> Self {
         RenderSettings {
@@ -176,11 +291,12 @@ impl RenderSettings {
             ambient: 0.15,
             albedo: 0.8,
             background: 12.0,
-            supersample: 2,
+            supersample: 4,
             blur_sigma_px: 0.0,
             noise_sigma: 0.0,
             seed: 1,
             threads: 0,
+            raster: true,
         }
     }
 
@@ -285,11 +401,13 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
     }
     .clamp(1, 64);
 
+    let is_mesh = matches!(solid, Solid::Mesh(_));
     let shade = |u: f64, v: f64| -> Option<f32> {
         let (o, d) = cam.ray(u, v, &pose);
         solid.intersect(o, d).map(|hit| {
             let mut n = hit.normal;
-            if shapes::dot(n, d) > 0.0 {
+            // Mesh shading normals already face the camera (by their triangle).
+            if !is_mesh && shapes::dot(n, d) > 0.0 {
                 n = [-n[0], -n[1], -n[2]];
             }
             let lam = shapes::dot(n, l).max(0.0);
@@ -300,6 +418,14 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
     // Pass 1: pixel centres. NaN marks background.
     let mut centre = vec![f32::NAN; bw * bh];
     let rows_per = bh.div_ceil(threads * 4).max(1);
+    let visible = match (solid, s.raster) {
+        (Solid::Mesh(m), true) => raster::visible_triangles(m, cam, &pose, (x0, y0, bw, bh), threads),
+        _ => None,
+    };
+    let lambert = |n: [f64; 3]| -> f32 {
+        let lam = shapes::dot(n, l).max(0.0);
+        (255.0 * s.albedo * (s.ambient + (1.0 - s.ambient) * lam)) as f32
+    };
     let chunks: Vec<_> = centre.chunks_mut(rows_per * bw).enumerate().collect();
     let next = std::sync::Mutex::new(chunks.into_iter());
     std::thread::scope(|sc| {
@@ -311,9 +437,21 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
                 };
                 let Some((ci, chunk)) = job else { break };
                 for (k, px) in chunk.iter_mut().enumerate() {
-                    let j = y0 + ci * rows_per + k / bw;
-                    let i = x0 + k % bw;
-                    *px = shade(i as f64 + 0.5, j as f64 + 0.5).unwrap_or(f32::NAN);
+                    let jj = ci * rows_per + k / bw;
+                    let ii = k % bw;
+                    let (u, v) = ((x0 + ii) as f64 + 0.5, (y0 + jj) as f64 + 0.5);
+                    *px = match (&visible, solid) {
+                        (Some(ids), Solid::Mesh(m)) => {
+                            let id = ids[jj * bw + ii];
+                            if id == u32::MAX {
+                                f32::NAN
+                            } else {
+                                let (o, d) = cam.ray(u, v, &pose);
+                                lambert(m.shading_normal(id as usize, o, d))
+                            }
+                        }
+                        _ => shade(u, v).unwrap_or(f32::NAN),
+                    };
                 }
             });
         }
@@ -379,23 +517,134 @@ pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f3
         img[row + x0..row + x1].copy_from_slice(&out[jj * bw..(jj + 1) * bw]);
     }
     if s.blur_sigma_px > 0.0 {
-        gaussian_blur(&mut img, w, h, s.blur_sigma_px);
+        // Outside the box the photo is flat background, which blurring leaves
+        // unchanged: blur only the box grown by the kernel radius (edges
+        // clamp, like the whole-image blur).
+        let r = (3.0 * s.blur_sigma_px).ceil() as usize + 1;
+        let (bx0, bx1) = (x0.saturating_sub(r), (x1 + r).min(w));
+        let (by0, by1) = (y0.saturating_sub(r), (y1 + r).min(h));
+        let (rw, rh) = (bx1 - bx0, by1 - by0);
+        let mut sub = vec![0.0f32; rw * rh];
+        for j in 0..rh {
+            sub[j * rw..(j + 1) * rw].copy_from_slice(&img[(by0 + j) * w + bx0..(by0 + j) * w + bx1]);
+        }
+        gaussian_blur(&mut sub, rw, rh, s.blur_sigma_px);
+        for j in 0..rh {
+            img[(by0 + j) * w + bx0..(by0 + j) * w + bx1].copy_from_slice(&sub[j * rw..(j + 1) * rw]);
+        }
     }
     img
 }
 
 /// Render one photo (grey, 8 bit): shading, blur, then seeded sensor noise.
+/// The noise of row j depends only on (seed, view, j), so the photo is the
+/// same whatever the thread count.
 pub fn render_view(solid: &Solid, s: &RenderSettings, view: usize) -> Grey {
     let img = render_view_f32(solid, s, view);
-    let mut rng = Rng::new(s.seed ^ (view as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    let data = img
-        .iter()
-        .map(|&v| {
-            let n = if s.noise_sigma > 0.0 { s.noise_sigma * rng.gauss() } else { 0.0 };
-            (v as f64 + n).round().clamp(0.0, 255.0) as u8
-        })
-        .collect();
+    let data = finish(&img, s, view, None);
     Grey { width: s.camera.width, height: s.camera.height, data }
+}
+
+/// An 8-bit RGB photo, row-major, `data[(y * width + x) * 3 + c]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rgb {
+    pub width: usize,
+    pub height: usize,
+    pub data: Vec<u8>,
+}
+
+/// Surface colours for colour photos (channel reflectance relative to the
+/// albedo; the background stays neutral black).
+pub mod tint {
+    pub const PLASTER: [f64; 3] = [1.0, 0.97, 0.90];
+    pub const SKIN: [f64; 3] = [1.0, 0.80, 0.68];
+}
+
+/// Render one colour photo: the grey rendering's surface tinted per channel
+/// (`tint`, 0..1 each) over a neutral background, with independent seeded
+/// noise per channel. Its BT.601 grey is the grey photo scaled by the luma
+/// of the tint, plus noise.
+pub fn render_view_rgb(solid: &Solid, s: &RenderSettings, view: usize, tint: [f64; 3]) -> Rgb {
+    let img = render_view_f32(solid, s, view);
+    let t = [tint[0] as f32, tint[1] as f32, tint[2] as f32];
+    let data = finish(&img, s, view, Some(t));
+    Rgb { width: s.camera.width, height: s.camera.height, data }
+}
+
+/// Tint (optional), noise and quantise, in parallel over row bands.
+fn finish(img: &[f32], s: &RenderSettings, view: usize, tint: Option<[f32; 3]>) -> Vec<u8> {
+    let (w, h) = (s.camera.width, s.camera.height);
+    let ch = if tint.is_some() { 3 } else { 1 };
+    let tint = tint.unwrap_or([1.0; 3]);
+    let mut data = vec![0u8; w * h * ch];
+    let table = gauss_table();
+    let sigma = s.noise_sigma as f32;
+    let bg = s.background as f32;
+    let threads = if s.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { s.threads }
+        .clamp(1, 64);
+    let rows_per = h.div_ceil(threads).max(1);
+    std::thread::scope(|sc| {
+        for (ci, chunk) in data.chunks_mut(rows_per * w * ch).enumerate() {
+            sc.spawn(move || {
+                for (k, row) in chunk.chunks_mut(w * ch).enumerate() {
+                    let j = ci * rows_per + k;
+                    let src = &img[j * w..(j + 1) * w];
+                    let mut rng = Rng::new(
+                        s.seed
+                            ^ (view as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                            ^ (j as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F),
+                    );
+                    let mut bits = 0u64;
+                    for (q, px) in row.iter_mut().enumerate() {
+                        let (i, c) = (q / ch, q % ch);
+                        let v = if ch == 1 { src[i] } else { bg + (src[i] - bg) * tint[c] };
+                        let n = if sigma > 0.0 {
+                            if q % 4 == 0 {
+                                bits = rng.next_u64();
+                            }
+                            let n = table[(bits & 0xFFFF) as usize];
+                            bits >>= 16;
+                            sigma * n
+                        } else {
+                            0.0
+                        };
+                        *px = (v + n).round().clamp(0.0, 255.0) as u8;
+                    }
+                }
+            });
+        }
+    });
+    data
+}
+
+/// Standard normal quantiles at (i + 0.5) / 65536: a 16-bit random index
+/// gives a Gaussian sample (tails cut at 4.3 sigma), much faster than
+/// Box-Muller for 12-megapixel photos.
+fn gauss_table() -> &'static [f32] {
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| (0..65536).map(|i| inverse_normal_cdf((i as f64 + 0.5) / 65536.0) as f32).collect())
+}
+
+/// Acklam's rational approximation (relative error < 1.2e-9).
+pub fn inverse_normal_cdf(p: f64) -> f64 {
+    const A: [f64; 6] = [-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02, 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00];
+    const B: [f64; 5] = [-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02, 6.680131188771972e+01, -1.328068155288572e+01];
+    const C: [f64; 6] = [-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00, -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00];
+    const D: [f64; 4] = [7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00];
+    let p_low = 0.02425;
+    let x = if p < p_low {
+        let q = (-2.0 * p.ln()).sqrt();
+        (((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    } else if p <= 1.0 - p_low {
+        let q = p - 0.5;
+        let r = q * q;
+        (((((A[0] * r + A[1]) * r + A[2]) * r + A[3]) * r + A[4]) * r + A[5]) * q
+            / (((((B[0] * r + B[1]) * r + B[2]) * r + B[3]) * r + B[4]) * r + 1.0)
+    } else {
+        let q = (-2.0 * (1.0 - p).ln()).sqrt();
+        -(((((C[0] * q + C[1]) * q + C[2]) * q + C[3]) * q + C[4]) * q + C[5]) / ((((D[0] * q + D[1]) * q + D[2]) * q + D[3]) * q + 1.0)
+    };
+    x
 }
 
 /// Separable Gaussian blur, edges clamped.
