@@ -50,6 +50,8 @@ pub struct FbpPlan {
     groups: Vec<Group>,
     /// Combined columns, `stride` each, sample k at `MARGIN + k`.
     columns: Vec<f32>,
+    /// Per combined column and sample interval, (b, s) with value `b + t s`.
+    lines: Vec<[f32; 2]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
@@ -110,6 +112,7 @@ impl FbpPlan {
             filter,
             filtered: vec![0.0; g.n_rows * n_angles],
             columns: vec![0.0; stride * groups.len()],
+            lines: vec![[0.0; 2]; stride * groups.len()],
             groups,
             stride,
             spans,
@@ -204,32 +207,45 @@ impl FbpPlan {
                 }
             }
         }
+        // Interval k spans [k, k+1] in column index u = t + centre.
+        let centre = (n / 2 + MARGIN) as f64;
+        for (col, lines) in self.columns.chunks_exact(self.stride).zip(self.lines.chunks_exact_mut(self.stride)) {
+            for (k, line) in lines.iter_mut().enumerate() {
+                let v0 = col[k] as f64;
+                let slope = col.get(k + 1).map_or(0.0, |&v| v as f64) - v0;
+                let tk = k as f64 - centre;
+                *line = [(v0 - tk * slope) as f32, slope as f32];
+            }
+        }
     }
 
     /// Row outer, group middle, pixel inner: the output row and the column
-    /// both stay in L1. Position u (in column samples) is affine along the row.
+    /// both stay in L1. Along a row t = y cos - x sin grows by cos per pixel;
+    /// each sample interval k holds (b, s) with value b + t s on it, so a
+    /// pixel costs one truncation, one paired load and one multiply-add.
     fn backproject_fast(&self, out: &mut [f32]) {
         let size = self.g.output_size;
         let radius = (size / 2) as f32;
-        let offset = (self.g.n_rows / 2 + MARGIN) as f32;
+        let centre = (self.g.n_rows / 2 + MARGIN) as f32;
+        let lines: Vec<&[[f32; 2]]> = self.lines.chunks_exact(self.stride).collect();
         for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
             if j0 >= j1 {
                 continue;
             }
             let x = i as f32 - radius;
+            let y0 = j0 as f32 - radius;
             let row = &mut row[j0..j1];
-            for (group, col) in self.groups.iter().zip(self.columns.chunks_exact(self.stride)) {
-                let (c, s) = (group.cos, group.sin);
-                // t = y cos - x sin, y = j - radius; shifted to column index.
-                let u0 = (j0 as f32 - radius) * c - x * s + offset;
-                for (jj, acc) in row.iter_mut().enumerate() {
-                    let u = u0 + jj as f32 * c;
-                    let k = u as usize; // u > 0 here: truncation is floor
-                    let f = u - k as f32;
-                    if let (Some(&v0), Some(&v1)) = (col.get(k), col.get(k + 1)) {
-                        *acc += v0 + f * (v1 - v0);
-                    }
-                }
+            // Three groups per pass: the output row is loaded and stored a
+            // third as often and the loop overhead is shared.
+            let mut g = 0;
+            while g + 3 <= self.groups.len() {
+                let gs = [&self.groups[g], &self.groups[g + 1], &self.groups[g + 2]];
+                let ls = [lines[g], lines[g + 1], lines[g + 2]];
+                accumulate(row, gs.map(|q| y0 * q.cos - x * q.sin), gs.map(|q| q.cos), ls, centre);
+                g += 3;
+            }
+            for (q, l) in self.groups[g..].iter().zip(&lines[g..]) {
+                accumulate(row, [y0 * q.cos - x * q.sin], [q.cos], [*l], centre);
             }
         }
     }
@@ -298,4 +314,30 @@ fn group_angles(angles: &[f64], pair: bool) -> Vec<Group> {
         groups.push(Group { cos: c as f32, sin: s as f32, members });
     }
     groups
+}
+
+
+/// Adds N groups' interpolated values along one output row: pixel j of the
+/// row sees t = t0 + j cos in each group.
+#[inline(always)]
+fn accumulate<const N: usize>(row: &mut [f32], t0: [f32; N], cos: [f32; N], lines: [&[[f32; 2]]; N], centre: f32) {
+    // Adding 1.5 * 2^23 leaves round(u - 1/2) = floor(u) in the low mantissa
+    // bits, cheaper than a saturating cast; at a knot it may pick the left
+    // interval, which has the same value there. Two additions because
+    // 1.5 * 2^23 + (centre - 1/2) is not representable in f32.
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for acc in row.iter_mut() {
+        let mut sum = 0.0f32;
+        for n in 0..N {
+            let t = t0[n] + jf * cos[n];
+            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let l = lines[n];
+            let [b, s] = l[k.min(l.len() - 1)];
+            sum += b + t * s;
+        }
+        *acc += sum;
+        jf += 1.0;
+    }
 }
