@@ -52,6 +52,9 @@ pub struct FbpPlan {
     columns: Vec<f32>,
     /// Per combined column and sample interval, (b, s) with value `b + t s`.
     lines: Vec<[f32; 2]>,
+    /// The same for each combined column mirrored about t = 0, so the pixel
+    /// at (-x, -y), which sees -t, reuses the index computed at (x, y).
+    mirror_lines: Vec<[f32; 2]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
@@ -113,6 +116,7 @@ impl FbpPlan {
             filtered: vec![0.0; g.n_rows * n_angles],
             columns: vec![0.0; stride * groups.len()],
             lines: vec![[0.0; 2]; stride * groups.len()],
+            mirror_lines: vec![[0.0; 2]; stride * groups.len()],
             groups,
             stride,
             spans,
@@ -208,45 +212,94 @@ impl FbpPlan {
             }
         }
         // Interval k spans [k, k+1] in column index u = t + centre.
-        let centre = (n / 2 + MARGIN) as f64;
-        for (col, lines) in self.columns.chunks_exact(self.stride).zip(self.lines.chunks_exact_mut(self.stride)) {
-            for (k, line) in lines.iter_mut().enumerate() {
-                let v0 = col[k] as f64;
-                let slope = col.get(k + 1).map_or(0.0, |&v| v as f64) - v0;
-                let tk = k as f64 - centre;
-                *line = [(v0 - tk * slope) as f32, slope as f32];
+        let centre = n / 2 + MARGIN;
+        let stride = self.stride;
+        let tables = self.lines.chunks_exact_mut(stride).zip(self.mirror_lines.chunks_exact_mut(stride));
+        for (col, (lines, mirror)) in self.columns.chunks_exact(stride).zip(tables) {
+            line_table(centre, lines, |u| col.get(u).copied());
+            line_table(centre, mirror, |u| (2 * centre).checked_sub(u).and_then(|m| col.get(m)).copied());
+        }
+    }
+
+    /// Row outer, group middle, pixel inner: the output rows and the tables
+    /// stay in L1. Along a row t = y cos - x sin grows by cos per pixel; each
+    /// sample interval k holds (b, s) with value b + t s on it, so a pixel
+    /// costs one truncation, one paired load and one multiply-add, and its
+    /// point mirror (-x, -y) reuses the truncation.
+    fn backproject_fast(&self, out: &mut [f32]) {
+        let size = self.g.output_size;
+        let r = size / 2;
+        // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
+        // other about column r, as they do inside the circle.
+        let pairable = |i: usize| {
+            let m = 2 * r - i;
+            let (j0, j1) = self.spans[i];
+            i < r && m < size && j0 < j1 && self.spans[m] == (j0, j1) && j0 + j1 - 1 == 2 * r
+        };
+        let (top, bottom) = out.split_at_mut(r * size);
+        for (i, row) in top.chunks_exact_mut(size).enumerate() {
+            let (j0, j1) = self.spans[i];
+            if pairable(i) {
+                let m = 2 * r - i - r;
+                let mrow = &mut bottom[m * size..(m + 1) * size];
+                self.row(i, &mut row[j0..j1], Some(&mut mrow[j0..j1]));
+            } else if j0 < j1 {
+                self.row(i, &mut row[j0..j1], None);
+            }
+        }
+        for (m, row) in bottom.chunks_exact_mut(size).enumerate() {
+            let i = m + r;
+            let (j0, j1) = self.spans[i];
+            let paired = i > r && i <= 2 * r && pairable(2 * r - i);
+            if !paired && j0 < j1 {
+                self.row(i, &mut row[j0..j1], None);
             }
         }
     }
 
-    /// Row outer, group middle, pixel inner: the output row and the column
-    /// both stay in L1. Along a row t = y cos - x sin grows by cos per pixel;
-    /// each sample interval k holds (b, s) with value b + t s on it, so a
-    /// pixel costs one truncation, one paired load and one multiply-add.
-    fn backproject_fast(&self, out: &mut [f32]) {
-        let size = self.g.output_size;
-        let radius = (size / 2) as f32;
+    /// One output row's span (and its point mirror, written in reverse),
+    /// three groups per pass so the rows are loaded and stored a third as often.
+    fn row(&self, i: usize, row: &mut [f32], mut mirror: Option<&mut [f32]>) {
+        let radius = (self.g.output_size / 2) as f32;
         let centre = (self.g.n_rows / 2 + MARGIN) as f32;
-        let lines: Vec<&[[f32; 2]]> = self.lines.chunks_exact(self.stride).collect();
-        for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
-            if j0 >= j1 {
-                continue;
+        let j0 = self.spans[i].0;
+        let x = i as f32 - radius;
+        let y0 = j0 as f32 - radius;
+        let stride = self.stride;
+        let lines = &self.lines;
+        let mlines = &self.mirror_lines;
+        let mut g = 0;
+        while g < self.groups.len() {
+            let n = (self.groups.len() - g).min(3);
+            let gs = &self.groups[g..g + n];
+            let t0 = |q: &Group| y0 * q.cos - x * q.sin;
+            match (n, mirror.as_deref_mut()) {
+                (3, Some(m)) => accumulate_pair(
+                    row,
+                    m,
+                    [t0(&gs[0]), t0(&gs[1]), t0(&gs[2])],
+                    [gs[0].cos, gs[1].cos, gs[2].cos],
+                    [table(lines, g, stride), table(lines, g + 1, stride), table(lines, g + 2, stride)],
+                    [table(mlines, g, stride), table(mlines, g + 1, stride), table(mlines, g + 2, stride)],
+                    centre,
+                ),
+                (3, None) => accumulate(
+                    row,
+                    [t0(&gs[0]), t0(&gs[1]), t0(&gs[2])],
+                    [gs[0].cos, gs[1].cos, gs[2].cos],
+                    [table(lines, g, stride), table(lines, g + 1, stride), table(lines, g + 2, stride)],
+                    centre,
+                ),
+                (_, mut m) => {
+                    for (k, q) in gs.iter().enumerate() {
+                        accumulate(row, [t0(q)], [q.cos], [table(lines, g + k, stride)], centre);
+                        if let Some(m) = m.as_deref_mut() {
+                            mirror_only(m, t0(q), q.cos, table(mlines, g + k, stride), centre);
+                        }
+                    }
+                }
             }
-            let x = i as f32 - radius;
-            let y0 = j0 as f32 - radius;
-            let row = &mut row[j0..j1];
-            // Three groups per pass: the output row is loaded and stored a
-            // third as often and the loop overhead is shared.
-            let mut g = 0;
-            while g + 3 <= self.groups.len() {
-                let gs = [&self.groups[g], &self.groups[g + 1], &self.groups[g + 2]];
-                let ls = [lines[g], lines[g + 1], lines[g + 2]];
-                accumulate(row, gs.map(|q| y0 * q.cos - x * q.sin), gs.map(|q| q.cos), ls, centre);
-                g += 3;
-            }
-            for (q, l) in self.groups[g..].iter().zip(&lines[g..]) {
-                accumulate(row, [y0 * q.cos - x * q.sin], [q.cos], [*l], centre);
-            }
+            g += n;
         }
     }
 
@@ -338,6 +391,68 @@ fn accumulate<const N: usize>(row: &mut [f32], t0: [f32; N], cos: [f32; N], line
             sum += b + t * s;
         }
         *acc += sum;
+        jf += 1.0;
+    }
+}
+
+fn table(v: &[[f32; 2]], g: usize, stride: usize) -> &[[f32; 2]] {
+    &v[g * stride..(g + 1) * stride]
+}
+
+/// Fills `lines[k]` with (b, s) such that `b + t s` interpolates the samples
+/// `value(k)`, `value(k + 1)` for t = u - centre in [k, k + 1] (u = k + frac).
+fn line_table(centre: usize, lines: &mut [[f32; 2]], value: impl Fn(usize) -> Option<f32>) {
+    for (k, line) in lines.iter_mut().enumerate() {
+        let v0 = value(k).unwrap_or(0.0) as f64;
+        let slope = value(k + 1).unwrap_or(0.0) as f64 - v0;
+        let tk = k as f64 - centre as f64;
+        *line = [(v0 - tk * slope) as f32, slope as f32];
+    }
+}
+
+/// As [`accumulate`], and also adds to the point-mirrored row (`mirror`,
+/// walked backwards): it sees -t, read from the mirrored table at the same index.
+#[inline(always)]
+fn accumulate_pair<const N: usize>(
+    row: &mut [f32],
+    mirror: &mut [f32],
+    t0: [f32; N],
+    cos: [f32; N],
+    lines: [&[[f32; 2]]; N],
+    mirror_lines: [&[[f32; 2]]; N],
+    centre: f32,
+) {
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for (acc, macc) in row.iter_mut().zip(mirror.iter_mut().rev()) {
+        let mut sum = 0.0f32;
+        let mut msum = 0.0f32;
+        for n in 0..N {
+            let t = t0[n] + jf * cos[n];
+            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let (l, m) = (lines[n], mirror_lines[n]);
+            let [b, s] = l[k.min(l.len() - 1)];
+            let [mb, ms] = m[k.min(m.len() - 1)];
+            sum += b + t * s;
+            msum += mb + t * ms;
+        }
+        *acc += sum;
+        *macc += msum;
+        jf += 1.0;
+    }
+}
+
+/// The mirrored half of [`accumulate_pair`] alone, for leftover groups.
+fn mirror_only(mirror: &mut [f32], t0: f32, cos: f32, mirror_lines: &[[f32; 2]], centre: f32) {
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for macc in mirror.iter_mut().rev() {
+        let t = t0 + jf * cos;
+        let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+        let [mb, ms] = mirror_lines[k.min(mirror_lines.len() - 1)];
+        *macc += mb + t * ms;
         jf += 1.0;
     }
 }
