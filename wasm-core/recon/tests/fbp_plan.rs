@@ -1,0 +1,87 @@
+//! FbpPlan (f32, reusable) against the f64 reference iradon, and the API's
+//! handling of bad input: errors, never panics.
+
+mod fbp_common;
+use fbp_common::*;
+use recon::fbp::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
+
+fn compare(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> f64 {
+    let image = random_circle(n, seed);
+    let (sino, n_det) = radon(&image, n, thetas, o.circle).unwrap();
+    let (want, size) = iradon(&sino, n_det, thetas, o).unwrap();
+    let mut plan = FbpPlan::new(n_det, thetas, o).unwrap();
+    assert_eq!(plan.output_size(), size);
+    let s32: Vec<f32> = sino.iter().map(|&v| v as f32).collect();
+    let mut out = vec![f32::NAN; size * size];
+    // Twice: the plan must not carry state from one slice to the next.
+    for _ in 0..2 {
+        plan.reconstruct(&s32, &mut out).unwrap();
+    }
+    let d = out.iter().zip(&want).fold(0.0f64, |m, (a, b)| m.max((*a as f64 - b).abs()));
+    d / max_abs(&want)
+}
+
+#[test]
+fn plan_agrees_with_iradon() {
+    let turntable: Vec<f64> = (0..36).map(|k| k as f64 * 10.0).collect();
+    let odd: Vec<f64> = (0..23).map(|k| k as f64 * 360.0 / 23.0 + 1.5).collect();
+    let cases: Vec<(usize, Vec<f64>, IradonOptions)> = vec![
+        (41, turntable.clone(), IradonOptions::default()),
+        (40, turntable.clone(), IradonOptions::default()),
+        (40, turntable.clone(), opts(Filter::Hann, Interpolation::Linear, true, None)),
+        (40, turntable.clone(), opts(Filter::Hamming, Interpolation::Linear, true, Some(31))),
+        (33, turntable.clone(), opts(Filter::Ramp, Interpolation::Linear, false, None)),
+        (32, turntable.clone(), opts(Filter::SheppLogan, Interpolation::Nearest, true, None)),
+        (32, linspace180(45), opts(Filter::Cosine, Interpolation::Linear, true, Some(50))),
+        (37, odd, opts(Filter::None, Interpolation::Linear, true, None)),
+        (30, linspace180(17), opts(Filter::Ramp, Interpolation::Nearest, false, Some(25))),
+    ];
+    for (k, (n, thetas, o)) in cases.iter().enumerate() {
+        let e = compare(*n, thetas, o, 100 + k as u64);
+        assert!(e < 1e-4, "case {k} ({n}, {o:?}): relative error {e:e}");
+    }
+}
+
+#[test]
+fn parse_names() {
+    assert_eq!(Filter::parse("ramp").unwrap(), Filter::Ramp);
+    assert_eq!(Filter::parse("shepp-logan").unwrap(), Filter::SheppLogan);
+    assert_eq!(Filter::parse("shepp_logan").unwrap(), Filter::SheppLogan);
+    assert_eq!(Filter::parse("cosine").unwrap(), Filter::Cosine);
+    assert_eq!(Filter::parse("hamming").unwrap(), Filter::Hamming);
+    assert_eq!(Filter::parse("hann").unwrap(), Filter::Hann);
+    assert_eq!(Filter::parse("none").unwrap(), Filter::None);
+    assert!(Filter::parse("gauss").unwrap_err().is_usage());
+    assert_eq!(Interpolation::parse("linear").unwrap(), Interpolation::Linear);
+    assert_eq!(Interpolation::parse("nearest").unwrap(), Interpolation::Nearest);
+    assert!(Interpolation::parse("cubic").is_err());
+    let d = IradonOptions::default();
+    assert_eq!((d.filter, d.interpolation, d.circle, d.output_size), (Filter::Ramp, Interpolation::Linear, true, None));
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let o = IradonOptions::default();
+    assert!(radon(&[], 0, &[0.0], true).is_err());
+    assert!(radon(&[0.0; 8], 3, &[0.0], true).is_err());
+    assert!(radon(&[0.0; 9], 3, &[], true).is_err());
+    assert!(radon(&[0.0; 9], 3, &[f64::NAN], true).is_err());
+    assert!(iradon(&[], 0, &[0.0], &o).is_err());
+    assert!(iradon(&[0.0; 4], 4, &[], &o).is_err());
+    assert!(iradon(&[0.0; 5], 4, &[0.0], &o).is_err());
+    assert!(iradon(&[0.0; 4], 4, &[f64::INFINITY], &o).is_err());
+    assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(0), ..o }).is_err());
+    assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(usize::MAX), ..o }).is_err());
+    assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { circle: false, ..o }).is_ok()); // floor(4/sqrt2) = 2
+    assert!(iradon(&[0.0; 1], 1, &[0.0], &IradonOptions { circle: false, ..o }).is_err()); // floor(1/sqrt2) = 0
+    assert!(FbpPlan::new(0, &[0.0], &o).is_err());
+    let mut plan = FbpPlan::new(4, &[0.0, 90.0], &o).unwrap();
+    assert!(plan.reconstruct(&[0.0; 8], &mut [0.0; 15]).is_err());
+    assert!(plan.reconstruct(&[0.0; 7], &mut [0.0; 16]).is_err());
+    assert!(plan.reconstruct(&[0.0; 8], &mut [0.0; 16]).is_ok());
+    // Sizes 1 and 2 work like skimage's.
+    for n in [1usize, 2] {
+        let (s, nd) = radon(&vec![1.0; n * n], n, &[0.0, 45.0], true).unwrap();
+        assert!(iradon(&s, nd, &[0.0, 45.0], &o).is_ok());
+    }
+}
