@@ -37,7 +37,6 @@ enum Mode {
 pub struct FbpPlan {
     g: Geometry,
     interpolation: Interpolation,
-    circle: bool,
     mode: Mode,
     fwd: Arc<dyn Fft<f32>>,
     inv: Arc<dyn Fft<f32>>,
@@ -106,7 +105,6 @@ impl FbpPlan {
         let n_angles = g.angles_rad.len();
         Ok(FbpPlan {
             interpolation: opts.interpolation,
-            circle: opts.circle,
             mode,
             fwd,
             inv,
@@ -338,7 +336,7 @@ impl FbpPlan {
                 }
             }
         }
-        let _ = self.circle; // spans already exclude pixels outside the circle
+        // Pixels outside the circle are outside every span: they stay zero.
     }
 }
 
