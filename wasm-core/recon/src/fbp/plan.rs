@@ -11,6 +11,9 @@ use rustfft::{num_complex::Complex, Fft, FftPlanner};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+/// Groups accumulated per pass over an output row.
+const PASS: usize = 3;
+
 /// Zero samples kept on each side of a combined column so the fast loop may
 /// read one neighbour past either end without a bounds branch.
 const MARGIN: usize = 2;
@@ -268,26 +271,22 @@ impl FbpPlan {
         let mlines = &self.mirror_lines;
         let mut g = 0;
         while g < self.groups.len() {
-            let n = (self.groups.len() - g).min(3);
+            let n = (self.groups.len() - g).min(PASS);
             let gs = &self.groups[g..g + n];
             let t0 = |q: &Group| y0 * q.cos - x * q.sin;
+            let ts: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, t0));
+            let cs: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, |q| q.cos));
             match (n, mirror.as_deref_mut()) {
-                (3, Some(m)) => accumulate_pair(
+                (PASS, Some(m)) => accumulate_pair(
                     row,
                     m,
-                    [t0(&gs[0]), t0(&gs[1]), t0(&gs[2])],
-                    [gs[0].cos, gs[1].cos, gs[2].cos],
-                    [table(lines, g, stride), table(lines, g + 1, stride), table(lines, g + 2, stride)],
-                    [table(mlines, g, stride), table(mlines, g + 1, stride), table(mlines, g + 2, stride)],
+                    ts,
+                    cs,
+                    std::array::from_fn(|k| table(lines, g + k, stride)),
+                    std::array::from_fn(|k| table(mlines, g + k, stride)),
                     centre,
                 ),
-                (3, None) => accumulate(
-                    row,
-                    [t0(&gs[0]), t0(&gs[1]), t0(&gs[2])],
-                    [gs[0].cos, gs[1].cos, gs[2].cos],
-                    [table(lines, g, stride), table(lines, g + 1, stride), table(lines, g + 2, stride)],
-                    centre,
-                ),
+                (PASS, None) => accumulate(row, ts, cs, std::array::from_fn(|k| table(lines, g + k, stride)), centre),
                 (_, mut m) => {
                     for (k, q) in gs.iter().enumerate() {
                         accumulate(row, [t0(q)], [q.cos], [table(lines, g + k, stride)], centre);
