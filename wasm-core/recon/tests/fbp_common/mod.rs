@@ -1,4 +1,5 @@
-//! Helpers shared by the fbp test files (included with `mod fbp_common;`).
+//! Helpers shared by the fbp test files (`mod fbp_common;`); a folder so
+//! cargo does not build it as a test target of its own.
 #![allow(dead_code)]
 
 use recon::fbp::{iradon, radon, Filter, Interpolation, IradonOptions};
