@@ -7,6 +7,13 @@
 //! `n_det x n_angles` row-major (one row per detector, one column per angle).
 //! The f64 functions are the reference; [`FbpPlan`] is the fast f32 path for
 //! stacks of slices sharing one geometry.
+//!
+//! Measured on the thesis stack (232 slices, 309 detectors, 36 views over
+//! 360 degrees, ramp, linear, circle), one thread of a shared 2-core machine:
+//! scikit-image 0.26's iradon loop 5.7 s (`bench/skimage_fbp.py`), FbpPlan
+//! 0.31 s natively (`examples/fbp_stack.rs`) and 0.39 s as WebAssembly in
+//! Node 20. The back-projection (about 311 million interpolations) is the
+//! cost; the FFTs are about 4% of it.
 
 mod filter;
 mod iradon;
@@ -152,7 +159,7 @@ impl Geometry {
 
     pub fn check_sinogram(&self, len: usize) -> Result<()> {
         let n_angles = self.angles_rad.len();
-        if len != self.n_det * n_angles {
+        if self.n_det.checked_mul(n_angles) != Some(len) {
             return Err(ReconError::parameter(
                 "thetas",
                 format!(
