@@ -98,3 +98,41 @@ fn plan_matches_skimage() {
     }
     eprintln!("plan: worst relative error {worst:e}");
 }
+
+/// The thesis geometry (309 detectors, 36 views over 360 degrees, binary
+/// silhouettes): f64 iradon and the f32 plan against skimage's output rows.
+#[test]
+fn thesis_slice_matches_skimage() {
+    let case = cases().into_iter().find(|c| c["kind"] == "thesis").expect("thesis case");
+    let (n_det, views, z, slices): (usize, usize, f64, f64) = (
+        case["n_det"].parse().unwrap(),
+        case["views"].parse().unwrap(),
+        case["z"].parse().unwrap(),
+        case["slices"].parse().unwrap(),
+    );
+    let step: usize = case["row_step"].parse().unwrap();
+    let r = 40.0 + 60.0 * (z / slices);
+    let thetas: Vec<f64> = (0..views).map(|k| k as f64 * 10.0).collect();
+    let mut sino = vec![0.0; n_det * views];
+    for (k, th) in thetas.iter().enumerate() {
+        let th = th.to_radians();
+        let p = 18.0 * th.cos() + -11.0 * th.sin() + (n_det / 2) as f64;
+        for d in 0..n_det {
+            if (d as f64 - p).abs() <= r {
+                sino[d * views + k] = 1.0;
+            }
+        }
+    }
+    let want = load(&case["output"]);
+    let rows = |img: &[f64]| -> Vec<f64> { img.chunks_exact(n_det).step_by(step).flatten().copied().collect() };
+    let (rec, size) = iradon(&sino, n_det, &thetas, &IradonOptions::default()).unwrap();
+    assert_eq!(size, n_det);
+    let e = rel_err(&rows(&rec), &want);
+    assert!(e <= 1e-6, "iradon: relative error {e:e}");
+    let mut plan = FbpPlan::new(n_det, &thetas, &IradonOptions::default()).unwrap();
+    let mut out = vec![0.0f32; size * size];
+    plan.reconstruct(&sino.iter().map(|&v| v as f32).collect::<Vec<_>>(), &mut out).unwrap();
+    let e32 = rel_err(&rows(&out.iter().map(|&v| v as f64).collect::<Vec<_>>()), &want);
+    eprintln!("thesis slice: iradon {e:e}, plan {e32:e}");
+    assert!(e32 <= 1e-4, "plan: relative error {e32:e}");
+}
