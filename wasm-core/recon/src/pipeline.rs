@@ -240,9 +240,10 @@ pub fn default_levels(height_mm: f64) -> Vec<f64> {
 /// enough to stay within the time budget on a modest laptop.
 fn default_voxel(camera: &Camera, b: &hull::Bounds) -> f64 {
     let mmpp = camera.mm_per_px_at_axis();
-    // Aim for ~6 million nodes at most.
+    // Aim for ~2.5 million nodes: sub-voxel surfaces make 1-1.5 mm voxels
+    // accurate to a fraction of a percent on limb-sized objects.
     let vol = (2.0 * b.radius_mm).powi(2) * b.top_mm.max(1.0);
-    let by_budget = (vol / 6.0e6).cbrt();
+    let by_budget = (vol / 2.5e6).cbrt();
     by_budget.max(mmpp * 1.5).max(0.5).min(2.0)
 }
 
@@ -314,6 +315,43 @@ fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<String>) {
     }
 }
 
+/// A flat distal end above the camera is never seen: every photo looks at
+/// it from below, so the hull closes it with a roof of the cameras' rays,
+/// which rises only (top - h) r / (d - r) above the rim. A rounded end
+/// closes over a depth comparable to its radius. So the top is flagged as
+/// unseen when the hull's sections reach 90% of their radius within 1.5
+/// roof heights of the top. Returns the height above which nothing is
+/// measured.
+fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<String>) -> Option<f64> {
+    let Projection::Pinhole { distance_mm, .. } = camera.projection else { return None };
+    let above = height - camera.camera_height_mm;
+    if above <= 0.0 {
+        return None;
+    }
+    let radius_at = |depth: f64| -> f64 {
+        measure::section(mesh, height - depth).map(|s| (s.area_mm2 / std::f64::consts::PI).sqrt()).unwrap_or(0.0)
+    };
+    let probe = (0.5 * above).min(40.0);
+    let r_ref = radius_at(probe);
+    if r_ref <= 0.0 {
+        return None;
+    }
+    let roof = above * r_ref / (distance_mm - r_ref).max(1.0);
+    let mut depth = 0.5;
+    while depth < probe && radius_at(depth) < 0.9 * r_ref {
+        depth += 0.5;
+    }
+    if depth > 1.5 * roof {
+        return None;
+    }
+    let rim = height - roof;
+    warnings.push(format!(
+        "the top of the object looks flat and is above the camera ({:.0} mm high), so no photo sees it: the top {:.0} mm of the model and its height are not reliable; raise the camera to the top of the object, or measure the length with a tape",
+        camera.camera_height_mm, roof
+    ));
+    Some((rim - 1.0).max(0.0))
+}
+
 /// Run the reconstruction. `now` is a millisecond clock (the WebAssembly
 /// build has no `std::time`), used only for the report's timings.
 pub fn reconstruct(
@@ -358,12 +396,18 @@ pub fn reconstruct(
     lap("mesh", &mut timings);
 
     let height = measure::height_mm(&mesh, 0.0);
+    let unseen_above = flat_top(&mesh, &camera, height, &mut warnings);
     let volume = measure::volume_mm3(&mesh);
     let levels_asked = settings.levels_mm.clone().unwrap_or_else(|| default_levels(height));
     let mut levels = Vec::new();
     let mut outlines = Vec::new();
     let mut above = Vec::new();
+    let mut unseen = Vec::new();
     for &y in &levels_asked {
+        if unseen_above.is_some_and(|u| y > u) {
+            unseen.push(format!("{y}"));
+            continue;
+        }
         match measure::section(&mesh, y) {
             Some(s) if y < height => {
                 levels.push(Level {
@@ -382,6 +426,12 @@ pub fn reconstruct(
         warnings.push(format!(
             "levels {} mm are above the model ({height:.1} mm high) and were not measured",
             above.join(", ")
+        ));
+    }
+    if !unseen.is_empty() {
+        warnings.push(format!(
+            "levels {} mm are in the top part no photo sees and were not measured",
+            unseen.join(", ")
         ));
     }
     lap("measure", &mut timings);

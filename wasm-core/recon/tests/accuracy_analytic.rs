@@ -149,3 +149,19 @@ fn fbp_runs_and_reports_its_errors() {
     assert!(out.report.mesh.closed);
     assert!(e.volume.is_finite() && e.volume.abs() < 60.0);
 }
+
+#[test]
+fn flat_top_above_the_camera_is_flagged_and_not_measured() {
+    let (r, h) = (50.0, 300.0);
+    let solid = Solid::Cylinder(Cylinder::new(r, h));
+    let out = run(&solid, 150.0, "hull", &[100.0, 200.0, 296.0, 305.0], Direction::Ccw, false);
+    let w = out.report.warnings.join(" | ");
+    assert!(w.contains("top of the object looks flat"), "{w}");
+    let measured: Vec<f64> = out.report.levels.iter().map(|l| l.height_mm).collect();
+    // 296 mm is below the rim (300 mm) and seen from the side; 305 mm is in the roof.
+    assert_eq!(measured, vec![100.0, 200.0, 296.0], "{w}");
+    // A rounded top is seen and raises no such warning.
+    let solid = Solid::Ellipsoid(Ellipsoid::new(45.0, 140.0, 60.0));
+    let out = run(&solid, 140.0, "hull", &[100.0], Direction::Ccw, false);
+    assert!(!out.report.warnings.iter().any(|w| w.contains("flat")), "{:?}", out.report.warnings);
+}
