@@ -18,7 +18,10 @@ function step(name, cmd, args, opts = {}) {
 }
 
 step('cargo test (native)', 'cargo', ['test', '--workspace'], { cwd: wasmCore });
-step('cargo test (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], {
+// The core's numeric oracles and unit tests again, compiled to WebAssembly
+// and run in Node, plus the bindings' boundary tests.
+const wasmTests = ['--lib', '--test', 'fbp_filter_dft', '--test', 'fbp_plan', '--test', 'fbp_skimage_properties', '--test', 'mesh_solid'];
+step('cargo test (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'recon', ...wasmTests, '-p', 'tomolimb-bindings'], {
   cwd: wasmCore,
   env: { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner', RUSTFLAGS: '-C target-feature=+simd128' },
 });

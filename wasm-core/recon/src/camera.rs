@@ -226,7 +226,9 @@ mod tests {
         }
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn ray_passes_through_the_projected_point() {
         let c = cam();
         let pose = ViewPose::new(7, 36, Direction::Ccw);
@@ -241,7 +243,9 @@ mod tests {
         assert!(dist < 1e-9, "{dist}");
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn ccw_seen_from_above_moves_front_point_to_the_right() {
         // A point at +x (right) turning counter-clockwise seen from above
         // goes towards -z (away from the camera).
@@ -250,7 +254,9 @@ mod tests {
         assert!((p[2] + 1.0).abs() < 1e-12 && p[0].abs() < 1e-12);
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn axis_line_in_image_has_the_tilt_slope() {
         let c = cam();
         let a = c.project_world(c.table_to_world([0.0, 0.0, 0.0]));
@@ -259,7 +265,9 @@ mod tests {
         assert!((slope - c.axis_tilt_rad.tan()).abs() < 1e-12);
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn cipa_focal_length() {
         // A 36 x 24 mm frame at 3600 x 2400 px: 100 px per mm, 50 mm -> 5000 px.
         let f = focal_px_from_35mm(50.0, 3600, 2400);

@@ -343,7 +343,9 @@ mod tests {
         out
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn box_reduce_averages_blocks_and_partial_edges() {
         let src: Vec<u8> = (0..15).map(|v| v as u8 * 10).collect(); // 5 x 3
         let g = box_reduce(&src, 5, 3, 2);
@@ -356,7 +358,9 @@ mod tests {
         assert_eq!(g.get(0, 1), 105);
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn orientation_6_rotates_clockwise() {
         // Stored 2 x 1: [a b]; orientation 6 means rotate 90 cw to display:
         // upright is 1 x 2 with a on top.
@@ -369,7 +373,9 @@ mod tests {
         assert_eq!(o.data, vec![2, 1]);
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn decodes_jpeg_to_luma_and_reduces() {
         let bytes = jpeg(64, 48);
         let (info, g) = decode_grey(&bytes, "a.jpg", 4).expect("decode");
@@ -377,7 +383,9 @@ mod tests {
         assert_eq!((g.width, g.height), (16, 12));
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn truncated_jpeg_is_a_plain_error() {
         let bytes = jpeg(256, 256);
         let cut = &bytes[..bytes.len() / 2];
@@ -387,7 +395,9 @@ mod tests {
         assert!(msg.contains("truncated") || msg.contains("damaged"), "{msg}");
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn not_an_image_names_the_file() {
         let err = probe(b"hello, world", "notes.txt").expect_err("must fail");
         assert_eq!(err.to_string(), "notes.txt: is not a JPEG or PNG image");
@@ -395,7 +405,9 @@ mod tests {
         assert!(err.to_string().contains("empty"));
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn heic_gets_advice() {
         let mut b = vec![0, 0, 0, 24];
         b.extend_from_slice(b"ftypheic");
@@ -404,7 +416,9 @@ mod tests {
         assert!(err.to_string().contains("export it as JPEG"));
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn png_rgb_uses_bt601() {
         let img = image::RgbImage::from_pixel(4, 4, image::Rgb([200, 100, 50]));
         let mut out = Vec::new();

@@ -167,7 +167,9 @@ pub fn reconstruct_field(sils: &[Silhouette], camera: &Camera, direction: Direct
 mod tests {
     use super::*;
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn float_otsu_splits_two_levels() {
         let mut v = vec![0.1f32; 500];
         v.extend(std::iter::repeat(0.9f32).take(300));

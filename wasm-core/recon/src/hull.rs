@@ -310,7 +310,9 @@ pub fn node_volume(field: &Field) -> f64 {
 mod tests {
     use super::*;
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn spread_order_visits_every_view_once() {
         for n in [1, 2, 7, 24, 36, 37, 72] {
             let mut o = spread_order(n);

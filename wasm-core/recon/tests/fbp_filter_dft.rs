@@ -50,7 +50,9 @@ fn naive_filter(size: usize, filter: Filter) -> Vec<f64> {
 
 const ALL: [Filter; 6] = [Filter::Ramp, Filter::SheppLogan, Filter::Cosine, Filter::Hamming, Filter::Hann, Filter::None];
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn fourier_filter_matches_naive_dft() {
     for size in [64, 128, 256] {
         for filter in ALL {
@@ -64,7 +66,8 @@ fn fourier_filter_matches_naive_dft() {
 
 /// The ramp filter is ~|f|, with the small DC term Kak & Slaney's spatial
 /// definition gives, not zero.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn ramp_is_close_to_abs_frequency() {
     let h = fourier_filter(128, Filter::Ramp);
     assert!(h[0] > 0.0 && h[0] < 0.01, "{}", h[0]);
@@ -77,7 +80,8 @@ fn ramp_is_close_to_abs_frequency() {
 /// A single projection at 0 degrees back-projects each detector row onto a
 /// column, so iradon's output exposes the filtered projection: compare it to
 /// a naive DFT -> filter -> inverse DFT on the zero-padded projection.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn filtered_projection_matches_naive_dft() {
     for (n, filter) in [(20usize, Filter::Ramp), (33, Filter::Hann), (40, Filter::SheppLogan), (31, Filter::Hamming), (32, Filter::Cosine)] {
         let proj: Vec<f64> = (0..n).map(|k| ((k * 7919) % 13) as f64 / 13.0 + (k as f64 * 0.3).sin()).collect();

@@ -21,7 +21,9 @@ fn compare(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> f64 {
     d / max_abs(&want)
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn plan_agrees_with_iradon() {
     let turntable: Vec<f64> = (0..36).map(|k| k as f64 * 10.0).collect();
     let odd: Vec<f64> = (0..23).map(|k| k as f64 * 360.0 / 23.0 + 1.5).collect();
@@ -42,7 +44,9 @@ fn plan_agrees_with_iradon() {
     }
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn parse_names() {
     assert_eq!(Filter::parse("ramp").unwrap(), Filter::Ramp);
     assert_eq!(Filter::parse("shepp-logan").unwrap(), Filter::SheppLogan);
@@ -59,7 +63,9 @@ fn parse_names() {
     assert_eq!((d.filter, d.interpolation, d.circle, d.output_size), (Filter::Ramp, Interpolation::Linear, true, None));
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn bad_input_is_an_error_not_a_panic() {
     let o = IradonOptions::default();
     assert!(radon(&[], 0, &[0.0], true).is_err());

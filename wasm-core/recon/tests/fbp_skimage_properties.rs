@@ -8,7 +8,8 @@ use recon::fbp::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
 const FILTERS: [Filter; 5] = [Filter::Ramp, Filter::SheppLogan, Filter::Cosine, Filter::Hamming, Filter::Hann];
 
 /// test_iradon_bias_circular_phantom: a uniform disk has |mean error| < 5e-5.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn uniform_disk_has_small_bias() {
     let n = 128;
     let image: Vec<f64> = (0..n * n)
@@ -32,7 +33,8 @@ fn uniform_disk_has_small_bias() {
 }
 
 /// test_radon_center: a single centre pixel projects to the same detector at every angle.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn radon_of_centre_pixel_is_a_straight_line() {
     for n in [16, 17] {
         for circle in [false, true] {
@@ -50,7 +52,8 @@ fn radon_of_centre_pixel_is_a_straight_line() {
 }
 
 /// test_iradon_center: a single projection at theta and at theta + 180 reconstruct alike.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn opposite_angles_reconstruct_alike() {
     for n in [16, 17] {
         for theta in [0.0, 90.0] {
@@ -71,7 +74,8 @@ fn opposite_angles_reconstruct_alike() {
 
 /// test_radon_iradon: the Shepp-Logan phantom (100 px) round trip, mean
 /// error below 0.025 (ramp, shepp-logan; 0.03 with nearest) or 0.05.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn shepp_logan_error_per_filter() {
     let n = 100;
     let image = shepp_logan(n);
@@ -100,7 +104,8 @@ fn rescale(v: &[f64]) -> Vec<f64> {
 
 /// test_iradon_angles: 200 angles give mean error < 0.03; 80 give more error;
 /// every projection carries the same mass (rtol 1%).
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn more_angles_give_less_error() {
     let n = 100;
     // np.tri(n) + np.tri(n)[::-1]
@@ -129,7 +134,8 @@ fn more_angles_give_less_error() {
 
 /// test_radon_iradon_minimal: a single pixel near the centre of 3..5 px images
 /// reconstructs with its maximum in place.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn tiny_images_round_trip() {
     let thetas: Vec<f64> = (0..180).map(f64::from).collect();
     let o = opts(Filter::Ramp, Interpolation::Linear, false, None);
@@ -150,7 +156,8 @@ fn tiny_images_round_trip() {
 }
 
 /// test_reconstruct_with_wrong_angles: a mismatched number of angles is an error.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn mismatched_angles_rejected() {
     let (p, n) = radon(&[0.0; 9], 3, &[0.0, 1.0, 2.0], false).unwrap();
     let o = opts(Filter::Ramp, Interpolation::Linear, false, None);
@@ -167,7 +174,8 @@ fn mismatched_angles_rejected() {
 /// test_radon_circle: a circularly symmetric image has angle-independent
 /// projections (std < 1e-2); random data inside the circle keeps its mass
 /// per projection (relative error < 3.2e-3).
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn radon_circle_properties() {
     let n = 61;
     let c = (n / 2) as f64;
@@ -194,7 +202,8 @@ fn radon_circle_properties() {
 
 /// test_sinogram_circle_to_square: the circle sinogram, padded to the
 /// diagonal as iradon pads it, peaks where the full-square sinogram peaks.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn circle_sinogram_pads_to_square_sinogram() {
     for n in [50usize, 51] {
         let image = random_circle(n, 7 + n as u64);
@@ -211,7 +220,8 @@ fn circle_sinogram_pads_to_square_sinogram() {
 /// test_radon_iradon_circle, with an assertion (skimage's discards its
 /// allclose): circle=False and circle=True agree inside the circle. Bound
 /// measured on skimage itself for this case: 3.3e-3 of a ~1 signal.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn circle_true_and_false_agree() {
     let n = 61;
     let radius = (n / 2) as isize;

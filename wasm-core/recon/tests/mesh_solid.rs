@@ -36,7 +36,9 @@ fn sphere_sdf(p: [f64; 3]) -> f64 {
     R - ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt()
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
     for h in [1.0, 2.0] {
         let f = field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], h, sphere_sdf);
@@ -59,7 +61,9 @@ fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
     }
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn capped_cylinder_is_flat_exact_in_height_and_volume() {
     let (r, top) = (30.0, 80.0);
     let cyl = |p: [f64; 3]| (r - (p[0] * p[0] + p[2] * p[2]).sqrt()).min(top - p[1]);
@@ -96,7 +100,9 @@ fn capped_cylinder_is_flat_exact_in_height_and_volume() {
     }
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn ellipsoid_widths() {
     let (a, b, c) = (50.0, 30.0, 40.0); // x, z, y semi-axes
     let cy = 45.0;
@@ -117,7 +123,9 @@ fn ellipsoid_widths() {
     assert!(s.outline.iter().all(|p| p[0].abs() <= a + 0.01 && p[1].abs() <= b + 0.01));
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn torus_section_has_a_hole() {
     let (big, small, cy) = (40.0, 12.0, 20.0);
     let t = |p: [f64; 3]| small - (((p[0] * p[0] + p[2] * p[2]).sqrt() - big).powi(2) + (p[1] - cy).powi(2)).sqrt();
@@ -133,7 +141,9 @@ fn torus_section_has_a_hole() {
     assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri)).abs() < 0.01);
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn object_touching_the_grid_border_is_still_closed() {
     // Everything inside: the solid is the whole grid (plus a fraction of the pad).
     let f = field([-10.0, -3.0, -10.0], [10.0, 20.0, 10.0], 1.0, |p| 100.0 - p[0].abs());
@@ -149,7 +159,9 @@ fn object_touching_the_grid_border_is_still_closed() {
     assert!(rel(volume_mm3(&m), 30f64.powi(3)).abs() < 0.005);
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn empty_and_invalid_fields_are_errors() {
     let f = field([-5.0, 0.0, -5.0], [5.0, 10.0, 5.0], 1.0, |_| -1.0);
     assert!(mesh_solid(&f, 0.0, &Smoothing::default()).is_err());
@@ -160,7 +172,9 @@ fn empty_and_invalid_fields_are_errors() {
     assert!(mesh_solid(&bad, 0.0, &Smoothing::default()).is_err());
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
     // A binary field puts every vertex at an edge midpoint: a voxel staircase.
     let f = field([-45.0, -1.0, -45.0], [45.0, 95.0, 45.0], 1.0, |p| sphere_sdf(p).signum());
@@ -184,7 +198,8 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
 }
 
 /// A limb-sized field (150 x 150 x 450 mm at 1 mm): run with --ignored.
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 #[ignore]
 fn timing_limb_sized_field() {
     let limb = |p: [f64; 3]| {
@@ -203,7 +218,9 @@ fn timing_limb_sized_field() {
     println!("limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms", f.nx, f.ny, f.nz, m.triangles.len(), m.positions.len(), t1.as_secs_f64() * 1e3, t2.as_secs_f64() * 1e3);
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
     let (ro, ri) = (40.0, 25.0);
     let shell = |p: [f64; 3]| {
@@ -231,7 +248,9 @@ fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
     assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri + 100.0)).abs() < 0.01, "{}", s.area_mm2);
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn smoothing_keeps_heights_within_a_tenth_of_a_voxel() {
     let (r, top) = (30.0, 80.0);
     let cyl = |p: [f64; 3]| (r - (p[0] * p[0] + p[2] * p[2]).sqrt()).min(top - p[1]);
