@@ -21,10 +21,9 @@ step('cargo test (native)', 'cargo', ['test', '--workspace'], { cwd: wasmCore })
 // The core's numeric oracles and unit tests again, compiled to WebAssembly
 // and run in Node, plus the bindings' boundary tests.
 const wasmTests = ['--lib', '--test', 'fbp_filter_dft', '--test', 'fbp_plan', '--test', 'fbp_skimage_properties', '--test', 'mesh_solid'];
-step('cargo test (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'recon', ...wasmTests, '-p', 'tomolimb-bindings'], {
-  cwd: wasmCore,
-  env: { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner', RUSTFLAGS: '-C target-feature=+simd128' },
-});
+const wasmEnv = { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner', RUSTFLAGS: '-C target-feature=+simd128' };
+step('cargo test recon (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'recon', ...wasmTests], { cwd: wasmCore, env: wasmEnv });
+step('cargo test bindings (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], { cwd: wasmCore, env: wasmEnv });
 // The renderer the command-line tests make their photos with.
 step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render'], { cwd: wasmCore });
 step('vitest', process.execPath, [join(root, 'node_modules/vitest/vitest.mjs'), 'run']);
