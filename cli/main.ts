@@ -27,6 +27,8 @@ interface Parsed {
   settings: Settings;
   quiet: boolean;
   progressLines: boolean;
+  /** Print peak memory and CPU time as JSON on stderr (for the benchmark). */
+  stats: boolean;
 }
 
 const NUMBER_FLAGS: Record<string, keyof Settings> = {
@@ -63,6 +65,7 @@ export function parseArgs(argv: string[]): Parsed {
   let out: string | undefined;
   let quiet = false;
   let progressLines = false;
+  let stats = false;
   for (let i = 1; i < argv.length; i++) {
     const a = argv[i];
     if (!a.startsWith('--')) {
@@ -73,6 +76,10 @@ export function parseArgs(argv: string[]): Parsed {
     const flag = eq > 0 ? a.slice(0, eq) : a;
     if (flag === '--quiet') {
       quiet = true;
+      continue;
+    }
+    if (flag === '--stats') {
+      stats = true;
       continue;
     }
     if (flag === '--progress') {
@@ -92,7 +99,7 @@ export function parseArgs(argv: string[]): Parsed {
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
   if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
-  return { inputs, out, settings: settings as Settings, quiet, progressLines };
+  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats };
 }
 
 /** The photos named on the command line: files, or every photo in one folder. */
@@ -187,6 +194,10 @@ export async function main(argv: string[]): Promise<number> {
     });
     for (const w of result.report.warnings) process.stderr.write(`tomolimb: warning: ${w}\n`);
     process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
+    if (parsed.stats) {
+      const u = process.resourceUsage();
+      process.stderr.write(`tomolimb-stats: ${JSON.stringify({ max_rss_mb: u.maxRSS / 1024, user_s: u.userCPUTime / 1e6, system_s: u.systemCPUTime / 1e6 })}\n`);
+    }
     return 0;
   } catch (e) {
     if (process.stderr.isTTY) progress('\n');

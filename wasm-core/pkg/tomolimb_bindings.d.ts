@@ -105,6 +105,13 @@ export class StlMesh {
 export function iradon(sinogram: Float64Array | number[], n_det: number, thetas_deg: Float64Array | number[], filter: string, interpolation: string, circle: boolean, output_size: number): Float64Array;
 
 /**
+ * A stack of slices with one geometry (the thesis's 232 rows): sinograms
+ * n_slices x n_det x n_angles in, slices n_slices x size x size out, one
+ * filter and FFT plan for all. f32, like the reconstruction itself.
+ */
+export function iradonStack(sinograms: Float32Array | number[], n_slices: number, n_det: number, thetas_deg: Float64Array | number[], filter: string): Float32Array;
+
+/**
  * scikit-image's threshold_otsu on 8-bit grey values.
  */
 export function otsuThreshold(grey: Uint8Array | number[]): number;
@@ -148,6 +155,7 @@ export interface InitOutput {
     readonly __wbg_reconstruction_free: (a: number, b: number) => void;
     readonly __wbg_stlmesh_free: (a: number, b: number) => void;
     readonly iradon: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number) => [number, number, number, number];
+    readonly iradonStack: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number) => [number, number, number, number];
     readonly job_addSilhouette: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number];
     readonly job_new: () => number;
     readonly job_reconstruct: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number];

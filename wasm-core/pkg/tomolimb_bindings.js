@@ -440,6 +440,43 @@ export function iradon(sinogram, n_det, thetas_deg, filter, interpolation, circl
 }
 
 /**
+ * A stack of slices with one geometry (the thesis's 232 rows): sinograms
+ * n_slices x n_det x n_angles in, slices n_slices x size x size out, one
+ * filter and FFT plan for all. f32, like the reconstruction itself.
+ * @param {Float32Array | number[]} sinograms
+ * @param {number} n_slices
+ * @param {number} n_det
+ * @param {Float64Array | number[]} thetas_deg
+ * @param {string} filter
+ * @returns {Float32Array}
+ */
+export function iradonStack(sinograms, n_slices, n_det, thetas_deg, filter) {
+    const val4 = +n_slices;
+    const val5 = +n_det;
+    let ptr0, len0, ptr1, len1, ptr2, len2;
+    try {
+        ptr0 = passArrayF32ToWasm0(sinograms, wasm.__wbindgen_malloc);
+        len0 = WASM_VECTOR_LEN;
+        ptr1 = passArrayF64ToWasm0(thetas_deg, wasm.__wbindgen_malloc);
+        len1 = WASM_VECTOR_LEN;
+        ptr2 = passStringToWasm0(filter, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len2 = WASM_VECTOR_LEN;
+    } catch (e) {
+        if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+        if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 8, 8); }
+        if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 4, 4); }
+        throw e;
+    }
+    const ret = wasm.iradonStack(ptr0, len0, val4, val5, ptr1, len1, ptr2, len2);
+    if (ret[3]) {
+        throw takeFromExternrefTable0(ret[2]);
+    }
+    var v6 = getArrayF32FromWasm0(ret[0], ret[1]).slice();
+    wasm.__wbindgen_free(ret[0], ret[1] * 4, 4);
+    return v6;
+}
+
+/**
  * scikit-image's threshold_otsu on 8-bit grey values.
  * @param {Uint8Array | number[]} grey
  * @returns {number}

@@ -7,6 +7,7 @@ export const __wbg_preparedphotosilhouette_free: (a: number, b: number) => void;
 export const __wbg_reconstruction_free: (a: number, b: number) => void;
 export const __wbg_stlmesh_free: (a: number, b: number) => void;
 export const iradon: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number) => [number, number, number, number];
+export const iradonStack: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number) => [number, number, number, number];
 export const job_addSilhouette: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number];
 export const job_new: () => number;
 export const job_reconstruct: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number];

@@ -255,6 +255,30 @@ pub fn iradon(
     fbp::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(js_err)
 }
 
+/// A stack of slices with one geometry (the thesis's 232 rows): sinograms
+/// n_slices x n_det x n_angles in, slices n_slices x size x size out, one
+/// filter and FFT plan for all. f32, like the reconstruction itself.
+#[wasm_bindgen(js_name = iradonStack)]
+pub fn iradon_stack(sinograms: &[f32], n_slices: usize, n_det: usize, thetas_deg: &[f64], filter: &str) -> Result<Vec<f32>, JsError> {
+    thetas_ok(thetas_deg)?;
+    let per = n_det.checked_mul(thetas_deg.len()).unwrap_or(usize::MAX);
+    if n_slices.checked_mul(per) != Some(sinograms.len()) {
+        return Err(JsError::new(&format!(
+            "usage: sinograms: {} values do not make {n_slices} sinograms of {n_det} x {}",
+            sinograms.len(),
+            thetas_deg.len()
+        )));
+    }
+    let opts = IradonOptions { filter: Filter::parse(filter).map_err(js_err)?, ..IradonOptions::default() };
+    let mut plan = fbp::FbpPlan::new(n_det, thetas_deg, &opts).map_err(js_err)?;
+    let o = plan.output_size();
+    let mut out = vec![0f32; n_slices * o * o];
+    for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
+        plan.reconstruct(sino, slice).map_err(js_err)?;
+    }
+    Ok(out)
+}
+
 /// scikit-image's threshold_otsu on 8-bit grey values.
 #[wasm_bindgen(js_name = otsuThreshold)]
 pub fn otsu_threshold(grey: &[u8]) -> f64 {
