@@ -7,7 +7,8 @@ use recon::render::{render_view, RenderSettings, Solid};
 use std::path::PathBuf;
 
 fn data(name: &str) -> Option<PathBuf> {
-    let p = PathBuf::from("/work/shared/data/openlimb/version-2025-04").join(name);
+    // shared/ lies beside the repository (as in CI).
+    let p = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/openlimb/version-2025-04")).join(name);
     if p.exists() {
         Some(p)
     } else {
