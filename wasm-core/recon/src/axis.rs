@@ -151,6 +151,24 @@ pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
     let (c, s) = if kept.len() >= 3 { fit(&kept) } else { (c, s) };
     let rms = (kept.iter().map(|p| (p.1 - c - s * (p.0 - cy)).powi(2)).sum::<f64>() / kept.len().max(1) as f64).sqrt();
 
+    // Opposite views mirror each other about the axis line, not about a
+    // vertical line: when the axis leans, a point's mirror lies on another
+    // row. Refine by measuring the edges along lines perpendicular to the
+    // current axis estimate, a few times.
+    let (mut c, mut s) = (c, s);
+    for _ in 0..3 {
+        match refine(sils, c, s, cy, lo, hi) {
+            Some((dc, ds)) => {
+                c += dc;
+                s += ds;
+                if dc.abs() < 1e-3 && ds.abs() < 1e-6 {
+                    break;
+                }
+            }
+            None => break,
+        }
+    }
+
     // Disagreement of each view with its mirrored opposite, about the line.
     let mut pair = Vec::with_capacity(n);
     for k in 0..n {
@@ -165,4 +183,89 @@ pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
         pair.push(if cnt > 0 { sum / cnt as f64 } else { f64::NAN });
     }
     Ok(AxisEstimate { column: c, slope: s, rows_used: kept.len(), residual_px: rms, pair_disagreement_px: pair })
+}
+
+/// Outermost silhouette edge along the ray from `a` in direction `n`
+/// (unit), as a distance in px; sphere tracing on the signed distance map
+/// from `far` inwards.
+fn edge_along(sil: &Silhouette, a: (f64, f64), n: (f64, f64), far: f64) -> Option<f64> {
+    let mut lam = far;
+    let at = |l: f64| sil.sample(a.0 + l * n.0, a.1 + l * n.1);
+    let mut d = at(lam);
+    if d >= 0.0 {
+        return None;
+    }
+    let mut prev = (lam, d);
+    while lam > 0.0 {
+        let step = (-d).max(0.25);
+        lam -= step;
+        d = at(lam);
+        if d >= 0.0 {
+            // zero crossing between prev and here
+            let t = prev.1 / (prev.1 - d);
+            return Some(prev.0 + t * (lam - prev.0));
+        }
+        prev = (lam, d);
+    }
+    None
+}
+
+/// One refinement of the axis line (c, s): the mean over views of the
+/// mirrored edge mismatch, measured perpendicular to the line, fitted
+/// linearly along it. Returns (dc, ds).
+fn refine(sils: &[Silhouette], c: f64, s: f64, cy: f64, lo: usize, hi: usize) -> Option<(f64, f64)> {
+    let n = sils.len();
+    let norm = (1.0 + s * s).sqrt();
+    let nrm = (1.0 / norm, -s / norm); // towards +u
+    let far = sils.iter().map(|x| (x.w + x.h) as f64).fold(0.0, f64::max);
+    let half = n as f64 / 2.0;
+    let mut pts = Vec::new();
+    for y in (lo..=hi).step_by(2) {
+        let v = y as f64 + 0.5;
+        let a = (c + s * (v - cy), v);
+        let mut lefts = Vec::with_capacity(n);
+        let mut rights = Vec::with_capacity(n);
+        for sil in sils {
+            lefts.push(edge_along(sil, a, (-nrm.0, -nrm.1), far));
+            rights.push(edge_along(sil, a, nrm, far));
+        }
+        let mut sum = 0.0;
+        let mut cnt = 0usize;
+        for k in 0..n {
+            let t = k as f64 + half;
+            let k0 = t.floor() as usize % n;
+            let k1 = (k0 + 1) % n;
+            let w = t - t.floor();
+            let (Some(l), Some(r0)) = (lefts[k], rights[k0]) else { continue };
+            let r = if w < 1e-9 {
+                r0
+            } else {
+                match rights[k1] {
+                    Some(r1) => r0 * (1.0 - w) + r1 * w,
+                    None => continue,
+                }
+            };
+            // the axis should move by (r - l) / 2 along +normal
+            sum += 0.5 * (r - l);
+            cnt += 1;
+        }
+        if cnt == n {
+            pts.push((v - cy, sum / n as f64));
+        }
+    }
+    if pts.len() < 3 {
+        return None;
+    }
+    let m = pts.len() as f64;
+    let (mx, my) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
+    let (mx, my) = (mx / m, my / m);
+    let (mut num, mut den) = (0.0, 0.0);
+    for p in &pts {
+        num += (p.0 - mx) * (p.1 - my);
+        den += (p.0 - mx).powi(2);
+    }
+    let b = if den > 1e-9 { num / den } else { 0.0 };
+    let a0 = my - b * mx;
+    // A shift e(v) along the normal moves the column by e * norm at fixed v.
+    Some((a0 * norm, b * norm))
 }
