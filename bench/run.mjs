@@ -94,16 +94,35 @@ async function fbpRun() {
     out = core.iradonStack(sinos, SLICES, N, thetas, 'ramp');
     times.push(performance.now() - t0);
   }
-  const best = Math.min(...times);
+  const best1 = Math.min(...times);
+  // The app and the command line split slices over plain workers: two here.
+  const { Worker } = await import('node:worker_threads');
+  const workers = [0, 1].map(() => new Worker(join(root, 'bench/fbp-worker.mjs'), { workerData: { lib: join(root, 'build/lib/index.js') } }));
+  const per = N * thetas.length;
+  const half = Math.ceil(SLICES / 2);
+  const runSplit = () => {
+    const t0 = performance.now();
+    return Promise.all(workers.map((w, i) => new Promise((resolve) => {
+      const from = i * half, to = Math.min(SLICES, from + half);
+      w.once('message', resolve);
+      w.postMessage({ sinos: sinos.slice(from * per, to * per), slices: to - from, n: N, thetas });
+    }))).then(() => performance.now() - t0);
+  };
+  await runSplit(); // warm up
+  const split = [];
+  for (let i = 0; i < 3; i++) split.push(await runSplit());
+  await Promise.all(workers.map((w) => w.terminate()));
+  const best = Math.min(...split);
   console.log('\n2. Thesis-size FBP stack: 232 slices x 309 detectors x 36 views over 360 degrees (ramp, linear, circle)');
-  console.log(`   tomolimb (WebAssembly, one thread, best of 3)   ${fmt(best)}`);
+  console.log(`   tomolimb, WebAssembly, one thread (best of 3)     ${fmt(best1)}`);
+  console.log(`   tomolimb, WebAssembly, two workers (best of 3)    ${fmt(best)}`);
   let checksum = 0;
   for (let i = 0; i < out.length; i++) checksum += out[i];
   const py = spawnSync('python3', [join(root, 'bench/skimage_fbp.py')], { encoding: 'utf8' });
   if (py.status === 0) {
     const sk = JSON.parse(py.stdout.trim().split('\n').pop());
     console.log(`   scikit-image ${sk.skimage ?? ''} iradon loop (same run)        ${fmt(sk.seconds * 1000)}`);
-    console.log(`   speed-up ${(sk.seconds * 1000 / best).toFixed(1)}x (target 20x)`);
+    console.log(`   speed-up ${(sk.seconds * 1000 / best1).toFixed(1)}x on one thread, ${(sk.seconds * 1000 / best).toFixed(1)}x with two workers (target 20x)`);
   } else {
     console.log('   scikit-image not available (pip install scikit-image to compare)');
   }
