@@ -69,7 +69,7 @@ describe('unusable input exits 3 with one line', () => {
     expectFailure([dir, ...CAL], 3, /view_003\.jpg: .*no object/);
   });
   it('an object touching the frame edge', () => {
-    const big = render(['--shape', 'cylinder:r=70,h=80', ...SMALL]).dir;
+    const big = render(['--shape', 'cylinder:r=180,h=80', ...SMALL]).dir;
     expectFailure([big, ...CAL], 3, /view_\d+\.jpg: the object touches the (left|right) edge/);
   });
   it('a distance without any focal length', () => {

@@ -77,4 +77,21 @@ describe('tomolimb reconstruct', () => {
     expect(Number.isFinite(report.volume_ml)).toBe(true);
     expect(report.mesh.closed).toBe(true);
   });
+
+  it('falls back to the orthographic thesis camera scaled by a reference height', () => {
+    // The thesis set-up: a rounded shape, the camera level with its middle.
+    const mid = render([
+      '--shape', 'ellipsoid:rx=45,ry=100,rz=50', '--views', '36', '--distance-mm', '750', '--focal-35mm', '60',
+      '--width', '300', '--height', '600', '--camera-height-mm', '100', '--format', 'jpg', '--quality', '95',
+    ]);
+    const out = tempDir('ortho');
+    const r = tomolimb(['reconstruct', mid.dir, '--out', out, '--reference-height-mm', String(mid.truth.height_mm), '--direction', 'auto']);
+    expect(r.status, r.stderr).toBe(0);
+    const report = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
+    expect(report.camera.model).toBe('orthographic');
+    expect(report.direction_source).toBe('auto');
+    expect(Math.abs(pct(report.height_mm, mid.truth.height_mm))).toBeLessThan(1);
+    // Parallel rays misjudge a perspective photo: a few percent, not more.
+    expect(Math.abs(pct(report.volume_ml, mid.truth.volume_ml))).toBeLessThan(5);
+  });
 });
