@@ -328,10 +328,21 @@ fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<String
     if above <= 0.0 {
         return None;
     }
-    let radius_at = |depth: f64| -> f64 {
-        measure::section(mesh, height - depth).map(|s| (s.area_mm2 / std::f64::consts::PI).sqrt()).unwrap_or(0.0)
-    };
     let probe = (0.5 * above).min(40.0);
+    // Only the top of the mesh matters here: cut it out once.
+    let floor = (height - probe - 1.0) as f32;
+    let top = Mesh {
+        positions: mesh.positions.clone(),
+        triangles: mesh
+            .triangles
+            .iter()
+            .filter(|t| t.iter().any(|&i| mesh.positions[i as usize][1] >= floor))
+            .copied()
+            .collect(),
+    };
+    let radius_at = |depth: f64| -> f64 {
+        measure::section(&top, height - depth).map(|s| (s.area_mm2 / std::f64::consts::PI).sqrt()).unwrap_or(0.0)
+    };
     let r_ref = radius_at(probe);
     if r_ref <= 0.0 {
         return None;
