@@ -63,7 +63,12 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
     let factor = match (settings.distance_mm, focal) {
         (Some(d), Some(f)) => {
             let full = d / f;
-            let target = settings.working_mm_per_px.min(0.6);
+            // fbp reconstructs every image row: 1 mm per pixel keeps it to
+            // seconds (the thesis itself worked at 309 px, about 3 mm).
+            let target = match settings.method {
+                Method::Fbp => settings.working_mm_per_px.max(1.0),
+                Method::Hull => settings.working_mm_per_px.min(0.6),
+            };
             ((target / full).floor() as usize).max(1)
         }
         _ => (info.width.max(info.height).div_ceil(1600)).max(1),
@@ -275,7 +280,9 @@ fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<Str
         return;
     }
     let median = sorted[sorted.len() / 2];
-    let limit = (3.0 * median).max(2.0);
+    // Perspective makes opposite views differ by a few pixels even on a
+    // perfect turntable; only clear outliers mean a moved object.
+    let limit = (4.0 * median).max(6.0);
     let bad: Vec<&str> = est
         .pair_disagreement_px
         .iter()
@@ -289,7 +296,7 @@ fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<Str
             bad.join(", ")
         ));
     }
-    if median > 3.0 {
+    if median > 8.0 {
         warnings.push(format!(
             "opposite views are not mirror images (median disagreement {median:.1} px): the turntable may have moved, or the photos do not cover one full turn"
         ));

@@ -128,17 +128,21 @@ impl Silhouette {
     }
 
     /// Sub-pixel left and right silhouette edges on working row `y`, from the
-    /// zero crossings of the signed distance along the row; None when the row
-    /// is empty.
+    /// outermost zero crossings of the signed distance along the row (the
+    /// sub-pixel edge may lie a pixel or two outside the binary mask); None
+    /// when the row is empty.
     pub fn row_extent(&self, y: usize) -> Option<(f64, f64)> {
         if y < self.y0 || y >= self.y0 + self.h {
             return None;
         }
         let r = y - self.y0;
         let row = &self.mask[r * self.w..(r + 1) * self.w];
-        let first = row.iter().position(|&m| m != 0)?;
-        let last = row.iter().rposition(|&m| m != 0)?;
+        if !row.iter().any(|&m| m != 0) {
+            return None;
+        }
         let sd = &self.sdf[r * self.w..(r + 1) * self.w];
+        let first = sd.iter().position(|&v| v > 0.0)?;
+        let last = sd.iter().rposition(|&v| v > 0.0)?;
         let cross = |a: usize, b: usize| -> f64 {
             // zero crossing between pixel centres a and b (one step apart)
             let (fa, fb) = (sd[a] as f64, sd[b] as f64);
@@ -215,15 +219,17 @@ pub fn from_grey(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Silhoue
 /// Build the silhouette from a segmentation already made (the app's live
 /// threshold preview reuses it).
 pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<Silhouette> {
-    let (x0, y0, w, h) = crop_rect(&seg.mask)
+    let (x0, y0, w, h) = crop_rect(seg.rim.as_ref().unwrap_or(&seg.mask))
         .ok_or_else(|| ReconError::input(name, "no object found against the background"))?;
     if w < 2 || h < 2 {
         return Err(ReconError::input(name, "the object found is too small to measure"));
     }
     let gcrop = crop_grey(grey, x0, y0, w, h);
     let mcrop = crop_mask(&seg.mask, x0, y0, w, h);
-    let seg_crop = Segmentation { mask: mcrop, ..seg.clone() };
-    let sdf = segment::signed_distance_subpixel(&gcrop, &seg_crop);
+    let rim = seg.rim.as_ref().map(|r| crop_mask(r, x0, y0, w, h));
+    let seg_crop = Segmentation { mask: mcrop, rim, ..seg.clone() };
+    let mut sdf = segment::signed_distance_subpixel(&gcrop, &seg_crop);
+    smooth_along_edges(&mut sdf, w, h);
     Ok(Silhouette {
         name: name.to_string(),
         width: grey.width,
@@ -248,4 +254,35 @@ fn crop_mask(m: &Mask, x0: usize, y0: usize, w: usize, h: usize) -> Mask {
         out.data[r * w..(r + 1) * w].copy_from_slice(&m.data[src..src + w]);
     }
     out
+}
+
+/// Two passes of a separable 1-2-1 filter (about a Gaussian of 1 px). A
+/// signed distance map is nearly linear across an edge, so the filter keeps
+/// the edge where it is, but it averages the per-pixel jitter that sensor
+/// noise puts on the edge. That matters because the hull takes the minimum
+/// over views: uncorrelated jitter would otherwise bias every surface
+/// inwards, more so the more views there are.
+fn smooth_along_edges(sdf: &mut [f32], w: usize, h: usize) {
+    if w < 3 || h < 3 {
+        return;
+    }
+    let mut tmp = vec![0f32; w * h];
+    for _ in 0..2 {
+        for y in 0..h {
+            let row = &sdf[y * w..(y + 1) * w];
+            let out = &mut tmp[y * w..(y + 1) * w];
+            out[0] = row[0];
+            out[w - 1] = row[w - 1];
+            for x in 1..w - 1 {
+                out[x] = 0.25 * (row[x - 1] + row[x + 1]) + 0.5 * row[x];
+            }
+        }
+        for y in 0..h {
+            for x in 0..w {
+                let up = if y > 0 { tmp[(y - 1) * w + x] } else { tmp[y * w + x] };
+                let down = if y + 1 < h { tmp[(y + 1) * w + x] } else { tmp[y * w + x] };
+                sdf[y * w + x] = 0.25 * (up + down) + 0.5 * tmp[y * w + x];
+            }
+        }
+    }
 }

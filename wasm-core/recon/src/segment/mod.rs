@@ -90,6 +90,11 @@ pub struct Segmentation {
     pub touches_edge: bool,
     /// Pixels in the mask.
     pub area_px: usize,
+    /// Auto mode: the whole region hysteresis grew, dim Lambert rim
+    /// included, before the mask was cut at the local midpoint. The
+    /// sub-pixel distance map starts from it: under frontal light the rim
+    /// is the object's true edge, and the midpoint cut lies inside it.
+    pub rim: Option<Mask>,
 }
 
 /// Otsu's bright class must hold at least this fraction of the pixels, and
@@ -132,6 +137,7 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         bg.noise = n;
     }
 
+    let mut rim = None;
     let (mask, threshold, low_threshold) = match mode {
         ThresholdMode::Fixed(t) => {
             let raw = threshold_mask(grey, t as f64);
@@ -151,7 +157,9 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
                 let noise16 = difference_noise(grey, &g16, otsu).unwrap_or(bg16.noise);
                 let low = (bg16.level + (LOW_K * noise16).max(LOW_MARGIN)).min(otsu);
                 let grown = fill_holes(&hysteresis(grey, &g16, otsu, low));
-                (refine(&g16, &grown, bg.level), otsu, Some(low))
+                let refined = refine(&g16, &grown, bg.level);
+                rim = Some(grown);
+                (refined, otsu, Some(low))
             }
         }
     };
@@ -166,6 +174,7 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         return Err(no_object(name, why));
     }
     Ok(Segmentation {
+        rim,
         touches_edge: components::touches_border(&mask),
         mask,
         threshold,

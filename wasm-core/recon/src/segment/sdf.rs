@@ -355,7 +355,8 @@ fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: 
 /// the feature transform. Falls back to the binary value where the local
 /// contrast is too low or no crossing is found.
 pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
-    let mask = &seg.mask;
+    // Start from the whole grown region when there is one (see `rim`).
+    let mask = seg.rim.as_ref().filter(|r| r.width == seg.mask.width && r.height == seg.mask.height).unwrap_or(&seg.mask);
     if !valid(mask)
         || grey.width != mask.width
         || grey.height != mask.height
