@@ -28,7 +28,8 @@ const log = (m) => process.stderr.write(`validate: ${m}\n`);
 const outRoot = join(cacheRoot, 'out');
 
 /** hull with the defaults (threshold auto), calibration as typed in a clinic. */
-const hullArgs = (truth) => [...clinicCalibration(truth), '--levels-mm', levelsOf(truth).join(',')];
+// The direction is found from the photos (--direction auto), and checked.
+const hullArgs = (truth) => [...clinicCalibration(truth), '--direction', 'auto', '--levels-mm', levelsOf(truth).join(',')];
 /** tomolimb's fbp with the same calibration, at about 1 mm/px. */
 const fbpArgs = (truth) => [...hullArgs(truth), '--method', 'fbp', '--working-width', String(FBP_WORKING_WIDTH)];
 /** The thesis as published: 309 px wide, Otsu, fbp, orthographic, scale from the height. */
@@ -38,12 +39,13 @@ export const thesisArgs = (truth) => [
 ];
 
 function row(name, method, run, truth) {
-  if (!run.ok) return { row: [name, method, 'failed', '', '', '', fmt(run.seconds, 1)], cmp: null, error: run.error };
+  if (!run.ok) return { row: [name, method, 'failed', '', '', '', '', run.seconds.toFixed(1)], cmp: null, error: run.error };
   const cmp = compare(run.report, truth);
-  return { row: [name, method, fmt(cmp.volume), fmt(cmp.height), fmt(cmp.circumference), fmt(cmp.area), run.seconds.toFixed(1)], cmp };
+  const levels = `${cmp.found}/${cmp.levels.length}`;
+  return { row: [name, method, fmt(cmp.volume), fmt(cmp.height), fmt(cmp.circumference), fmt(cmp.area), levels, run.seconds.toFixed(1)], cmp, report: run.report };
 }
 
-const HEADER = ['case', 'method', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'seconds'];
+const HEADER = ['case', 'method', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'levels', 'seconds'];
 
 async function main() {
   buildTools();
@@ -58,7 +60,7 @@ async function main() {
       const hull = runCli(set.dir, join(outRoot, `${c.name}-hull`), hullArgs(set.truth));
       const h = row(c.name, 'hull', hull, set.truth);
       rows.push(h.row);
-      const miss = h.cmp ? misses(h.cmp) : [`the command line failed: ${h.error}`];
+      const miss = h.cmp ? misses(h.cmp, h.report, set.truth) : [`the command line failed: ${h.error}`];
       if (miss.length) {
         failed = true;
         results.failures.push({ case: c.name, misses: miss });
@@ -70,10 +72,10 @@ async function main() {
         f = row(c.name, `fbp (${FBP_WORKING_WIDTH} px)`, fbp, set.truth);
         rows.push(f.row);
       }
-      results.cases.push({ case: c, photos: set.dir, hull: h.cmp, hull_args: hull.args, hull_seconds: hull.seconds, fbp: f?.cmp ?? null, fbp_seconds: f ? undefined : null });
+      results.cases.push({ case: c, photos: set.dir, hull: h.cmp, hull_args: hull.args, hull_seconds: hull.seconds, hull_direction: h.report?.direction, hull_axis: h.report?.axis, hull_warnings: h.report?.warnings, fbp: f?.cmp ?? null });
     }
     const notes = cases.map((c) => `  ${c.name}: ${c.shape} x ${c.scale_mm} mm, ${c.distance_mm} mm, ${c.views} views ${c.direction}, axis ${c.axis_offset_mm} mm / ${c.tilt_deg} deg, ${c.light} light, noise ${c.noise}, blur ${c.blur} px, JPEG q${c.quality}, ${c.width}x${c.height} f35 ${c.focal_35mm} mm`);
-    process.stdout.write(`\nValidation: tomolimb reconstruct vs the renderer's exact truth (errors signed, %; levels every 20 mm from 20 mm to below the top)\n\n${table(rows)}\n\n${notes.join('\n')}\n`);
+    process.stdout.write(`\nValidation: tomolimb reconstruct vs the renderer's exact truth (signed errors, %; largest over the measured levels, every 20 mm from 20 mm to below the top; levels = measured/asked)\n\n${table(rows)}\n\n${notes.join('\n')}\n`);
 
     // Thesis reproduction on the same shapes.
     const trows = [HEADER];

@@ -4,7 +4,7 @@
 // as a clinic would, and compare report.json with truth.json.
 import { spawnSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
-import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync, renameSync, symlinkSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync, renameSync, linkSync, copyFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -79,7 +79,7 @@ export function renderCached(c, { cache = cacheRoot, log = () => {} } = {}) {
   return { dir, truth: JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8')), cached: false, seconds: (performance.now() - t0) / 1000 };
 }
 
-/** A folder of links to every `step`-th photo of a set (natural order kept). */
+/** A folder of hard links (the command line skips symbolic links) to every `step`-th photo of a set (natural order kept). */
 export function subsample(set, step, views) {
   const dir = `${set.dir}-every${step}`;
   if (existsSync(join(dir, '.done'))) return dir;
@@ -88,7 +88,11 @@ export function subsample(set, step, views) {
   const files = set.truth.files;
   for (let k = 0; k < views; k++) {
     const name = `view_${String(k).padStart(3, '0')}.jpg`;
-    symlinkSync(join(set.dir, files[k * step]), join(dir, name));
+    try {
+      linkSync(join(set.dir, files[k * step]), join(dir, name));
+    } catch {
+      copyFileSync(join(set.dir, files[k * step]), join(dir, name));
+    }
   }
   writeFileSync(join(dir, '.done'), '');
   return dir;
@@ -147,21 +151,28 @@ export function compare(report, truth) {
   return {
     volume: pct(report.volume_ml, truth.volume_ml),
     height: pct(report.height_mm, truth.height_mm),
-    circumference: levels.some((l) => bad(l.circumference)) ? NaN : maxAbs(levels.map((l) => l.circumference)),
-    area: levels.some((l) => bad(l.area)) ? NaN : maxAbs(levels.map((l) => l.area)),
+    // Largest errors over the levels that were measured (see `found`).
+    circumference: maxAbs(levels.filter((l) => l.found && !bad(l.circumference)).map((l) => l.circumference)),
+    area: maxAbs(levels.filter((l) => l.found && !bad(l.area)).map((l) => l.area)),
+    found: levels.filter((l) => l.found).length,
     levels,
   };
 }
 
 /** DESIGN.md / issue 3 targets for hull: which of them a comparison misses. */
 export const TARGETS = { volume: 1, height: 1, circumference: 1, area: 2 };
-export function misses(cmp) {
+export function misses(cmp, report, truth) {
   const out = [];
+  if (report && truth && report.direction !== truth.calibration.direction) out.push(`direction found ${report.direction}, turned ${truth.calibration.direction}`);
   if (!(Math.abs(cmp.volume) <= TARGETS.volume)) out.push(`volume ${fmt(cmp.volume)}%`);
   if (!(Math.abs(cmp.height) <= TARGETS.height)) out.push(`height ${fmt(cmp.height)}%`);
-  for (const l of cmp.levels) {
-    if (!(Math.abs(l.circumference) <= TARGETS.circumference)) out.push(`circumference at ${l.height_mm} mm ${fmt(l.circumference)}%`);
-    if (!(Math.abs(l.area) <= TARGETS.area)) out.push(`area at ${l.height_mm} mm ${fmt(l.area)}%`);
+  const missing = cmp.levels.filter((l) => !l.found).map((l) => l.height_mm);
+  if (missing.length) out.push(`not measured at ${missing.join(', ')} mm`);
+  for (const [key, label] of [['circumference', 'circumference'], ['area', 'area']]) {
+    const over = cmp.levels.filter((l) => l.found && !(Math.abs(l[key]) <= TARGETS[key]));
+    if (!over.length) continue;
+    const worst = over.reduce((a, b) => (Math.abs(b[key]) > Math.abs(a[key]) ? b : a));
+    out.push(`${label} beyond ${TARGETS[key]}% at ${over.map((l) => l.height_mm).join(', ')} mm (worst ${fmt(worst[key])}% at ${worst.height_mm} mm)`);
   }
   return out;
 }
