@@ -174,6 +174,10 @@ export function misses(cmp, report, truth) {
     const worst = over.reduce((a, b) => (Math.abs(b[key]) > Math.abs(a[key]) ? b : a));
     out.push(`${label} beyond ${TARGETS[key]}% at ${over.map((l) => l.height_mm).join(', ')} mm (worst ${fmt(worst[key])}% at ${worst.height_mm} mm)`);
   }
+  if (out.length && truth) {
+    const top = Math.max(...cmp.levels.map((l) => l.height_mm));
+    out.push(`[top level ${top} mm is ${(truth.height_mm - top).toFixed(1)} mm below the ${truth.height_mm.toFixed(1)} mm tip]`);
+  }
   return out;
 }
 
