@@ -1,0 +1,88 @@
+// What the results screen shows, computed from the report: table rows,
+// the circumference plot, and the files to download (the same bytes the
+// command line writes).
+import type { Report } from '../core/types.js';
+import { reportCsv } from '../core/report.js';
+
+export interface Row {
+  height: string;
+  circumference: string;
+  area: string;
+  widthA: string;
+  widthB: string;
+}
+
+const f = (v: number, d: number) => (Number.isFinite(v) ? v.toFixed(d) : '–');
+
+export function levelRows(r: Report): Row[] {
+  return r.levels.map((l) => ({
+    height: f(l.height_mm, 0),
+    circumference: f(l.circumference_mm, 1),
+    area: f(l.area_mm2 / 100, 1),
+    widthA: f(l.width_a_mm, 1),
+    widthB: f(l.width_b_mm, 1),
+  }));
+}
+
+/** report.json exactly as the command line writes it. */
+export function reportJson(r: Report): string {
+  return JSON.stringify(r, null, 2) + '\n';
+}
+
+export function reportCsvText(r: Report): string {
+  return reportCsv(r);
+}
+
+/** Round numbers for axis ticks: about `count` steps of 1, 2 or 5 x 10^k. */
+export function niceTicks(lo: number, hi: number, count = 5): number[] {
+  if (!(hi > lo)) return [lo];
+  const raw = (hi - lo) / count;
+  const p = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw) ?? 10 * p;
+  const out: number[] = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9; v += step) out.push(+v.toFixed(10));
+  return out;
+}
+
+export interface Plot {
+  width: number;
+  height: number;
+  /** Plot area in SVG units. */
+  left: number;
+  top: number;
+  right: number;
+  bottom: number;
+  points: { x: number; y: number; level: number }[];
+  path: string;
+  xTicks: { v: number; x: number }[];
+  yTicks: { v: number; y: number }[];
+}
+
+/** Circumference (x, mm) against height above the turntable (y, mm). */
+export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
+  const left = 48, right = width - 12, top = 12, bottom = height - 40;
+  const ls = r.levels.filter((l) => Number.isFinite(l.circumference_mm));
+  const cs = ls.map((l) => l.circumference_mm);
+  let cLo = Math.min(...cs), cHi = Math.max(...cs);
+  if (!ls.length) (cLo = 0), (cHi = 1);
+  const pad = Math.max(5, (cHi - cLo) * 0.1);
+  cLo = Math.max(0, cLo - pad);
+  cHi += pad;
+  const hHi = Math.max(r.height_mm, ...ls.map((l) => l.height_mm), 1);
+  const xs = (c: number) => left + ((c - cLo) / (cHi - cLo)) * (right - left);
+  const ys = (h: number) => bottom - (h / hHi) * (bottom - top);
+  const points = ls.map((l) => ({ x: xs(l.circumference_mm), y: ys(l.height_mm), level: r.levels.indexOf(l) }));
+  const path = points.map((p, i) => `${i ? 'L' : 'M'}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(' ');
+  return {
+    width,
+    height,
+    left,
+    top,
+    right,
+    bottom,
+    points,
+    path,
+    xTicks: niceTicks(cLo, cHi, 4).map((v) => ({ v, x: xs(v) })),
+    yTicks: niceTicks(0, hHi, 5).map((v) => ({ v, y: ys(v) })),
+  };
+}

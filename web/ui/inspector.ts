@@ -1,0 +1,280 @@
+// "What the app saw": each photo's working grey image with the outline the
+// core kept and the turntable axis it estimated, a live threshold preview
+// (re-segmented in a worker), the sinogram of a chosen row, and the
+// cross-sections of the reconstructed field.
+import type { Prepared, Report, SilhouetteMeta } from '../core/types.js';
+import type { SliceGrid } from '../workers/protocol.js';
+
+export interface InspectorDeps {
+  segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
+  slice(iy: number): Promise<Float32Array>;
+  useThreshold(value: number): void;
+}
+
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+
+interface Sil {
+  meta: SilhouetteMeta;
+  mask: Uint8Array;
+}
+
+function outlinePixels(s: Sil): number[] {
+  const { x0, y0, w, h, width } = s.meta;
+  const out: number[] = [];
+  const m = s.mask;
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      if (!m[y * w + x]) continue;
+      if (x === 0 || y === 0 || x === w - 1 || y === h - 1 || !m[y * w + x - 1] || !m[y * w + x + 1] || !m[(y - 1) * w + x] || !m[(y + 1) * w + x]) {
+        out.push((y0 + y) * width + x0 + x);
+      }
+    }
+  }
+  return out;
+}
+
+export class Inspector {
+  private prepared: Prepared[] = [];
+  private names: string[] = [];
+  private report: Report | null = null;
+  private grid: SliceGrid | null = null;
+  private index = 0;
+  private preview: Sil | null = null;
+  private previewToken = 0;
+  private sliceToken = 0;
+  private timer = 0;
+
+  constructor(private deps: InspectorDeps) {
+    $('photo-prev').addEventListener('click', () => this.select(this.index - 1));
+    $('photo-next').addEventListener('click', () => this.select(this.index + 1));
+    $<HTMLSelectElement>('photo-index').addEventListener('change', (e) => this.select(Number((e.target as HTMLSelectElement).value)));
+    $('live-threshold').addEventListener('input', () => this.schedulePreview());
+    $('sino-row').addEventListener('input', () => {
+      this.drawSinogram();
+      this.drawPhoto();
+    });
+    $('slice').addEventListener('input', () => this.drawSlice());
+    $('use-threshold').addEventListener('click', () => deps.useThreshold(Number($<HTMLInputElement>('live-threshold').value)));
+  }
+
+  show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid) {
+    this.prepared = prepared;
+    this.names = names;
+    this.report = report;
+    this.grid = grid;
+    this.preview = null;
+    $('inspector-empty').hidden = true;
+    $('inspector-body').hidden = false;
+    const sel = $<HTMLSelectElement>('photo-index');
+    sel.replaceChildren(...names.map((n, i) => new Option(`${i + 1}. ${n}`, String(i))));
+    const g = prepared[0].silhouette;
+    const row = $<HTMLInputElement>('sino-row');
+    row.max = String(g.height - 1);
+    row.value = String(Math.round(g.height * 0.6));
+    const sl = $<HTMLInputElement>('slice');
+    sl.max = String(Math.max(0, grid.ny - 1));
+    sl.value = String(Math.floor(grid.ny * 0.4));
+    this.select(Math.min(this.index, prepared.length - 1));
+    this.drawSinogram();
+    this.drawSlice();
+  }
+
+  hide() {
+    $('inspector-empty').hidden = false;
+    $('inspector-body').hidden = true;
+  }
+
+  /** Grey thumbnail of photo i from its working image (used when the list has none yet). */
+  thumbnail(i: number, canvas: HTMLCanvasElement) {
+    const p = this.prepared[i];
+    if (!p?.grey) return;
+    const { width, height } = p.silhouette;
+    const tw = canvas.width, th = canvas.height;
+    const ctx = canvas.getContext('2d')!;
+    const img = ctx.createImageData(tw, th);
+    for (let y = 0; y < th; y++) {
+      const sy = Math.min(height - 1, Math.floor(((y + 0.5) * height) / th));
+      for (let x = 0; x < tw; x++) {
+        const v = p.grey[sy * width + Math.min(width - 1, Math.floor(((x + 0.5) * width) / tw))];
+        const o = (y * tw + x) * 4;
+        img.data[o] = img.data[o + 1] = img.data[o + 2] = v;
+        img.data[o + 3] = 255;
+      }
+    }
+    ctx.putImageData(img, 0, 0);
+  }
+
+  select(i: number) {
+    if (!this.prepared.length) return;
+    this.index = (i + this.prepared.length) % this.prepared.length;
+    $<HTMLSelectElement>('photo-index').value = String(this.index);
+    const t = this.prepared[this.index].silhouette.threshold;
+    const slider = $<HTMLInputElement>('live-threshold');
+    slider.value = String(Math.round(t));
+    $('live-threshold-out').textContent = String(Math.round(t));
+    this.preview = null;
+    $('live-info').textContent = `This photo was cut at brightness ${Math.round(t)}${this.prepared[this.index].silhouette.low_threshold != null ? ` (shaded edges down to ${Math.round(this.prepared[this.index].silhouette.low_threshold!)})` : ''}. Move the slider to preview another cut.`;
+    this.drawPhoto();
+  }
+
+  private schedulePreview() {
+    const v = Number($<HTMLInputElement>('live-threshold').value);
+    $('live-threshold-out').textContent = String(v);
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => this.runPreview(v), 40);
+  }
+
+  private async runPreview(v: number) {
+    const p = this.prepared[this.index];
+    if (!p?.grey) return;
+    const token = ++this.previewToken;
+    try {
+      const r = await this.deps.segment(p.grey, p.silhouette.width, p.silhouette.height, this.names[this.index], String(v));
+      if (token !== this.previewToken) return;
+      this.preview = { meta: r.silhouette, mask: r.mask };
+      const used = p.silhouette.area_px;
+      const change = used ? ((r.silhouette.area_px - used) / used) * 100 : 0;
+      $('live-info').textContent = `Cut ${v}: the outline covers ${change >= 0 ? '+' : ''}${change.toFixed(1)}% of the area used${r.silhouette.touches_edge ? '; it touches the photo edge' : ''}.`;
+      this.drawPhoto();
+    } catch (e) {
+      if (token !== this.previewToken) return;
+      this.preview = null;
+      $('live-info').textContent = `Cut ${v}: ${(e as Error).message}`;
+      this.drawPhoto();
+    }
+  }
+
+  private drawPhoto() {
+    const p = this.prepared[this.index];
+    if (!p) return;
+    const { width, height } = p.silhouette;
+    const c = $<HTMLCanvasElement>('photo-canvas');
+    c.width = width;
+    c.height = height;
+    const ctx = c.getContext('2d')!;
+    const img = ctx.createImageData(width, height);
+    const d = img.data;
+    const g = p.grey;
+    for (let i = 0, o = 0; i < width * height; i++, o += 4) {
+      const v = g ? g[i] : 0;
+      d[o] = d[o + 1] = d[o + 2] = v;
+      d[o + 3] = 255;
+    }
+    const r = Math.max(1, Math.round(width / 450));
+    const paint = (pix: number[], rgb: [number, number, number]) => {
+      for (const q of pix) {
+        const x = q % width, y = (q - x) / width;
+        for (let dy = -r + 1; dy < r; dy++) {
+          for (let dx = -r + 1; dx < r; dx++) {
+            const xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
+            const o = (yy * width + xx) * 4;
+            d[o] = rgb[0];
+            d[o + 1] = rgb[1];
+            d[o + 2] = rgb[2];
+          }
+        }
+      }
+    };
+    paint(outlinePixels({ meta: p.silhouette, mask: p.mask }), [40, 220, 90]);
+    if (this.preview) paint(outlinePixels(this.preview), [60, 150, 255]);
+    ctx.putImageData(img, 0, 0);
+    ctx.lineWidth = r * 1.5;
+    if (this.report) {
+      const scale = this.report.camera.photo_width / width;
+      const slope = Math.tan((this.report.axis.tilt_deg * Math.PI) / 180);
+      const col = (v: number) => this.report!.axis.column / scale + slope * (v - height / 2);
+      ctx.strokeStyle = 'rgb(255,140,0)';
+      ctx.setLineDash([8 * r, 5 * r]);
+      ctx.beginPath();
+      ctx.moveTo(col(0), 0);
+      ctx.lineTo(col(height), height);
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    const row = Number($<HTMLInputElement>('sino-row').value);
+    ctx.strokeStyle = 'rgba(255,60,160,0.9)';
+    ctx.beginPath();
+    ctx.moveTo(0, row + 0.5);
+    ctx.lineTo(width, row + 0.5);
+    ctx.stroke();
+  }
+
+  private drawSinogram() {
+    if (!this.prepared.length) return;
+    const row = Number($<HTMLInputElement>('sino-row').value);
+    const { width, height } = this.prepared[0].silhouette;
+    const n = this.prepared.length;
+    const c = $<HTMLCanvasElement>('sino-canvas');
+    c.width = width;
+    c.height = n;
+    const ctx = c.getContext('2d')!;
+    const img = ctx.createImageData(width, n);
+    const d = img.data;
+    for (let k = 0; k < n; k++) {
+      const p = this.prepared[k];
+      const s = p.silhouette;
+      for (let x = 0; x < width; x++) {
+        const o = (k * width + x) * 4;
+        let inside = false;
+        if (row >= s.y0 && row < s.y0 + s.h && x >= s.x0 && x < s.x0 + s.w) inside = !!p.mask[(row - s.y0) * s.w + (x - s.x0)];
+        const grey = p.grey ? p.grey[row * width + x] : 0;
+        d[o] = inside ? 255 : grey * 0.35;
+        d[o + 1] = inside ? 255 : grey * 0.35;
+        d[o + 2] = inside ? 255 : grey * 0.35;
+        d[o + 3] = 255;
+      }
+    }
+    ctx.putImageData(img, 0, 0);
+    const mm = this.report ? this.report.mm_per_px * (this.report.camera.photo_width / width) : 0;
+    const y = this.report ? this.report.camera.camera_height_mm + (height / 2 - row) * mm : 0;
+    $('sino-row-out').textContent = `${row + 1} of ${height}${this.report?.camera.model === 'pinhole' ? ` (about ${Math.max(0, y).toFixed(0)} mm up at the axis)` : ''}`;
+  }
+
+  private async drawSlice() {
+    const g = this.grid;
+    if (!g) return;
+    const iy = Number($<HTMLInputElement>('slice').value);
+    $('slice-out').textContent = `${(g.origin[1] + iy * g.spacing).toFixed(1)} mm`;
+    const token = ++this.sliceToken;
+    let s: Float32Array;
+    try {
+      s = await this.deps.slice(iy);
+    } catch {
+      if (token === this.sliceToken) $('slice-out').textContent += ' (build again to see cross-sections)';
+      return;
+    }
+    if (token !== this.sliceToken) return;
+    const c = $<HTMLCanvasElement>('slice-canvas');
+    c.width = g.nx;
+    c.height = g.nz;
+    const ctx = c.getContext('2d')!;
+    const img = ctx.createImageData(g.nx, g.nz);
+    const d = img.data;
+    let max = 1e-6;
+    for (const v of s) if (v > max) max = v;
+    for (let i = 0; i < s.length; i++) {
+      const v = s[i];
+      const o = i * 4;
+      if (v > 0) {
+        const t = 0.35 + 0.65 * Math.min(1, v / max);
+        d[o] = 230 * t;
+        d[o + 1] = 180 * t;
+        d[o + 2] = 120 * t;
+      } else {
+        d[o] = d[o + 1] = d[o + 2] = 30;
+      }
+      d[o + 3] = 255;
+    }
+    // The boundary (zero crossing) in white.
+    for (let z = 0; z < g.nz; z++) {
+      for (let x = 0; x < g.nx; x++) {
+        const i = z * g.nx + x;
+        const inside = s[i] > 0;
+        const edge = (x + 1 < g.nx && s[i + 1] > 0 !== inside) || (z + 1 < g.nz && s[i + g.nx] > 0 !== inside);
+        if (edge) d[i * 4] = d[i * 4 + 1] = d[i * 4 + 2] = 255;
+      }
+    }
+    ctx.putImageData(img, 0, 0);
+  }
+}
