@@ -88,6 +88,15 @@ function buildJs() {
   run(process.execPath, [join(root, 'scripts/build-lib.mjs')]);
 }
 
+// The web app: dist/ for hosting (service worker, manifest) and
+// dist/tomolimb.html, the one-file edition (second build, everything inlined).
+function buildApp() {
+  log('building the web app (dist/ and dist/tomolimb.html)');
+  const vite = join(root, 'node_modules/vite/bin/vite.js');
+  run(process.execPath, [vite, 'build', '--logLevel', 'warn']);
+  run(process.execPath, [vite, 'build', '--mode', 'single', '--logLevel', 'warn']);
+}
+
 try {
   ensureRust();
   ensureNpm();
@@ -95,6 +104,7 @@ try {
   if (args.has('--build')) {
     buildWasm();
     buildJs();
+    buildApp();
   }
 } catch (e) {
   process.stderr.write(`setup failed: ${e.message}\n`);

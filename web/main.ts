@@ -8,7 +8,7 @@ import type { PhotoInput, Prepared, Report, SilhouetteMeta } from './core/types.
 import { PhotoList, type PhotoEntry } from './app/photos.js';
 import * as cal from './app/calibration.js';
 import { levelRows, reportJson, reportCsvText, circumferencePlot } from './app/results.js';
-import { WorkerPool, WorkerBridge } from './workers/bridge.js';
+import { WorkerPool, WorkerBridge, type WorkerLike } from './workers/bridge.js';
 import type { FinishReply, SliceGrid } from './workers/protocol.js';
 import { Inspector } from './ui/inspector.js';
 import { ModelView } from './viewer/scene.js';
@@ -24,8 +24,9 @@ const mainCore: Promise<Bindings> = coreModule.then((m) => {
 const init = async () => ({ type: 'init' as const, module: await coreModule });
 const onCrash = (msg: string) => console.warn('tomolimb:', msg);
 const poolSize = Math.max(1, Math.min(4, navigator.hardwareConcurrency || 2));
-const pool = new WorkerPool(poolSize, createWorker, { init, onCrash });
-const jobWorker = new WorkerBridge(createWorker, { init, onCrash });
+const spawn = () => createWorker() as unknown as WorkerLike;
+const pool = new WorkerPool(poolSize, spawn, { init, onCrash });
+const jobWorker = new WorkerBridge(spawn, { init, onCrash });
 
 // ---- state ----------------------------------------------------------------
 const photos = new PhotoList();
@@ -131,10 +132,9 @@ async function readExif() {
     if (form.focalSource !== 'user' || form.focal.trim() === '') {
       form.focal = String(shown);
       form.focalSource = 'exif';
-      exifFocal = shown;
       writeForm();
       saveForm();
-    } else exifFocal = shown;
+    }
   } else if (form.focalSource === 'exif') {
     form.focal = '';
     form.focalSource = '';
@@ -148,7 +148,7 @@ function updateFocalHint() {
   const help = $('focal-help');
   if (exifFocal != null) {
     const same = Math.abs(Number(form.focal) - exifFocal) < 0.06;
-    help.textContent = same ? 'Read from the photos (EXIF).' : `The photos say ${exifFocal} px.`;
+    help.textContent = same ? 'Read from the photos (EXIF).' : `The photos say ${exifFocal.toFixed(1)} px.`;
     reset.hidden = same;
   } else {
     help.textContent = photos.length ? 'The photos do not record it: enter it (pixels), or ask for help with your camera model.' : 'Read from the photos when the camera records it.';
@@ -346,7 +346,7 @@ for (const f of FIELDS) {
 }
 $('focal-reset').addEventListener('click', () => {
   if (exifFocal == null) return;
-  form.focal = String(exifFocal);
+  form.focal = String(Number(exifFocal.toFixed(1)));
   form.focalSource = 'exif';
   writeForm();
   saveForm();
@@ -648,13 +648,15 @@ if (edition === 'hosted' && import.meta.env.PROD && 'serviceWorker' in navigator
           w.postMessage('skip-waiting');
         };
       };
-      offer(reg.waiting);
-      reg.addEventListener('updatefound', () => {
-        const w = reg.installing;
+      const track = (w: ServiceWorker | null) =>
         w?.addEventListener('statechange', () => {
           if (w.state === 'installed') offer(w);
         });
-      });
+      offer(reg.waiting);
+      track(reg.installing);
+      reg.addEventListener('updatefound', () => track(reg.installing));
+      // Look for a new version now and then while the page stays open.
+      setInterval(() => void reg.update().catch(() => {}), 60 * 60 * 1000);
     })
     .catch(() => {});
 }

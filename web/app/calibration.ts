@@ -81,7 +81,9 @@ export function parseForm(v: FormValues, exifFocalPx?: number | null): Parsed {
   const f = num(v.focal);
   if (f === null || (f !== undefined && f <= 0)) errors.focal = 'The focal length must be a positive number of pixels';
   else if (f !== undefined) {
-    const fromExif = v.focalSource === 'exif' && exifFocalPx != null && Math.abs(f - exifFocalPx) < SAME_FOCAL;
+    // The photos' own value (as shown, rounded) is left to the core, as the
+    // command line does without --focal-px, so both give the same report.
+    const fromExif = exifFocalPx != null && Math.abs(f - exifFocalPx) < SAME_FOCAL;
     if (!fromExif) s.focal_px = f;
   }
   const views = num(v.views);

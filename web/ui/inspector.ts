@@ -43,6 +43,8 @@ export class Inspector {
   private previewToken = 0;
   private sliceToken = 0;
   private timer = 0;
+  /** The part of the working images around the model (all views), with a margin. */
+  private crop = { x: 0, y: 0, w: 1, h: 1 };
 
   constructor(private deps: InspectorDeps) {
     $('photo-prev').addEventListener('click', () => this.select(this.index - 1));
@@ -63,6 +65,23 @@ export class Inspector {
     this.report = report;
     this.grid = grid;
     this.preview = null;
+    {
+      const W = prepared[0].silhouette.width, H = prepared[0].silhouette.height;
+      let x0 = W, y0 = H, x1 = 0, y1 = 0;
+      for (const p of prepared) {
+        const s = p.silhouette;
+        x0 = Math.min(x0, s.x0);
+        y0 = Math.min(y0, s.y0);
+        x1 = Math.max(x1, s.x0 + s.w);
+        y1 = Math.max(y1, s.y0 + s.h);
+      }
+      const m = Math.round(Math.max(x1 - x0, y1 - y0) * 0.12);
+      x0 = Math.max(0, x0 - m);
+      y0 = Math.max(0, y0 - m);
+      x1 = Math.min(W, x1 + m);
+      y1 = Math.min(H, y1 + m);
+      this.crop = x1 > x0 && y1 > y0 ? { x: x0, y: y0, w: x1 - x0, h: y1 - y0 } : { x: 0, y: 0, w: W, h: H };
+    }
     $('inspector-empty').hidden = true;
     $('inspector-body').hidden = false;
     const sel = $<HTMLSelectElement>('photo-index');
@@ -149,10 +168,11 @@ export class Inspector {
     if (!p) return;
     const { width, height } = p.silhouette;
     const c = $<HTMLCanvasElement>('photo-canvas');
-    c.width = width;
-    c.height = height;
+    const cr = this.crop;
+    c.width = cr.w;
+    c.height = cr.h;
     const ctx = c.getContext('2d')!;
-    const img = ctx.createImageData(width, height);
+    const img = new ImageData(width, height);
     const d = img.data;
     const g = p.grey;
     for (let i = 0, o = 0; i < width * height; i++, o += 4) {
@@ -160,7 +180,7 @@ export class Inspector {
       d[o] = d[o + 1] = d[o + 2] = v;
       d[o + 3] = 255;
     }
-    const r = Math.max(1, Math.round(width / 450));
+    const r = Math.max(1, Math.round(cr.w / 450));
     const paint = (pix: number[], rgb: [number, number, number]) => {
       for (const q of pix) {
         const x = q % width, y = (q - x) / width;
@@ -178,7 +198,8 @@ export class Inspector {
     };
     paint(outlinePixels({ meta: p.silhouette, mask: p.mask }), [40, 220, 90]);
     if (this.preview) paint(outlinePixels(this.preview), [60, 150, 255]);
-    ctx.putImageData(img, 0, 0);
+    ctx.putImageData(img, -cr.x, -cr.y, cr.x, cr.y, cr.w, cr.h);
+    ctx.translate(-cr.x, -cr.y);
     ctx.lineWidth = r * 1.5;
     if (this.report) {
       const scale = this.report.camera.photo_width / width;
@@ -206,16 +227,17 @@ export class Inspector {
     const { width, height } = this.prepared[0].silhouette;
     const n = this.prepared.length;
     const c = $<HTMLCanvasElement>('sino-canvas');
-    c.width = width;
+    const cx = this.crop.x, cw = this.crop.w;
+    c.width = cw;
     c.height = n;
     const ctx = c.getContext('2d')!;
-    const img = ctx.createImageData(width, n);
+    const img = ctx.createImageData(cw, n);
     const d = img.data;
     for (let k = 0; k < n; k++) {
       const p = this.prepared[k];
       const s = p.silhouette;
-      for (let x = 0; x < width; x++) {
-        const o = (k * width + x) * 4;
+      for (let x = cx; x < cx + cw; x++) {
+        const o = (k * cw + x - cx) * 4;
         let inside = false;
         if (row >= s.y0 && row < s.y0 + s.h && x >= s.x0 && x < s.x0 + s.w) inside = !!p.mask[(row - s.y0) * s.w + (x - s.x0)];
         const grey = p.grey ? p.grey[row * width + x] : 0;

@@ -1,0 +1,347 @@
+#!/usr/bin/env node
+// Browser tests in headless Chromium (Debian's /usr/bin/chromium, driven by
+// playwright-core) against the built app: dist/ served on 127.0.0.1 and
+// dist/tomolimb.html opened from file://. Prints "N passed, M failed" and
+// exits non-zero on failure.
+import { chromium } from 'playwright-core';
+import { spawnSync } from 'node:child_process';
+import { cpSync, existsSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { serve } from '../../scripts/serve.mjs';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '../..');
+const dist = join(root, 'dist');
+const sampleDir = join(root, 'web/public/sample');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const shots = process.env.E2E_SHOTS; // a folder for screenshots, if set
+
+if (!existsSync(CHROMIUM)) {
+  console.log(`browser tests skipped: ${CHROMIUM} is missing (npm test installs it when run as root)`);
+  process.exit(0);
+}
+for (const f of [join(dist, 'index.html'), join(dist, 'tomolimb.html'), join(sampleDir, 'sample.json')]) {
+  if (!existsSync(f)) {
+    console.log(`browser tests: ${f} is missing (run npm run build; the sample lives in web/public/sample)`);
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+}
+
+const sample = JSON.parse(readFileSync(join(sampleDir, 'sample.json'), 'utf8'));
+const photoFiles = readdirSync(sampleDir).filter((f) => /\.jpe?g$/i.test(f)).sort().map((f) => join(sampleDir, f));
+const cal = sample.calibration;
+const truth = sample.truth;
+const levels = truth.levels.map((l) => l.height_mm);
+
+// ---- a tiny runner --------------------------------------------------------------
+const results = [];
+const only = process.env.E2E_ONLY ? new RegExp(process.env.E2E_ONLY) : null;
+async function test(name, fn) {
+  if (only && !only.test(name)) return;
+  const t0 = Date.now();
+  try {
+    await fn();
+    results.push({ name, ok: true });
+    console.log(`  ok   ${name} (${((Date.now() - t0) / 1000).toFixed(1)} s)`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`  FAIL ${name}: ${e?.message ?? e}`);
+  }
+}
+function check(cond, msg) {
+  if (!cond) throw new Error(msg);
+}
+const rel = (a, b) => a / b - 1;
+const pct = (x) => `${(x * 100).toFixed(2)}%`;
+
+// ---- the browser, the server, counting requests ---------------------------------
+// The hosted tests run on a copy of dist/ so the update test can change sw.js.
+const served = mkdtempSync(join(tmpdir(), 'tomolimb-e2e-'));
+cpSync(dist, served, { recursive: true });
+const { server, url } = await serve(served);
+const origin = new URL(url).origin;
+const browser = await chromium.launch({
+  executablePath: CHROMIUM,
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'],
+});
+const foreign = [];
+function watch(context) {
+  context.on('request', (r) => {
+    const u = r.url();
+    if (u.startsWith('blob:') || u.startsWith('data:') || u.startsWith('file:')) return;
+    if (new URL(u).origin !== origin) foreign.push(u);
+  });
+}
+const errorsSeen = [];
+function watchPage(page) {
+  page.on('pageerror', (e) => errorsSeen.push(e.message));
+  page.on('console', (m) => {
+    if (m.type() === 'error') errorsSeen.push(m.text());
+  });
+}
+
+// Long tasks on the main thread, from the page's start.
+const LONGTASKS = `
+  window.__long = [];
+  new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__long.push([e.startTime, e.duration]); }).observe({ type: 'longtask', buffered: true });
+`;
+
+async function fillCalibration(page, withFocal = true) {
+  await page.fill('[data-testid=distance-mm]', String(cal.distance_mm));
+  await page.fill('[data-testid=camera-height-mm]', String(cal.camera_height_mm));
+  if (withFocal) await page.fill('[data-testid=focal-px]', String(cal.focal_px));
+  await page.fill('[data-testid=levels-mm]', levels.join(','));
+}
+
+async function buildAndWait(page, timeout = 180_000) {
+  const t0 = await page.evaluate(() => performance.now());
+  await page.click('[data-testid=reconstruct]');
+  await page.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout });
+  const state = await page.getAttribute('[data-testid=status]', 'data-state');
+  const text = await page.textContent('[data-testid=status]');
+  const t1 = await page.evaluate(() => performance.now());
+  return { state, text, t0, t1 };
+}
+
+async function download(page, testid) {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.click(`[data-testid=${testid}]`)]);
+  return readFileSync(await d.path());
+}
+
+function checkAccuracy(report) {
+  const bad = [];
+  const h = rel(report.height_mm, truth.height_mm);
+  const v = rel(report.volume_ml, truth.volume_ml);
+  if (Math.abs(h) > 0.01) bad.push(`height ${pct(h)}`);
+  if (Math.abs(v) > 0.01) bad.push(`volume ${pct(v)}`);
+  for (const t of truth.levels) {
+    const l = report.levels.find((x) => Math.abs(x.height_mm - t.height_mm) < 1e-6);
+    if (!l) {
+      bad.push(`level ${t.height_mm} mm missing`);
+      continue;
+    }
+    const c = rel(l.circumference_mm, t.circumference_mm);
+    const a = rel(l.area_mm2, t.area_mm2);
+    if (Math.abs(c) > 0.01) bad.push(`circumference at ${t.height_mm} mm ${pct(c)}`);
+    if (Math.abs(a) > 0.02) bad.push(`area at ${t.height_mm} mm ${pct(a)}`);
+  }
+  check(bad.length === 0, `outside the accuracy targets (hull: 1% height, volume, circumference; 2% area): ${bad.join(', ')}`);
+  return { h, v };
+}
+
+const { loadWasm } = await import(pathToFileURL(join(root, 'build/lib/index.js')).href);
+const core = await loadWasm();
+
+// ---- the tests --------------------------------------------------------------------
+console.log(`browser tests: Chromium ${browser.version()}, app at ${url}, ${photoFiles.length} sample photos`);
+const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+watch(context);
+await context.addInitScript(LONGTASKS);
+const page = await context.newPage();
+watchPage(page);
+let hostedReport = null;
+
+await test('the page loads with every test hook and labelled controls', async () => {
+  await page.goto(url);
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report']) {
+    check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
+  }
+  check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
+  const unlabelled = await page.evaluate(() =>
+    [...document.querySelectorAll('input, select, button, textarea')]
+      .filter((el) => !el.closest('[hidden]') && el.type !== 'hidden')
+      .filter((el) => !(el.labels?.length || el.getAttribute('aria-label') || el.getAttribute('aria-labelledby') || (el.tagName === 'BUTTON' && el.textContent.trim())))
+      .map((el) => el.id || el.outerHTML.slice(0, 60)),
+  );
+  check(unlabelled.length === 0, `controls without a label: ${unlabelled.join(', ')}`);
+  const csp = await page.getAttribute('meta[http-equiv=Content-Security-Policy]', 'content');
+  check(/connect-src 'self'/.test(csp ?? ''), `CSP must restrict connections to the page's origin (got ${csp})`);
+});
+
+await test('photos through [data-testid=photos], EXIF focal length pre-filled, reconstruct, numbers within the targets', async () => {
+  await page.setInputFiles('[data-testid=photos]', [...photoFiles].reverse());
+  await page.waitForFunction(() => document.querySelectorAll('#photo-list li').length > 0);
+  const first = await page.textContent('#photo-list li:first-child .pname');
+  check(first.includes(photoFiles[0].split('/').pop()), `photos must be in natural filename order (first is ${first})`);
+  await page.waitForFunction(() => document.querySelector('[data-testid=focal-px]').value !== '');
+  const focal = Number(await page.inputValue('[data-testid=focal-px]'));
+  check(Math.abs(focal - cal.focal_px) < 0.1, `focal length pre-filled from EXIF: ${focal}, expected ${cal.focal_px}`);
+  await fillCalibration(page);
+  const r = await buildAndWait(page);
+  check(r.state === 'done', `status: ${r.state}: ${r.text}`);
+  hostedReport = await page.evaluate(() => window.tomolimb.report);
+  const { h, v } = checkAccuracy(hostedReport);
+  const long = await page.evaluate(([a, b]) => window.__long.filter(([s, d]) => s + d > a && s < b), [r.t0, r.t1]);
+  const worst = Math.max(0, ...long.map((x) => x[1]));
+  console.log(`       build ${((r.t1 - r.t0) / 1000).toFixed(2)} s, height ${pct(h)}, volume ${pct(v)}, longest main-thread task while processing ${worst.toFixed(0)} ms`);
+  check(worst <= 100, `a main-thread task took ${worst.toFixed(0)} ms while processing`);
+  if (shots) await page.screenshot({ path: join(shots, 'hosted-results.png'), fullPage: true });
+});
+
+await test('report.json download equals the command line report (timings aside)', async () => {
+  const rep = JSON.parse((await download(page, 'download-report')).toString('utf8'));
+  const out = mkdtempSync(join(tmpdir(), 'tomolimb-cli-'));
+  const cli = spawnSync(process.execPath, [join(root, 'cli/tomolimb.mjs'), 'reconstruct', sampleDir, '--out', out, '--distance-mm', String(cal.distance_mm), '--camera-height-mm', String(cal.camera_height_mm), '--levels-mm', levels.join(','), '--direction', 'auto', '--quiet'], { encoding: 'utf8' });
+  check(cli.status === 0, `the command line failed: ${cli.stderr}`);
+  const want = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
+  rmSync(out, { recursive: true, force: true });
+  const strip = (r) => ({ ...r, timings_ms: Object.keys(r.timings_ms).sort() });
+  const a = JSON.stringify(strip(rep)), b = JSON.stringify(strip(want));
+  if (a !== b) {
+    const diff = Object.keys(want).filter((k) => JSON.stringify(rep[k]) !== JSON.stringify(want[k]) && k !== 'timings_ms');
+    throw new Error(`the reports differ in: ${diff.join(', ') || 'timing keys'} (app camera ${JSON.stringify(rep.camera)}, command line camera ${JSON.stringify(want.camera)})`);
+  }
+});
+
+await test('STL download parses as a closed mesh of the reported volume; CSV download matches the report', async () => {
+  const stl = await download(page, 'download-stl');
+  const m = core.readStl(new Uint8Array(stl), 'model.stl');
+  check(m.closed, 'the STL is not a closed mesh');
+  check(Math.abs(rel(m.volumeMl, hostedReport.volume_ml)) < 0.001, `STL volume ${m.volumeMl} ml, report ${hostedReport.volume_ml} ml`);
+  const tri = new DataView(stl.buffer, stl.byteOffset).getUint32(80, true);
+  check(stl.length === 84 + 50 * tri, 'not a binary STL');
+  m.free();
+  const csv = (await download(page, 'download-csv')).toString('utf8');
+  check(csv.startsWith(`height_mm,${hostedReport.height_mm.toFixed(1)}`), 'CSV does not start with the height');
+  check(csv.trim().split('\n').length === 4 + hostedReport.levels.length, 'CSV has the wrong number of rows');
+});
+
+await test('the 3D view, the table, the plot and the inspector show the model', async () => {
+  check((await page.locator('#levels-table tbody tr').count()) === hostedReport.levels.length, 'one table row per level');
+  check((await page.locator('#plot-svg circle').count()) === hostedReport.levels.filter((l) => Number.isFinite(l.circumference_mm)).length, 'one plot point per level');
+  await page.waitForSelector('#viewer canvas', { timeout: 10_000 });
+  await page.waitForFunction(() => document.getElementById('slice-canvas').width > 1, null, { timeout: 10_000 });
+  await page.focus('#levels-table tbody tr:nth-child(3)');
+  check(await page.evaluate(() => document.querySelector('#levels-table tbody tr:nth-child(3)').classList.contains('hi')), 'a focused row is highlighted');
+  // Live threshold preview: another cut, a preview outline and its area.
+  await page.fill('#live-threshold', '150');
+  await page.waitForFunction(() => /Cut 150/.test(document.getElementById('live-info').textContent), null, { timeout: 10_000 });
+  await page.fill('#slice', '5');
+  await page.waitForFunction(() => /mm/.test(document.getElementById('slice-out').textContent));
+  if (shots) await page.screenshot({ path: join(shots, 'inspector.png'), fullPage: true });
+});
+
+await test('errors appear next to their cause, photos and settings are kept, and a rerun works', async () => {
+  await page.fill('[data-testid=levels-mm]', '20, forty');
+  let r = await buildAndWait(page);
+  check(r.state === 'error', `expected an error, got ${r.state}`);
+  check(await page.isVisible('#levels-error'), 'the level error is shown next to the levels');
+  await page.fill('[data-testid=levels-mm]', levels.join(','));
+  await page.fill('[data-testid=distance-mm]', '-5');
+  r = await buildAndWait(page);
+  check(r.state === 'error' && (await page.isVisible('#distance-error')), 'a negative distance is reported next to the distance');
+  await page.fill('[data-testid=distance-mm]', String(cal.distance_mm));
+  check((await page.locator('#photo-list li').count()) === photoFiles.length, 'photos kept');
+  r = await buildAndWait(page);
+  check(r.state === 'done', `rerun: ${r.text}`);
+});
+
+await test('HEIC photos get a plain message', async () => {
+  const heic = join(served, 'IMG_0001.HEIC');
+  writeFileSync(heic, Buffer.from('not really a heic'));
+  await page.setInputFiles('[data-testid=photos]', [heic]);
+  await page.waitForSelector('#photos-error:not([hidden])');
+  const msg = await page.textContent('#photos-error');
+  check(/HEIC/.test(msg) && /JPEG/.test(msg), `message: ${msg}`);
+  await page.setInputFiles('[data-testid=photos]', photoFiles);
+});
+
+await test('Cancel stops the work at once and a rerun works; a worker crash is reported and the worker replaced', async () => {
+  await page.click('[data-testid=reconstruct]');
+  await page.waitForFunction(() => document.getElementById('p-prepare').value >= 2, null, { timeout: 60_000 });
+  const t0 = Date.now();
+  await page.click('#cancel');
+  await page.waitForSelector('[data-testid=status][data-state=cancelled]', { timeout: 5000 });
+  check(Date.now() - t0 < 2000, 'cancel took too long');
+  const crash = await page.evaluate(() => window.tomolimb.crashWorker().then(() => 'no error', (e) => e.message));
+  check(/stopped unexpectedly/.test(crash) && /restarted/.test(crash), `crash message: ${crash}`);
+  const r = await buildAndWait(page);
+  check(r.state === 'done', `after cancel and crash: ${r.text}`);
+});
+
+await test('Load sample loads the photos and their calibration', async () => {
+  await page.click('#load-sample');
+  await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, cal.views, { timeout: 30_000 });
+  check(Number(await page.inputValue('[data-testid=distance-mm]')) === cal.distance_mm, 'distance from the sample');
+  check(Number(await page.inputValue('[data-testid=camera-height-mm]')) === cal.camera_height_mm, 'camera height from the sample');
+});
+
+await test('settings persist on the device between visits', async () => {
+  await page.fill('[data-testid=camera-height-mm]', '118');
+  await page.reload();
+  check((await page.inputValue('[data-testid=camera-height-mm]')) === '118', 'camera height not kept');
+  check((await page.inputValue('[data-testid=distance-mm]')) === String(cal.distance_mm), 'distance not kept');
+  await page.fill('[data-testid=camera-height-mm]', String(cal.camera_height_mm));
+});
+
+await test('offline: after one visit the app reloads and reconstructs with the network off', async () => {
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+    if (!navigator.serviceWorker.controller) await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
+  });
+  const cached = await page.evaluate(async () => {
+    const keys = await caches.keys();
+    const c = await caches.open(keys.find((k) => k.startsWith('tomolimb-')));
+    return (await c.keys()).map((r) => r.url);
+  });
+  check(cached.some((u) => u.endsWith('.wasm')), 'the .wasm is not precached');
+  await context.setOffline(true);
+  await page.reload();
+  await page.setInputFiles('[data-testid=photos]', photoFiles);
+  await fillCalibration(page, false);
+  const r = await buildAndWait(page);
+  check(r.state === 'done', `offline: ${r.text}`);
+  checkAccuracy(await page.evaluate(() => window.tomolimb.report));
+  await context.setOffline(false);
+});
+
+await test('a new version is offered and taken on request; old caches are deleted', async () => {
+  const before = await page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('tomolimb-')));
+  const sw = readFileSync(join(served, 'sw.js'), 'utf8').replace(/const VERSION = '([^']+)'/, "const VERSION = '$1-next'");
+  writeFileSync(join(served, 'sw.js'), sw);
+  await page.reload();
+  await page.waitForSelector('#update:not([hidden])', { timeout: 20_000 });
+  await Promise.all([page.waitForEvent('load'), page.click('#update-now')]);
+  await page.waitForFunction(async () => (await caches.keys()).some((k) => k.endsWith('-next')), null, { timeout: 10_000 });
+  const after = await page.evaluate(async () => (await caches.keys()).filter((k) => k.startsWith('tomolimb-')));
+  check(after.length === 1 && after[0] !== before[0], `caches before ${before}, after ${after}`);
+});
+await context.close();
+
+await test('dist/tomolimb.html opened from file:// reconstructs the sample', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  await p.goto(pathToFileURL(join(dist, 'tomolimb.html')).href);
+  await p.setInputFiles('[data-testid=photos]', photoFiles);
+  await fillCalibration(p);
+  const r = await buildAndWait(p);
+  check(r.state === 'done', `file://: ${r.text}`);
+  const rep = await p.evaluate(() => window.tomolimb.report);
+  checkAccuracy(rep);
+  check(Math.abs(rep.volume_ml - hostedReport.volume_ml) < 1e-9, 'the one-file edition gives the same volume');
+  const stl = await download(p, 'download-stl');
+  check(core.readStl(new Uint8Array(stl), 'model.stl').closed, 'STL from the one-file edition is not closed');
+  if (shots) await p.screenshot({ path: join(shots, 'single-file.png'), fullPage: false });
+  await ctx.close();
+});
+
+await test('no request went to any other origin', async () => {
+  check(foreign.length === 0, `${foreign.length} requests to other origins: ${foreign.slice(0, 5).join(', ')}`);
+});
+
+await test('no script errors on the pages', async () => {
+  const real = errorsSeen.filter((e) => !/GL Driver|WebGL/.test(e));
+  check(real.length === 0, real.slice(0, 3).join(' | '));
+});
+
+await browser.close();
+server.close();
+rmSync(served, { recursive: true, force: true });
+const failed = results.filter((r) => !r.ok).length;
+console.log(`${results.length - failed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);
