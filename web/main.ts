@@ -43,6 +43,7 @@ function setStatus(state: 'idle' | 'running' | 'done' | 'error' | 'cancelled', t
   s.dataset.state = state;
   s.textContent = text;
   s.className = `status-${state}`;
+  performance.mark(`tomolimb:${state}`);
 }
 
 const FIELDS: (keyof cal.FormValues)[] = ['distance', 'cameraHeight', 'focal', 'referenceHeight', 'views', 'direction', 'method', 'voxel', 'levels', 'threshold', 'thresholdValue'];
@@ -113,7 +114,9 @@ async function takeFiles(files: Picked[], source: string) {
   renderPhotos();
   queueThumbnails();
   await readExif();
-  pool.bridges.forEach(() => {}); // workers start on first use
+  // Start the workers and their cores now, while the user types.
+  pool.warm();
+  jobWorker.warm();
 }
 
 async function readExif() {
@@ -438,9 +441,15 @@ async function build() {
     const w = result.report.warnings.length;
     setStatus('done', `Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: length ${result.report.height_mm.toFixed(1)} mm, volume ${result.report.volume_ml.toFixed(0)} ml${w ? `, ${w} warning${w > 1 ? 's' : ''} below` : ''}.`);
     // The 3D view and inspector after the status, each in its own task.
-    setTimeout(() => showModel(result), 0);
-    setTimeout(() => inspector.show(result.prepared, names, result.report, result.sliceGrid), 0);
-    setTimeout(() => fillThumbnailsFromGrey(result.prepared), 0);
+    const step = (name: string, fn: () => void) =>
+      setTimeout(() => {
+        const t = performance.now();
+        fn();
+        performance.measure(`tomolimb:${name}`, { start: t, end: performance.now() });
+      }, 0);
+    step('model', () => showModel(result));
+    step('inspector', () => inspector.show(result.prepared, names, result.report, result.sliceGrid));
+    step('thumbnails', () => fillThumbnailsFromGrey(result.prepared));
   } catch (e) {
     const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
     if (err.kind === 'cancelled') setStatus('cancelled', 'Cancelled. The photos and settings are kept: build again when ready.');
@@ -483,7 +492,7 @@ function fillThumbnailsFromGrey(prepared: Prepared[]) {
 let view: ModelView | null = null;
 let viewFailed = false;
 
-function showModel(r: Result & { normals: Float32Array }) {
+function ensureView() {
   if (!view && !viewFailed) {
     try {
       view = new ModelView($('viewer'), (level, clicked) => highlightRow(level, clicked));
@@ -492,6 +501,15 @@ function showModel(r: Result & { normals: Float32Array }) {
       $('viewer').innerHTML = '<p class="empty">The 3D view needs WebGL, which this browser has turned off. The measurements and files are not affected.</p>';
     }
   }
+}
+// The 3D view is set up while the page is idle, before any model exists.
+const idle = (fn: () => void) => ('requestIdleCallback' in window ? requestIdleCallback(fn, { timeout: 2000 }) : setTimeout(fn, 500));
+idle(() => {
+  if (!view && !running) ensureView();
+});
+
+function showModel(r: Result & { normals: Float32Array }) {
+  ensureView();
   view?.setModel({
     positions: r.positions,
     indices: r.indices,

@@ -89,13 +89,14 @@ export class Inspector {
     const g = prepared[0].silhouette;
     const row = $<HTMLInputElement>('sino-row');
     row.max = String(g.height - 1);
-    row.value = String(Math.round(g.height * 0.6));
+    row.value = String(Math.round(this.crop.y + this.crop.h * 0.6));
     const sl = $<HTMLInputElement>('slice');
     sl.max = String(Math.max(0, grid.ny - 1));
     sl.value = String(Math.floor(grid.ny * 0.4));
     this.select(Math.min(this.index, prepared.length - 1));
-    this.drawSinogram();
-    this.drawSlice();
+    // Each picture in its own task, so the page never stalls.
+    setTimeout(() => this.drawSinogram(), 0);
+    setTimeout(() => void this.drawSlice(), 0);
   }
 
   hide() {
@@ -172,23 +173,27 @@ export class Inspector {
     c.width = cr.w;
     c.height = cr.h;
     const ctx = c.getContext('2d')!;
-    const img = new ImageData(width, height);
+    // Only the part around the model: the rest of the photo is background.
+    const img = new ImageData(cr.w, cr.h);
     const d = img.data;
     const g = p.grey;
-    for (let i = 0, o = 0; i < width * height; i++, o += 4) {
-      const v = g ? g[i] : 0;
-      d[o] = d[o + 1] = d[o + 2] = v;
-      d[o + 3] = 255;
+    for (let y = 0; y < cr.h; y++) {
+      const row = (cr.y + y) * width + cr.x;
+      for (let x = 0, o = y * cr.w * 4; x < cr.w; x++, o += 4) {
+        const v = g ? g[row + x] : 0;
+        d[o] = d[o + 1] = d[o + 2] = v;
+        d[o + 3] = 255;
+      }
     }
     const r = Math.max(1, Math.round(cr.w / 450));
     const paint = (pix: number[], rgb: [number, number, number]) => {
       for (const q of pix) {
-        const x = q % width, y = (q - x) / width;
+        const x = (q % width) - cr.x, y = Math.floor(q / width) - cr.y;
         for (let dy = -r + 1; dy < r; dy++) {
           for (let dx = -r + 1; dx < r; dx++) {
             const xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
-            const o = (yy * width + xx) * 4;
+            if (xx < 0 || yy < 0 || xx >= cr.w || yy >= cr.h) continue;
+            const o = (yy * cr.w + xx) * 4;
             d[o] = rgb[0];
             d[o + 1] = rgb[1];
             d[o + 2] = rgb[2];
@@ -198,7 +203,7 @@ export class Inspector {
     };
     paint(outlinePixels({ meta: p.silhouette, mask: p.mask }), [40, 220, 90]);
     if (this.preview) paint(outlinePixels(this.preview), [60, 150, 255]);
-    ctx.putImageData(img, -cr.x, -cr.y, cr.x, cr.y, cr.w, cr.h);
+    ctx.putImageData(img, 0, 0);
     ctx.translate(-cr.x, -cr.y);
     ctx.lineWidth = r * 1.5;
     if (this.report) {

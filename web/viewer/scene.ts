@@ -54,6 +54,23 @@ export class ModelView {
     el.addEventListener('click', (e) => this.pick(e, true));
     el.addEventListener('pointerleave', () => this.hover(null));
     container.addEventListener('keydown', (e) => this.key(e));
+    this.warmUp();
+  }
+
+  /** Compile the shaders now, while the page is idle, not when the first model arrives. */
+  private warmUp() {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0]), 3));
+    g.setAttribute('normal', new THREE.BufferAttribute(new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1]), 3));
+    const a = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: 0xd9c4a6, roughness: 0.75, metalness: 0 }));
+    const b = new THREE.Mesh(g, new THREE.MeshBasicMaterial({ color: RING }));
+    this.scene.add(a, b);
+    this.renderer.compile(this.scene, this.camera);
+    this.renderer.render(this.scene, this.camera);
+    this.scene.remove(a, b);
+    g.dispose();
+    (a.material as THREE.Material).dispose();
+    (b.material as THREE.Material).dispose();
   }
 
   private setGrid(size: number) {

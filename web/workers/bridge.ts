@@ -40,8 +40,15 @@ export class WorkerBridge {
     return this.pending.size > 0;
   }
 
-  private async ensure(): Promise<WorkerLike> {
-    if (this.worker) return this.worker;
+  private starting: Promise<WorkerLike> | null = null;
+
+  /** Warm up: start the worker (and its core) before the first request. */
+  warm() {
+    void this.ensure().catch(() => {});
+  }
+
+  private ensure(): Promise<WorkerLike> {
+    if (this.worker && this.starting) return this.starting;
     const w = this.factory();
     this.started++;
     this.worker = w;
@@ -51,12 +58,16 @@ export class WorkerBridge {
       this.crashed(w, e.message || 'it stopped unexpectedly');
     };
     w.onmessageerror = () => this.crashed(w, 'a message could not be read');
-    if (this.opts.init) {
-      const msg = await this.opts.init();
-      // Replies to init come back with id 0 and are ignored (errors show on the first request).
-      w.postMessage({ ...msg, id: 0 });
-    }
-    return w;
+    // Every request waits for the init message to be posted first.
+    this.starting = (async () => {
+      if (this.opts.init) {
+        const msg = await this.opts.init();
+        // Replies to init come back with id 0 (an error there counts as a crash).
+        w.postMessage({ ...msg, id: 0 });
+      }
+      return w;
+    })();
+    return this.starting;
   }
 
   private onReply(w: WorkerLike, r: Reply) {
@@ -79,6 +90,7 @@ export class WorkerBridge {
     if (w !== this.worker) return;
     w.terminate();
     this.worker = null;
+    this.starting = null;
   }
 
   private crashed(w: WorkerLike, message: string) {
@@ -95,6 +107,7 @@ export class WorkerBridge {
   /** Send one request; resolves with the reply's fields. */
   async request<T = Record<string, unknown>>(msg: Request, transfer: Transferable[] = [], what = ''): Promise<T> {
     const w = await this.ensure();
+    if (w !== this.worker) throw new TomolimbError('cancelled', 'cancelled');
     const id = this.nextId++;
     return new Promise<T>((resolve, reject) => {
       this.pending.set(id, { resolve: resolve as (v: Record<string, unknown>) => void, reject, what });
@@ -113,6 +126,7 @@ export class WorkerBridge {
     this.pending.clear();
     this.worker?.terminate();
     this.worker = null;
+    this.starting = null;
   }
 }
 
@@ -150,6 +164,10 @@ export class WorkerPool {
     } finally {
       this.release(b);
     }
+  }
+
+  warm() {
+    for (const b of this.bridges) b.warm();
   }
 
   /** Terminate every worker (they restart on the next request). */
