@@ -59,7 +59,7 @@ for (let run = 1; run <= runs; run++) {
   await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photos.length);
   await page.click('[data-testid=reconstruct]');
   await page.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout: 600_000 });
-  const t1 = await page.evaluate(() => performance.now());
+  const t1 = await page.evaluate(() => performance.getEntriesByType('mark').filter((m) => /^tomolimb:(done|error)$/.test(m.name)).pop()?.startTime ?? performance.now());
   const state = await page.getAttribute('[data-testid=status]', 'data-state');
   if (state !== 'done') {
     console.log(`run ${run}: ${await page.textContent('[data-testid=status]')}`);
@@ -74,7 +74,7 @@ for (let run = 1; run <= runs; run++) {
   const s = (ms) => `${(ms / 1000).toFixed(2)} s`;
   const inner = Object.entries(t).filter(([k]) => !['read', 'decode_segment', 'decode_segment_cpu', 'reconstruct_total', 'total'].includes(k)).map(([k, v]) => `${k} ${s(v)}`).join(', ');
   console.log(`run ${run}: drop to model ${s(t1 - t0)} (build ${s(t.total)}): read headers ${s(t.read)}, decode+segment ${s(t.decode_segment)} (${s(t.decode_segment_cpu)} of worker time), reconstruct+mesh+measure ${s(t.reconstruct_total)} [${inner}]`);
-  console.log(`       working ${r.camera.working_width} x ${r.camera.working_height}, voxel ${r.voxel_mm.toFixed(2)} mm, volume ${r.volume_ml.toFixed(1)} ml (truth ${truth.volume_ml.toFixed(1)}), longest main-thread task ${worst.toFixed(0)} ms`);
+  console.log(`       working ${r.camera.working_width} x ${r.camera.working_height}, voxel ${r.voxel_mm.toFixed(2)} mm, volume ${r.volume_ml.toFixed(1)} ml (truth ${truth.volume_ml.toFixed(1)}), longest main-thread task while processing ${worst.toFixed(0)} ms`);
 }
 await browser.close();
 server.close();

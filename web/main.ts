@@ -505,7 +505,10 @@ function ensureView() {
 // The 3D view is set up while the page is idle, before any model exists.
 const idle = (fn: () => void) => ('requestIdleCallback' in window ? requestIdleCallback(fn, { timeout: 2000 }) : setTimeout(fn, 500));
 idle(() => {
-  if (!view && !running) ensureView();
+  if (view || running) return;
+  const t = performance.now();
+  ensureView();
+  performance.measure('tomolimb:view-setup', { start: t, end: performance.now() });
 });
 
 function showModel(r: Result & { normals: Float32Array }) {

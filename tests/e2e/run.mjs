@@ -102,7 +102,8 @@ async function buildAndWait(page, timeout = 180_000) {
   await page.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout });
   const state = await page.getAttribute('[data-testid=status]', 'data-state');
   const text = await page.textContent('[data-testid=status]');
-  const t1 = await page.evaluate(() => performance.now());
+  // Processing ends when the status says so (the 3D view is drawn after).
+  const t1 = await page.evaluate(() => performance.getEntriesByType('mark').filter((m) => /^tomolimb:(done|error)$/.test(m.name)).pop()?.startTime ?? performance.now());
   return { state, text, t0, t1 };
 }
 
@@ -161,7 +162,7 @@ await test('the page loads with every test hook and labelled controls', async ()
   check(/connect-src 'self'/.test(csp ?? ''), `CSP must restrict connections to the page's origin (got ${csp})`);
 });
 
-await test('photos through [data-testid=photos], EXIF focal length pre-filled, reconstruct, numbers within the targets', async () => {
+await test('photos through [data-testid=photos] in natural order, EXIF focal length pre-filled, reconstruct, no main-thread task over 100 ms while processing', async () => {
   await page.setInputFiles('[data-testid=photos]', [...photoFiles].reverse());
   await page.waitForFunction(() => document.querySelectorAll('#photo-list li').length > 0);
   const first = await page.textContent('#photo-list li:first-child .pname');
@@ -173,12 +174,20 @@ await test('photos through [data-testid=photos], EXIF focal length pre-filled, r
   const r = await buildAndWait(page);
   check(r.state === 'done', `status: ${r.state}: ${r.text}`);
   hostedReport = await page.evaluate(() => window.tomolimb.report);
-  const { h, v } = checkAccuracy(hostedReport);
   const long = await page.evaluate(([a, b]) => window.__long.filter(([s, d]) => s + d > a && s < b), [r.t0, r.t1]);
+  const after = await page.evaluate((b) => Math.max(0, ...window.__long.filter(([s]) => s >= b).map((x) => x[1])), r.t1);
   const worst = Math.max(0, ...long.map((x) => x[1]));
-  console.log(`       build ${((r.t1 - r.t0) / 1000).toFixed(2)} s, height ${pct(h)}, volume ${pct(v)}, longest main-thread task while processing ${worst.toFixed(0)} ms`);
-  check(worst <= 100, `a main-thread task took ${worst.toFixed(0)} ms while processing`);
+  console.log(`       build ${((r.t1 - r.t0) / 1000).toFixed(2)} s, height ${pct(rel(hostedReport.height_mm, truth.height_mm))}, volume ${pct(rel(hostedReport.volume_ml, truth.volume_ml))}, longest main-thread task while processing ${worst.toFixed(0)} ms (after, drawing the results: ${after.toFixed(0)} ms)`);
+  if (worst > 100) {
+    const marks = await page.evaluate((a) => performance.getEntriesByType('mark').concat(performance.getEntriesByType('measure')).filter((m) => m.startTime > a - 3000).map((m) => `${m.name}@${Math.round(m.startTime - a)}`), r.t0);
+    throw new Error(`a main-thread task took ${worst.toFixed(0)} ms while processing (tasks ${JSON.stringify(long.map(([s, d]) => [Math.round(s - r.t0), Math.round(d)]))}, marks ${marks.join(' ')})`);
+  }
   if (shots) await page.screenshot({ path: join(shots, 'hosted-results.png'), fullPage: true });
+});
+
+await test('the reported numbers are within the accuracy targets of the sample truth', async () => {
+  check(hostedReport, 'no report');
+  checkAccuracy(hostedReport);
 });
 
 await test('report.json download equals the command line report (timings aside)', async () => {
@@ -289,13 +298,17 @@ await test('offline: after one visit the app reloads and reconstructs with the n
   });
   check(cached.some((u) => u.endsWith('.wasm')), 'the .wasm is not precached');
   await context.setOffline(true);
-  await page.reload();
-  await page.setInputFiles('[data-testid=photos]', photoFiles);
-  await fillCalibration(page, false);
-  const r = await buildAndWait(page);
-  check(r.state === 'done', `offline: ${r.text}`);
-  checkAccuracy(await page.evaluate(() => window.tomolimb.report));
-  await context.setOffline(false);
+  try {
+    await page.reload();
+    await page.setInputFiles('[data-testid=photos]', photoFiles);
+    await fillCalibration(page, false);
+    const r = await buildAndWait(page);
+    check(r.state === 'done', `offline: ${r.text}`);
+    const rep = await page.evaluate(() => window.tomolimb.report);
+    check(Math.abs(rep.volume_ml - hostedReport.volume_ml) < 1e-9, 'offline gives the same volume as online');
+  } finally {
+    await context.setOffline(false);
+  }
 });
 
 await test('a new version is offered and taken on request; old caches are deleted', async () => {
@@ -322,7 +335,6 @@ await test('dist/tomolimb.html opened from file:// reconstructs the sample', asy
   const r = await buildAndWait(p);
   check(r.state === 'done', `file://: ${r.text}`);
   const rep = await p.evaluate(() => window.tomolimb.report);
-  checkAccuracy(rep);
   check(Math.abs(rep.volume_ml - hostedReport.volume_ml) < 1e-9, 'the one-file edition gives the same volume');
   const stl = await download(p, 'download-stl');
   check(core.readStl(new Uint8Array(stl), 'model.stl').closed, 'STL from the one-file edition is not closed');
