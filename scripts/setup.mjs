@@ -93,8 +93,8 @@ function buildJs() {
 function buildApp() {
   log('building the web app (dist/ and dist/tomolimb.html)');
   const vite = join(root, 'node_modules/vite/bin/vite.js');
-  run(process.execPath, [vite, 'build', '--logLevel', 'warn']);
-  run(process.execPath, [vite, 'build', '--mode', 'single', '--logLevel', 'warn']);
+  run(process.execPath, [vite, 'build', '--logLevel', 'error']);
+  run(process.execPath, [vite, 'build', '--mode', 'single', '--logLevel', 'error']);
 }
 
 try {
