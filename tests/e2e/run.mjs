@@ -244,7 +244,11 @@ await test('errors appear next to their cause, photos and settings are kept, and
   check(r.state === 'error' && (await page.isVisible('#distance-error')), 'a negative distance is reported next to the distance');
   await page.fill('[data-testid=distance-mm]', String(cal.distance_mm));
   check((await page.locator('#photo-list li').count()) === photoFiles.length, 'photos kept');
-  r = await buildAndWait(page);
+  // Rerun from the keyboard.
+  await page.focus('[data-testid=reconstruct]');
+  await page.keyboard.press('Enter');
+  await page.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout: 180_000 });
+  r = { state: await page.getAttribute('[data-testid=status]', 'data-state'), text: await page.textContent('[data-testid=status]') };
   check(r.state === 'done', `rerun: ${r.text}`);
 });
 
@@ -269,6 +273,28 @@ await test('Cancel stops the work at once and a rerun works; a worker crash is r
   check(/stopped unexpectedly/.test(crash) && /restarted/.test(crash), `crash message: ${crash}`);
   const r = await buildAndWait(page);
   check(r.state === 'done', `after cancel and crash: ${r.text}`);
+});
+
+await test('photos dropped on the page are taken in natural order, and the order can be fixed with the keyboard', async () => {
+  // A drop of three files (built in the page: a synthetic drag has no folder entries).
+  await page.evaluate(async () => {
+    const dt = new DataTransfer();
+    for (const n of ['shot_10.jpg', 'shot_2.jpg', 'shot_1.jpg']) {
+      const blob = await (await fetch('./sample/view_000.jpg')).blob();
+      dt.items.add(new File([blob], n, { type: 'image/jpeg' }));
+    }
+    document.getElementById('drop').dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  });
+  await page.waitForFunction(() => document.querySelectorAll('#photo-list li').length === 3);
+  const names = () => page.$$eval('#photo-list .pname', (els) => els.map((e) => e.textContent));
+  check(JSON.stringify(await names()) === JSON.stringify(['1. shot_1.jpg', '2. shot_2.jpg', '3. shot_10.jpg']), `dropped order: ${await names()}`);
+  await page.focus('button[aria-label="Move shot_1.jpg later"]');
+  await page.keyboard.press('Enter');
+  check((await names())[1] === '2. shot_1.jpg', `after moving: ${await names()}`);
+  check(await page.evaluate(() => document.activeElement?.getAttribute('aria-label') === 'Move shot_1.jpg later'), 'focus stays on the moved photo');
+  check(/order changed by hand/.test(await page.textContent('#photo-count')), 'the changed order is pointed out');
+  await page.click('#sort-name');
+  check((await names())[0] === '1. shot_1.jpg', 'sort by name restores the order');
 });
 
 await test('Load sample loads the photos and their calibration', async () => {
