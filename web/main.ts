@@ -35,6 +35,7 @@ let exifFocal: number | null = null;
 let running: { abort: AbortController } | null = null;
 let last: (Result & { sliceGrid: SliceGrid; normals: Float32Array }) | null = null;
 let lastNames: string[] = [];
+let lastInputs: { files: Blob[]; threshold: string } | null = null;
 const thumbs = new Map<number, HTMLCanvasElement>();
 
 // ---- status and errors ------------------------------------------------------
@@ -422,7 +423,9 @@ async function build() {
     const result = (await reconstruct(inputs, parsed.settings, {
       processor,
       finish,
-      keepGrey: true,
+      // No grey images kept: 36 of them are ~100 MB at 12 megapixels; the
+      // inspector decodes the one it shows again.
+      keepGrey: false,
       signal: abort.signal,
       onProgress: ({ stage, done, total }) => {
         const now = performance.now();
@@ -437,6 +440,7 @@ async function build() {
     result.report.timings_ms.total = performance.now() - t0;
     last = result;
     lastNames = names;
+    lastInputs = { files: inputs.map((p) => p.file), threshold: parsed.settings.threshold ?? 'auto' };
     showResults(result);
     const w = result.report.warnings.length;
     setStatus('done', `Done in ${((performance.now() - t0) / 1000).toFixed(1)} s: length ${result.report.height_mm.toFixed(1)} mm, volume ${result.report.volume_ml.toFixed(0)} ml${w ? `, ${w} warning${w > 1 ? 's' : ''} below` : ''}.`);
@@ -449,7 +453,7 @@ async function build() {
       }, 0);
     step('model', () => showModel(result));
     step('inspector', () => inspector.show(result.prepared, names, result.report, result.sliceGrid));
-    step('thumbnails', () => fillThumbnailsFromGrey(result.prepared));
+
   } catch (e) {
     const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
     if (err.kind === 'cancelled') setStatus('cancelled', 'Cancelled. The photos and settings are kept: build again when ready.');
@@ -475,18 +479,6 @@ $('cancel').addEventListener('click', () => {
   pool.cancelAll();
   jobWorker.terminate();
 });
-
-function fillThumbnailsFromGrey(prepared: Prepared[]) {
-  photos.items.forEach((p, i) => {
-    const c = thumbs.get(p.id);
-    if (c && !c.dataset.done && prepared[i]?.grey) {
-      const s = prepared[i].silhouette;
-      c.height = Math.max(1, Math.round((s.height * 96) / s.width));
-      inspector.thumbnail(i, c);
-      c.dataset.done = '1';
-    }
-  });
-}
 
 // ---- results -------------------------------------------------------------------
 let view: ModelView | null = null;
@@ -637,6 +629,12 @@ $('dl-csv').addEventListener('click', () => last && save('report.csv', reportCsv
 const inspector = new Inspector({
   segment: (grey, width, height, name, threshold) => pool.run<{ silhouette: SilhouetteMeta; mask: Uint8Array }>({ type: 'segment', grey, width, height, name, threshold }),
   slice: async (iy) => (await jobWorker.request<{ slice: Float32Array }>({ type: 'slice', iy })).slice,
+  grey: async (i) => {
+    if (!last || !lastInputs) throw new Error('no build yet');
+    const r = await pool.run<{ prepared: Prepared }>({ type: 'prepare', photo: lastInputs.files[i], name: lastNames[i], plan: last.plan, threshold: lastInputs.threshold, keepGrey: true });
+    if (!r.prepared.grey) throw new Error('no grey image');
+    return r.prepared.grey;
+  },
   useThreshold: (value) => {
     form = { ...readForm(), threshold: 'fixed', thresholdValue: String(value) };
     writeForm();

@@ -8,6 +8,8 @@ import type { SliceGrid } from '../workers/protocol.js';
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
   slice(iy: number): Promise<Float32Array>;
+  /** The working grey image of photo i (decoded again on demand: the build keeps none). */
+  grey(i: number): Promise<Uint8Array>;
   useThreshold(value: number): void;
 }
 
@@ -43,6 +45,9 @@ export class Inspector {
   private previewToken = 0;
   private sliceToken = 0;
   private timer = 0;
+  /** A few recently viewed grey images (each is a whole working image). */
+  private greys = new Map<number, Uint8Array>();
+  private greyToken = 0;
   /** The part of the working images around the model (all views), with a margin. */
   private crop = { x: 0, y: 0, w: 1, h: 1 };
 
@@ -61,6 +66,8 @@ export class Inspector {
 
   show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid) {
     this.prepared = prepared;
+    this.greys.clear();
+    for (const [i, p] of prepared.entries()) if (p.grey) this.greys.set(i, p.grey);
     this.names = names;
     this.report = report;
     this.grid = grid;
@@ -104,26 +111,6 @@ export class Inspector {
     $('inspector-body').hidden = true;
   }
 
-  /** Grey thumbnail of photo i from its working image (used when the list has none yet). */
-  thumbnail(i: number, canvas: HTMLCanvasElement) {
-    const p = this.prepared[i];
-    if (!p?.grey) return;
-    const { width, height } = p.silhouette;
-    const tw = canvas.width, th = canvas.height;
-    const ctx = canvas.getContext('2d')!;
-    const img = ctx.createImageData(tw, th);
-    for (let y = 0; y < th; y++) {
-      const sy = Math.min(height - 1, Math.floor(((y + 0.5) * height) / th));
-      for (let x = 0; x < tw; x++) {
-        const v = p.grey[sy * width + Math.min(width - 1, Math.floor(((x + 0.5) * width) / tw))];
-        const o = (y * tw + x) * 4;
-        img.data[o] = img.data[o + 1] = img.data[o + 2] = v;
-        img.data[o + 3] = 255;
-      }
-    }
-    ctx.putImageData(img, 0, 0);
-  }
-
   select(i: number) {
     if (!this.prepared.length) return;
     this.index = (i + this.prepared.length) % this.prepared.length;
@@ -133,8 +120,22 @@ export class Inspector {
     slider.value = String(Math.round(t));
     $('live-threshold-out').textContent = String(Math.round(t));
     this.preview = null;
+    void this.loadGrey(this.index);
     $('live-info').textContent = `This photo was cut at brightness ${Math.round(t)}${this.prepared[this.index].silhouette.low_threshold != null ? ` (shaded edges down to ${Math.round(this.prepared[this.index].silhouette.low_threshold!)})` : ''}. Move the slider to preview another cut.`;
     this.drawPhoto();
+  }
+
+  private async loadGrey(i: number) {
+    if (this.greys.has(i)) return;
+    const token = ++this.greyToken;
+    try {
+      const g = await this.deps.grey(i);
+      this.greys.set(i, g);
+      while (this.greys.size > 4) this.greys.delete(this.greys.keys().next().value!);
+      if (token === this.greyToken && i === this.index) this.drawPhoto();
+    } catch {
+      // The outline is still shown on black.
+    }
   }
 
   private schedulePreview() {
@@ -146,10 +147,11 @@ export class Inspector {
 
   private async runPreview(v: number) {
     const p = this.prepared[this.index];
-    if (!p?.grey) return;
+    const grey = this.greys.get(this.index);
+    if (!p || !grey) return;
     const token = ++this.previewToken;
     try {
-      const r = await this.deps.segment(p.grey, p.silhouette.width, p.silhouette.height, this.names[this.index], String(v));
+      const r = await this.deps.segment(grey, p.silhouette.width, p.silhouette.height, this.names[this.index], String(v));
       if (token !== this.previewToken) return;
       this.preview = { meta: r.silhouette, mask: r.mask };
       const used = p.silhouette.area_px;
@@ -176,7 +178,7 @@ export class Inspector {
     // Only the part around the model: the rest of the photo is background.
     const img = new ImageData(cr.w, cr.h);
     const d = img.data;
-    const g = p.grey;
+    const g = this.greys.get(this.index);
     for (let y = 0; y < cr.h; y++) {
       const row = (cr.y + y) * width + cr.x;
       for (let x = 0, o = y * cr.w * 4; x < cr.w; x++, o += 4) {
@@ -245,10 +247,7 @@ export class Inspector {
         const o = (k * cw + x - cx) * 4;
         let inside = false;
         if (row >= s.y0 && row < s.y0 + s.h && x >= s.x0 && x < s.x0 + s.w) inside = !!p.mask[(row - s.y0) * s.w + (x - s.x0)];
-        const grey = p.grey ? p.grey[row * width + x] : 0;
-        d[o] = inside ? 255 : grey * 0.35;
-        d[o + 1] = inside ? 255 : grey * 0.35;
-        d[o + 2] = inside ? 255 : grey * 0.35;
+        d[o] = d[o + 1] = d[o + 2] = inside ? 255 : 0;
         d[o + 3] = 255;
       }
     }
