@@ -181,10 +181,17 @@ function photoItem(p: PhotoEntry, i: number, n: number): HTMLLIElement {
     c.setAttribute('aria-hidden', 'true');
     thumbs.set(p.id, c);
   }
-  const label = document.createElement('span');
-  label.className = 'pname';
+  const label = document.createElement('button');
+  label.type = 'button';
+  label.className = 'pname linkish';
   label.textContent = `${i + 1}. ${p.name}`;
-  label.title = p.path;
+  label.title = `${p.path}: show what the app saw in this photo`;
+  label.addEventListener('click', () => {
+    const k = lastNames.indexOf(p.name);
+    if (k < 0) return;
+    inspector.select(k);
+    $('inspector').scrollIntoView({ block: 'start', behavior: 'smooth' });
+  });
   const angle = document.createElement('span');
   angle.className = 'angle';
   angle.textContent = `${Math.round((i * 360) / n)}°`;
