@@ -4,7 +4,7 @@
 //                                script, style, worker and .wasm inlined)
 import { defineConfig, type Plugin } from 'vite';
 import { createHash } from 'node:crypto';
-import { mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -111,6 +111,16 @@ function single(): Plugin {
       html = html.replace('<meta charset="utf-8" />', `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${singleCsp(sha256(script), sha256(style))}" />`);
       mkdirSync(join(root, 'dist'), { recursive: true });
       writeFileSync(join(root, 'dist/tomolimb.html'), html);
+      // The hosted app offers this file for a USB stick: precache it too, so
+      // it can be saved offline (a new version of it is a new app version).
+      const swPath = join(root, 'dist/sw.js');
+      if (existsSync(swPath)) {
+        const sw = readFileSync(swPath, 'utf8');
+        if (!sw.includes('"./tomolimb.html"')) {
+          const h = createHash('sha256').update(html).digest('hex').slice(0, 6);
+          writeFileSync(swPath, sw.replace(/const VERSION = '([^']+)';/, `const VERSION = '$1-${h}';`).replace('const FILES = [', 'const FILES = [\n  "./tomolimb.html",'));
+        }
+      }
     },
   };
 }
