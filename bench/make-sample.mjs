@@ -35,7 +35,8 @@ function main() {
     if (probe.status !== 0) throw new Error(probe.stderr);
     const h = JSON.parse(readFileSync(join(tmp, 'probe/truth.json'), 'utf8')).height_mm;
     const levels = [];
-    for (let y = 20; y < h - 1; y += 20) levels.push(y);
+    // Up to 10 mm below the tip, as tomolimb's default levels (pipeline.rs TIP_MM).
+    for (let y = 20; y <= h - 10; y += 20) levels.push(y);
     const args = [...flags, '--levels-mm', levels.join(',')];
     const r = spawnSync(bins.render, [...args, '--out', join(tmp, 'set')], { encoding: 'utf8' });
     if (r.status !== 0) throw new Error(r.stderr);

@@ -42,6 +42,9 @@ function rendererVersion() {
   return rendererHash;
 }
 
+/** Distance below the tip where measured levels stop (pipeline.rs TIP_MM). */
+export const TIP_MM = 10;
+
 /** Every 20 mm from 20 mm; the renderer leaves out levels above the top. */
 export const LEVELS_UP_TO_600 = Array.from({ length: 30 }, (_, k) => 20 * (k + 1));
 
@@ -136,7 +139,9 @@ const maxAbs = (xs) => xs.reduce((m, x) => (Math.abs(x) > Math.abs(m) ? x : m), 
 
 /** Errors of a report against the truth, level by level (matched by height). */
 export function compare(report, truth) {
-  const levels = truth.levels.map((t) => {
+  // Levels from 20 mm up to TIP_MM below the tip, the range tomolimb measures
+  // by default (wasm-core/recon/src/pipeline.rs); nearer the tip it warns.
+  const levels = truth.levels.filter((t) => t.height_mm <= truth.height_mm - TIP_MM).map((t) => {
     const r = report.levels.find((l) => Math.abs(l.height_mm - t.height_mm) < 1e-6);
     return {
       height_mm: t.height_mm,

@@ -230,11 +230,17 @@ fn build_camera(
     Ok((camera, report))
 }
 
-/// Default measurement levels: every 20 mm from the base, below the top.
+/// Within this distance of the tip the photos cannot resolve a rounded end
+/// well (its sections are small and seen nearly edge-on): default levels
+/// stop there, and levels asked for there carry a warning.
+pub const TIP_MM: f64 = 10.0;
+
+/// Default measurement levels: every 20 mm from the base, up to TIP_MM
+/// below the top.
 pub fn default_levels(height_mm: f64) -> Vec<f64> {
     let mut v = Vec::new();
     let mut y = 20.0;
-    while y < height_mm - 1.0 {
+    while y <= height_mm - TIP_MM {
         v.push(y);
         y += 20.0;
     }
@@ -444,6 +450,13 @@ pub fn reconstruct(
         warnings.push(format!(
             "levels {} mm are above the model ({height:.1} mm high) and were not measured",
             above.join(", ")
+        ));
+    }
+    let near_tip: Vec<String> = levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", l.height_mm)).collect();
+    if !near_tip.is_empty() {
+        warnings.push(format!(
+            "levels {} mm are within {TIP_MM:.0} mm of the tip, where the photos cannot resolve the rounded end well: expect errors of a few percent there",
+            near_tip.join(", ")
         ));
     }
     if !unseen.is_empty() {
