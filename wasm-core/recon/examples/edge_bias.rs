@@ -7,7 +7,7 @@ use recon::silhouette;
 fn main() {
     let cam = Camera { width: 960, height: 1600, projection: Projection::Pinhole { focal_px: 2800.0, distance_mm: 700.0 }, camera_height_mm: 150.0, axis_offset_mm: 0.0, axis_tilt_rad: 0.0 };
     let truth = 2.0 * 1400.0 * 50.0 / (700.0f64 * 700.0 - 2500.0).sqrt();
-    for (blur, amb, noise) in [(0.0, 0.15, 0.0), (0.7, 0.15, 0.0), (1.5, 0.15, 0.0), (1.5, 0.15, 3.0), (3.0, 0.15, 3.0), (1.5, 0.6, 3.0)] {
+    for (blur, amb, noise) in [(0.0, 0.15, 0.0), (0.7, 0.15, 0.0), (1.0, 0.15, 2.0), (1.5, 0.15, 0.0), (1.5, 0.15, 3.0), (3.0, 0.15, 3.0), (1.5, 0.6, 3.0)] {
         let mut rs = RenderSettings::new(cam);
         rs.supersample = 4; rs.ambient = amb; rs.blur_sigma_px = blur; rs.noise_sigma = noise;
         let g = render::render_view(&Solid::Cylinder(Cylinder::new(50.0, 300.0)), &rs, 0);

@@ -341,7 +341,12 @@ fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: 
     if g(p - 1).is_none_or(|v| v - bg > (0.05 * span).max(signal)) {
         return None;
     }
-    let alpha = ((g(p)? - bg) / span).clamp(0.0, 1.0);
+    // And the partial pixel must be followed by a jump, not a ramp (blur).
+    let g0 = g(p)?;
+    if gq - g0 < 2.0 * (gq2 - gq).max(0.0) {
+        return None;
+    }
+    let alpha = ((g0 - bg) / span).clamp(0.0, 1.0);
     // Edge position along u, relative to this pixel's centre.
     let e = p as f32 + 0.5 - alpha;
     Some(-e * cosang)
