@@ -22,7 +22,7 @@ const ATTRIBUTION =
 const stl = join(openlimb, 'Mean_Skin_Shape.stl');
 const flags = [
   '--stl', stl, '--scale-mm', '381', '--views', '36', '--distance-mm', '750', '--camera-height-mm', '123',
-  '--focal-35mm', '28', '--width', '1200', '--height', '900', '--direction', 'ccw', '--light', 'front',
+  '--focal-35mm', '28', '--width', '1600', '--height', '1200', '--direction', 'ccw', '--light', 'front',
   '--noise', '3', '--blur', '0.5', '--colour', 'plaster', '--format', 'jpg', '--quality', '85', '--seed', '7',
 ];
 
@@ -84,7 +84,7 @@ function readme(s, cmd, bytes) {
   const rows = s.truth.levels.map((l) => `| ${l.height_mm} | ${l.circumference_mm.toFixed(1)} | ${l.area_mm2.toFixed(0)} | ${l.width_a_mm.toFixed(1)} | ${l.width_b_mm.toFixed(1)} |`).join('\n');
   return `# The bundled sample: a residual-limb model on a turntable
 
-36 photos (\`view_000.jpg\` ... \`view_035.jpg\`, 1200 x 900, JPEG quality 85,
+36 photos (\`view_000.jpg\` ... \`view_035.jpg\`, 1600 x 1200, JPEG quality 85,
 ${(bytes / 1e6).toFixed(1)} MB in all) of the OpenLimbTT version-2025-04 mean
 transtibial residual limb, as a clinic would take them: a plaster-coloured
 model on a turntable in front of a black background, turned 10° counter-

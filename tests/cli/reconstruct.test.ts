@@ -4,7 +4,8 @@ import { describe, it, expect, beforeAll } from 'vitest';
 import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { render, tomolimb, tempDir, pct, type Truth } from './helpers.js';
-import { loadWasm } from '../../web/core/wasm.js';
+// The built package, as a user of the library would load it.
+import { loadWasm } from '../../build/lib/index.js';
 
 let set: { dir: string; truth: Truth };
 
