@@ -216,6 +216,32 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
 /// SEARCH px along the profile.
 const SEARCH: i64 = 3;
 
+/// The image axis closest to the grey gradient at (x, y) of the smoothed
+/// image: a unit step (ux, uy) pointing to brighter (inward) and the cosine
+/// between that axis and the gradient. `None` on a flat patch.
+fn gradient_axis(g16: &[u16], w: usize, h: usize, x: i64, y: i64) -> Option<(i64, i64, f32)> {
+    let at = |xx: i64, yy: i64| -> i32 {
+        let xx = xx.clamp(0, w as i64 - 1) as usize;
+        let yy = yy.clamp(0, h as i64 - 1) as usize;
+        g16[yy * w + xx] as i32
+    };
+    // Sobel gradient.
+    let gx = (at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1))
+        - (at(x - 1, y - 1) + 2 * at(x - 1, y) + at(x - 1, y + 1));
+    let gy = (at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1))
+        - (at(x - 1, y - 1) + 2 * at(x, y - 1) + at(x + 1, y - 1));
+    if gx == 0 && gy == 0 {
+        return None;
+    }
+    let (fx, fy) = (gx as f32, gy as f32);
+    let norm = (fx * fx + fy * fy).sqrt();
+    Some(if gx.abs() >= gy.abs() {
+        (gx.signum() as i64, 0i64, fx.abs() / norm)
+    } else {
+        (0i64, gy.signum() as i64, fy.abs() / norm)
+    })
+}
+
 /// Signed distance from the centre of boundary pixel `i` to the 50 %
 /// Signed distance from the centre of boundary pixel `i` to the 50 %
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
@@ -235,22 +261,7 @@ fn boundary_sigma(
         let yy = yy.clamp(0, h as i64 - 1) as usize;
         g16[yy * w + xx] as i32
     };
-    // Sobel gradient.
-    let gx = (at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1))
-        - (at(x - 1, y - 1) + 2 * at(x - 1, y) + at(x - 1, y + 1));
-    let gy = (at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1))
-        - (at(x - 1, y - 1) + 2 * at(x, y - 1) + at(x + 1, y - 1));
-    if gx == 0 && gy == 0 {
-        return None;
-    }
-    let (fx, fy) = (gx as f32, gy as f32);
-    let norm = (fx * fx + fy * fy).sqrt();
-    // Unit step along the dominant axis, pointing to brighter (inward).
-    let (ux, uy, cosang) = if gx.abs() >= gy.abs() {
-        (gx.signum() as i64, 0i64, fx.abs() / norm)
-    } else {
-        (0i64, gy.signum() as i64, fy.abs() / norm)
-    };
+    let (ux, uy, cosang) = gradient_axis(g16, w, h, x, y)?;
     // Nominal edge position along u: 0.5 px outward (-u) of an inside pixel,
     // 0.5 px inward of an outside one.
     let nominal = if inside { -0.5 } else { 0.5 };
@@ -292,25 +303,7 @@ fn boundary_sigma(
 #[allow(clippy::too_many_arguments)]
 fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: usize, bg: f32, noise: f32) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
-    let at16 = |xx: i64, yy: i64| -> i32 {
-        let xx = xx.clamp(0, w as i64 - 1) as usize;
-        let yy = yy.clamp(0, h as i64 - 1) as usize;
-        g16[yy * w + xx] as i32
-    };
-    let gx = (at16(x + 1, y - 1) + 2 * at16(x + 1, y) + at16(x + 1, y + 1))
-        - (at16(x - 1, y - 1) + 2 * at16(x - 1, y) + at16(x - 1, y + 1));
-    let gy = (at16(x - 1, y + 1) + 2 * at16(x, y + 1) + at16(x + 1, y + 1))
-        - (at16(x - 1, y - 1) + 2 * at16(x, y - 1) + at16(x + 1, y - 1));
-    if gx == 0 && gy == 0 {
-        return None;
-    }
-    let (fx, fy) = (gx as f32, gy as f32);
-    let norm = (fx * fx + fy * fy).sqrt();
-    let (ux, uy, cosang) = if gx.abs() >= gy.abs() {
-        (gx.signum() as i64, 0i64, fx.abs() / norm)
-    } else {
-        (0i64, gy.signum() as i64, fy.abs() / norm)
-    };
+    let (ux, uy, cosang) = gradient_axis(g16, w, h, x, y)?;
     let inb = |k: i64| -> Option<usize> {
         let (xx, yy) = (x + k * ux, y + k * uy);
         (xx >= 0 && yy >= 0 && xx < w as i64 && yy < h as i64).then(|| yy as usize * w + xx as usize)
