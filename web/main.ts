@@ -532,6 +532,16 @@ function highlightRow(level: number | null, clicked: boolean) {
   }
 }
 
+/** The camera height used, and where it came from (typed, or corrected from the base). */
+function cameraHeightText(c: Result['report']['camera']): string {
+  const h = `${c.camera_height_mm.toFixed(1)} mm`;
+  if (c.camera_height_source === 'refined from the base' && c.camera_height_given_mm != null) {
+    return `${h} (typed ${c.camera_height_given_mm} mm, corrected from the base in the photos)`;
+  }
+  if (c.camera_height_source === 'estimated from the base') return `${h} (found from the base in the photos)`;
+  return c.model === 'orthographic' ? 'not used (orthographic)' : h;
+}
+
 function showResults(r: Result) {
   const rep = r.report;
   const sum = $('summary');
@@ -549,6 +559,7 @@ function showResults(r: Result) {
     dl('Length (height)', `${rep.height_mm.toFixed(1)} mm`),
     dl('Volume', `${rep.volume_ml.toFixed(0)} ml`),
     dl('Views', `${rep.views}, turning ${rep.direction === 'ccw' ? 'anticlockwise' : 'clockwise'}${rep.direction_source === 'auto' ? ' (found from the photos)' : ''}`),
+    dl('Camera height', cameraHeightText(rep.camera)),
     dl('Method', rep.method === 'hull' ? 'outline carving' : 'Radon transform (thesis)'),
     dl('Photo scale', `${rep.mm_per_px.toFixed(3)} mm per pixel at the axis`),
     dl('Model', `${rep.mesh.triangles.toLocaleString('en')} triangles, ${rep.mesh.closed ? 'closed' : 'NOT closed'}`),

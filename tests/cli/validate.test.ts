@@ -36,6 +36,11 @@ describe.skipIf(!haveData)('validation subset (OpenLimbTT mean limb)', () => {
     const cmp = compare(run.report, set.truth);
     expect(set.truth.levels.length).toBeGreaterThanOrEqual(10);
     expect(misses(cmp, run.report, set.truth)).toEqual([]);
+    // The camera height was typed rounded to the mm; the base in the photos
+    // corrects it (recon::base), which the top levels depend on.
+    expect(run.report.camera.camera_height_source).toBe('refined from the base');
+    expect(run.report.camera.camera_height_given_mm).toBe(Math.round(set.truth.calibration.camera_height_mm));
+    expect(Math.abs(run.report.camera.camera_height_mm - set.truth.calibration.camera_height_mm)).toBeLessThan(0.3);
   });
 
   it('the thesis method (fbp, Otsu, 309 px, orthographic) runs and measures every level', () => {

@@ -49,7 +49,10 @@ export interface Report {
     model: 'pinhole' | 'orthographic';
     distance_mm: number | null;
     camera_height_mm: number;
+    /** "user", "refined from the base", "estimated from the base", "estimated" or "from the base row" (orthographic). */
     camera_height_source: string;
+    /** The height typed in, when the photos corrected it. */
+    camera_height_given_mm?: number | null;
     focal_px: number | null;
     focal_source: string;
     photo_width: number;

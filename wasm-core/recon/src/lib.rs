@@ -3,6 +3,7 @@
 //! map of modules and the conventions.
 
 pub mod axis;
+pub mod base;
 pub mod camera;
 pub mod decode;
 pub mod error;

@@ -165,6 +165,7 @@ fn build_camera(
         distance_mm: settings.distance_mm,
         camera_height_mm: 0.0,
         camera_height_source: "user",
+        camera_height_given_mm: None,
         focal_px: focal_full,
         focal_source,
         photo_width: info.width,
@@ -276,6 +277,61 @@ fn choose_direction(
             Ok((if cw > ccw { Direction::Cw } else { Direction::Ccw }, "auto"))
         }
     }
+}
+
+/// Let the photos correct the camera height: the base sits on y = 0, and
+/// a tape-measured height is only good to a millimetre or so, which near a
+/// rounded tip is a percent of circumference (see `base`). Kept as typed,
+/// with a warning, when the views disagree about the base (no clear bottom,
+/// the turntable itself in the silhouettes) or the correction is
+/// implausibly large.
+fn refine_camera_height(
+    sils: &[Silhouette],
+    camera: &mut Camera,
+    report: &mut CameraReport,
+    settings: &Settings,
+    direction: Direction,
+    b: &hull::Bounds,
+    warnings: &mut Vec<String>,
+) {
+    if !matches!(camera.projection, Projection::Pinhole { .. }) {
+        return;
+    }
+    let given = camera.camera_height_mm;
+    let typed = settings.camera_height_mm.is_some();
+    let Some(fit) = crate::base::fit_camera_height(sils, camera, direction, b) else {
+        if typed {
+            warnings.push("the base of the object is not flat or not clear in the photos, so the camera height is used as typed (it cannot be checked)".to_string());
+        }
+        return;
+    };
+    let h = fit.camera_height_mm;
+    let limit = (0.2 * given.abs()).max(20.0);
+    if fit.spread_mm > 1.5 || (typed && (h - given).abs() > limit) || h <= 0.0 {
+        if typed {
+            warnings.push(format!(
+                "the photos do not agree on where the base of the object is (they suggest a camera height of {h:.0} mm, spread {:.1} mm, against {given:.0} mm typed); the typed height is used: check it, and that the base is visible against the background",
+                fit.spread_mm
+            ));
+        }
+        return;
+    }
+    if typed {
+        if (h - given).abs() > 3.0 {
+            warnings.push(format!(
+                "the base of the object puts the camera {h:.1} mm above the turntable, not {given:.1} mm as typed; {h:.1} mm is used (check the tape measurement)"
+            ));
+        }
+        report.camera_height_source = "refined from the base";
+        report.camera_height_given_mm = Some(given);
+    } else {
+        report.camera_height_source = "estimated from the base";
+        if let Some(w) = warnings.iter_mut().find(|w| w.starts_with("camera height not given")) {
+            *w = format!("camera height not given; estimated {h:.1} mm from the base of the object (type the measured height to have it checked)");
+        }
+    }
+    camera.camera_height_mm = h;
+    report.camera_height_mm = h;
 }
 
 fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<String>) {
@@ -405,6 +461,9 @@ pub fn reconstruct(
     let vox = settings.voxel_mm.unwrap_or_else(|| default_voxel(&camera, &b));
     let (direction, direction_source) = choose_direction(sils, &camera, settings, vox)?;
     lap("direction", &mut timings);
+    let mut camera_report = camera_report;
+    refine_camera_height(sils, &mut camera, &mut camera_report, settings, direction, &b, &mut warnings);
+    lap("base", &mut timings);
 
     let field = match settings.method {
         Method::Hull => hull::carve(sils, &camera, direction, &HullOptions { voxel_mm: vox })?,

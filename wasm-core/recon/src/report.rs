@@ -29,6 +29,8 @@ pub struct CameraReport {
     pub distance_mm: Option<f64>,
     pub camera_height_mm: f64,
     pub camera_height_source: &'static str,
+    /// The camera height typed in, when the photos refined it.
+    pub camera_height_given_mm: Option<f64>,
     /// Focal length in the original photo's pixels.
     pub focal_px: Option<f64>,
     pub focal_source: &'static str,

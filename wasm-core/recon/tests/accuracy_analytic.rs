@@ -163,5 +163,5 @@ fn flat_top_above_the_camera_is_flagged_and_not_measured() {
     // A rounded top is seen and raises no such warning.
     let solid = Solid::Ellipsoid(Ellipsoid::new(45.0, 140.0, 60.0));
     let out = run(&solid, 140.0, "hull", &[100.0], Direction::Ccw, false);
-    assert!(!out.report.warnings.iter().any(|w| w.contains("flat")), "{:?}", out.report.warnings);
+    assert!(!out.report.warnings.iter().any(|w| w.contains("top of the object looks flat")), "{:?}", out.report.warnings);
 }

@@ -213,8 +213,9 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
 }
 
 /// Maximum |sigma| at a boundary pixel: the edge is searched within
-/// SEARCH px along the profile.
-const SEARCH: i64 = 3;
+/// SEARCH px along the profile. The grown region of a bright, blurred edge
+/// reaches 2-3 px into the blur's tail, so the edge can be that far in.
+const SEARCH: i64 = 5;
 
 /// The image axis closest to the grey gradient at (x, y) of the smoothed
 /// image: a unit step (ux, uy) pointing to brighter (inward) and the cosine
@@ -291,6 +292,42 @@ fn boundary_sigma(
     }
     // The edge at t along u (inward): the centre is inside by -t * cos.
     best.map(|t| -t * cosang)
+}
+
+/// Signed distance from the centre of boundary pixel `i` to a blurred
+/// edge: where the smoothed grey rises fastest along the image axis
+/// closest to the gradient (a parabola through the largest step and its
+/// neighbours). For a blurred step that is the 50 % point whatever the
+/// object's brightness; the midpoint between background and a local object
+/// level is not, because that level, read a few pixels in, is dimmer than
+/// the edge on a bright lit rim (edge placed outwards) and brighter on a
+/// dark Lambert rim (inwards). On a dark rim that brightens inwards the
+/// steepest rise lies a fraction of the blur inside the edge.
+fn peak_sigma(g16: &[u16], w: usize, h: usize, i: usize) -> Option<f32> {
+    let (x, y) = ((i % w) as i64, (i / w) as i64);
+    let (ux, uy, cosang) = gradient_axis(g16, w, h, x, y)?;
+    let at = |k: i64| -> Option<f32> {
+        let (xx, yy) = (x + k * ux, y + k * uy);
+        (xx >= 0 && yy >= 0 && xx < w as i64 && yy < h as i64).then(|| g16[yy as usize * w + xx as usize] as f32)
+    };
+    // d[j] = a(k0 + j + 1) - a(k0 + j), the slope at k0 + j + 0.5.
+    let k0 = -SEARCH;
+    let mut d = Vec::with_capacity(2 * SEARCH as usize + 1);
+    for k in k0..=SEARCH {
+        match (at(k), at(k + 1)) {
+            (Some(a), Some(b)) => d.push(b - a),
+            _ => d.push(f32::NEG_INFINITY),
+        }
+    }
+    let (j, &m) = d.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1))?;
+    if !(m > 0.0) || j == 0 || j + 1 == d.len() {
+        return None;
+    }
+    let (l, r) = (d[j - 1], d[j + 1]);
+    let den = l - 2.0 * m + r;
+    let off = if den < 0.0 { (0.5 * (l - r) / den).clamp(-0.5, 0.5) } else { 0.0 };
+    let t = k0 as f32 + j as f32 + 0.5 + off;
+    Some(-t * cosang)
 }
 
 /// Signed distance (px) from pixel `i` to the edge, from pixel coverage:
@@ -400,8 +437,10 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
         let nominal = if inside { 0.5 } else { -0.5 };
         let sigma = if obj - bg16 >= MIN_LOCAL_CONTRAST * 16.0 {
             // A sharp edge (one partial pixel, then the object) is placed by
-            // that pixel's coverage; a blurred one at the local midpoint.
+            // that pixel's coverage; a blurred one where the grey rises
+            // fastest, else at the local midpoint.
             coverage_sigma(&g16, &sub_grey.data, sm, cw, ch, c, bg16 / 16.0, seg.noise as f32)
+                .or_else(|| peak_sigma(&g16, cw, ch, c))
                 .or_else(|| boundary_sigma(&g16, cw, ch, c, 0.5 * (obj + bg16), inside))
                 .map(|s| s.clamp(-(SEARCH as f32) + 0.5, SEARCH as f32 - 0.5))
                 .unwrap_or(nominal)
