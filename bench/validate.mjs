@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// npm run validate [-- --thesis | --thesis-only] [--only name,name] [--no-fbp]
+// npm run validate [-- --thesis | --thesis-only] [--only name,name] [--no-fbp] [--no-tape]
 //
 // Issue 3, item 4: render real residual-limb shapes (OpenLimbTT 2025-04) with
 // the project's turntable renderer, run each set through the command line
@@ -45,11 +45,22 @@ function row(name, method, run, truth) {
   return { row: [name, method, fmt(cmp.volume), fmt(cmp.height), fmt(cmp.circumference), fmt(cmp.area), levels, run.seconds.toFixed(1)], cmp, report: run.report };
 }
 
+/** Cases re-run with the calibration typed wrong, and the errors: [label, camera height mm, distance mm]. */
+const TAPE_CASES = ['mean-381', '1m20-360'];
+const TAPE_ERRORS = [
+  ['height -5 mm', -5, 0],
+  ['height -2 mm', -2, 0],
+  ['height +2 mm', 2, 0],
+  ['height +5 mm', 5, 0],
+  ['distance -5 mm', 0, -5],
+  ['distance +5 mm', 0, 5],
+];
+
 const HEADER = ['case', 'method', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'levels', 'seconds'];
 
 async function main() {
   buildTools();
-  const results = { cases: [], thesis_reproduction: [], failures: [] };
+  const results = { cases: [], thesis_reproduction: [], tape: [], failures: [] };
   let failed = false;
   if (!has('--thesis-only')) {
     const cases = CASES.filter((c) => !only || only.includes(c.name));
@@ -92,6 +103,34 @@ async function main() {
     process.stdout.write(
       `\nThesis reproduction: 36 views, 750 mm, front light, axis centred; thesis = --method fbp --threshold otsu --working-width ${THESIS_WORKING_WIDTH}, orthographic (--reference-height-mm = true height); hull = defaults, clinic calibration\n\n${table(trows)}\n`,
     );
+    // Tape errors: the same photos with the calibration typed a few mm off.
+    // The camera height is checked against the base in the photos and must
+    // still meet the targets; a distance error scales everything (about
+    // 0.13 % of length per mm at 750 mm) and is shown, not held to them.
+    if (!has('--no-tape')) {
+      const rowsT = [['case', 'typed', 'camera used', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'seconds']];
+      for (const c of CASES.filter((c) => TAPE_CASES.includes(c.name) && (!only || only.includes(c.name)))) {
+        const set = renderCached(c, { log });
+        const cal = set.truth.calibration;
+        for (const [what, dh, dd] of TAPE_ERRORS) {
+          const args = ['--distance-mm', String(Math.round(cal.distance_mm) + dd), '--camera-height-mm', String(Math.round(cal.camera_height_mm) + dh), '--direction', 'auto', '--levels-mm', levelsOf(set.truth).join(',')];
+          log(`${c.name}: hull, ${what}`);
+          const run = runCli(set.dir, join(outRoot, `${c.name}-tape`), args);
+          const r = row(c.name, 'hull', run, set.truth);
+          const used = run.ok ? `${run.report.camera.camera_height_mm.toFixed(2)} (true ${cal.camera_height_mm.toFixed(2)})` : '';
+          rowsT.push([c.name, what, used, ...r.row.slice(2, 6), r.row[7]]);
+          if (dd === 0) {
+            const miss = r.cmp ? misses(r.cmp, r.report, set.truth) : [`the command line failed: ${r.error}`];
+            if (miss.length) {
+              failed = true;
+              results.failures.push({ case: `${c.name} (${what})`, misses: miss });
+            }
+          }
+          results.tape.push({ case: c.name, typed: what, hull: r.cmp, camera_height_mm: run.report?.camera?.camera_height_mm, true_camera_height_mm: cal.camera_height_mm });
+        }
+      }
+      process.stdout.write(`\nTape errors: the same photos, camera height or distance typed off by a few mm (camera height: checked against the base and held to the targets; distance: scales everything, shown only)\n\n${table(rowsT)}\n`);
+    }
     if (results.failures.length) {
       process.stdout.write(`\nhull misses the targets (volume, height, every circumference within 1 %, every area within 2 %):\n`);
       for (const f of results.failures) process.stdout.write(`  ${f.case}: ${f.misses.join('; ')}\n`);
