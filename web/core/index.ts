@@ -27,7 +27,7 @@ export async function radon(image: NumArray, size: number, thetasDeg: NumArray, 
 
 export interface IradonOptions {
   filter?: 'ramp' | 'shepp-logan' | 'cosine' | 'hamming' | 'hann' | 'none' | null;
-  interpolation?: 'linear' | 'nearest';
+  interpolation?: 'linear' | 'nearest' | 'cubic';
   circle?: boolean;
   outputSize?: number;
 }

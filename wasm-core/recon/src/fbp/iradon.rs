@@ -19,7 +19,11 @@ pub fn iradon(sinogram: &[f64], n_det: usize, thetas_deg: &[f64], opts: &IradonO
     let radius = (size / 2) as isize;
     let half = (g.n_rows / 2) as isize;
     let mut out = vec![0.0; size * size];
+    let mut m = Vec::new();
     for (col, angle) in filtered.chunks_exact(g.n_rows).zip(&g.angles_rad) {
+        if opts.interpolation == Interpolation::Cubic {
+            spline_second_derivatives(col, &mut m);
+        }
         let (s, c) = (angle.sin(), angle.cos());
         for i in 0..size {
             let xpr = (i as isize - radius) as f64;
@@ -29,6 +33,7 @@ pub fn iradon(sinogram: &[f64], n_det: usize, thetas_deg: &[f64], opts: &IradonO
                 out[i * size + j] += match opts.interpolation {
                     Interpolation::Linear => interp_linear(col, half, t),
                     Interpolation::Nearest => interp_nearest(col, half, t),
+                    Interpolation::Cubic => interp_cubic(col, &m, half, t),
                 };
             }
         }
@@ -103,4 +108,75 @@ pub(crate) fn interp_nearest(col: &[f64], half: isize, t: f64) -> f64 {
     // Midpoints are exact half-integers, so this comparison is exact.
     let k = if t > k0 + 0.5 { k0 + 1.0 } else { k0 };
     col[(k as isize + half) as usize]
+}
+
+/// Second derivatives of the not-a-knot cubic spline through `y` at unit
+/// spacing (what `scipy.interpolate.make_interp_spline(k=3)`, behind
+/// `interp1d(kind="cubic")`, builds). Not-a-knot makes the third derivative
+/// continuous at the second and the last-but-one knot, M0 = 2 M1 - M2 and
+/// M[n-1] = 2 M[n-2] - M[n-3]; substituted into the end equations that
+/// gives M1 and M[n-2] directly, and the interior is tridiagonal
+/// M[i-1] + 4 M[i] + M[i+1] = 6 (y[i+1] - 2 y[i] + y[i-1]) (Thomas).
+/// Fewer than 4 points: scipy refuses; here the spline degrades to the
+/// interpolating polynomial's (M = 0 for 2 points, constant M for 3).
+pub(crate) fn spline_second_derivatives<T: Copy + Into<f64>>(y: &[T], m: &mut Vec<f64>) {
+    let n = y.len();
+    m.clear();
+    m.resize(n, 0.0);
+    if n < 3 {
+        return;
+    }
+    let d = |i: usize| y[i + 1].into() - 2.0 * y[i].into() + y[i - 1].into();
+    if n == 3 {
+        m.fill(d(1));
+        return;
+    }
+    m[1] = d(1);
+    m[n - 2] = d(n - 2);
+    // Interior unknowns M[2..=n-3]: forward sweep, then back substitution.
+    if n > 4 {
+        let k = n - 4; // number of interior unknowns
+        let mut c = vec![0.0; k];
+        let mut r = vec![0.0; k];
+        for j in 0..k {
+            let i = j + 2;
+            let mut rhs = 6.0 * d(i);
+            if j == 0 {
+                rhs -= m[1];
+            }
+            if j == k - 1 {
+                rhs -= m[n - 2];
+            }
+            let (prev_c, prev_r) = if j == 0 { (0.0, 0.0) } else { (c[j - 1], r[j - 1]) };
+            let den = 4.0 - prev_c;
+            c[j] = 1.0 / den;
+            r[j] = (rhs - prev_r) / den;
+        }
+        for j in (0..k).rev() {
+            let next = if j + 1 < k { m[j + 3] } else { 0.0 };
+            m[j + 2] = r[j] - c[j] * next;
+        }
+    }
+    m[0] = 2.0 * m[1] - m[2];
+    m[n - 1] = 2.0 * m[n - 2] - m[n - 3];
+}
+
+/// `interp1d(x, col, kind="cubic", bounds_error=False, fill_value=0)` with
+/// `x = k - half`, from the spline's second derivatives `m`.
+#[inline]
+pub(crate) fn interp_cubic<T: Copy + Into<f64>>(col: &[T], m: &[f64], half: isize, t: f64) -> f64 {
+    let lo = -half as f64;
+    let hi = (col.len() as isize - 1 - half) as f64;
+    if !(t >= lo && t <= hi) {
+        return 0.0;
+    }
+    let k0 = t.floor();
+    let mut k = (k0 as isize + half) as usize;
+    if k + 1 >= col.len() {
+        k = col.len().saturating_sub(2); // t == hi: the last interval's end
+    }
+    let u = t - (k as isize - half) as f64;
+    let v = 1.0 - u;
+    let (y0, y1) = (col[k].into(), col[k + 1].into());
+    v * y0 + u * y1 + ((v * v * v - v) * m[k] + (u * u * u - u) * m[k + 1]) / 6.0
 }

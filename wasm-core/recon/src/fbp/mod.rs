@@ -67,6 +67,9 @@ pub enum Interpolation {
     Linear,
     /// `scipy.interpolate.interp1d(kind="nearest", fill_value=0)`: halves round down.
     Nearest,
+    /// `scipy.interpolate.interp1d(kind="cubic", fill_value=0)`: the
+    /// not-a-knot interpolating cubic spline of each filtered projection.
+    Cubic,
 }
 
 impl Interpolation {
@@ -74,9 +77,10 @@ impl Interpolation {
         match name.trim().to_ascii_lowercase().as_str() {
             "linear" => Ok(Interpolation::Linear),
             "nearest" => Ok(Interpolation::Nearest),
+            "cubic" => Ok(Interpolation::Cubic),
             _ => Err(ReconError::parameter(
                 "interpolation",
-                format!("unknown interpolation \"{name}\"; use linear or nearest"),
+                format!("unknown interpolation \"{name}\"; use linear, nearest or cubic"),
             )),
         }
     }

@@ -308,8 +308,13 @@ impl FbpPlan {
         let half = (n / 2) as isize;
         let lo = -half as f64;
         let hi = (n as isize - 1 - half) as f64;
+        // Cubic: each projection's spline second derivatives.
+        let mut m = Vec::new();
         for (a, angle) in self.g.angles_rad.iter().enumerate() {
             let col = &self.filtered[a * n..(a + 1) * n];
+            if self.interpolation == Interpolation::Cubic {
+                super::iradon::spline_second_derivatives(col, &mut m);
+            }
             let (s, c) = (angle.sin(), angle.cos());
             for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
                 let x = (i as isize - radius) as f64;
@@ -330,6 +335,7 @@ impl FbpPlan {
                             let k = if t > k0 + 0.5 { k + 1 } else { k };
                             col.get(k).map_or(0.0, |&v| v as f64)
                         }
+                        Interpolation::Cubic => super::iradon::interp_cubic(col, &m, half, t),
                     };
                     *acc += v as f32;
                 }
