@@ -58,7 +58,8 @@ fn parse_names() {
     assert!(Filter::parse("gauss").unwrap_err().is_usage());
     assert_eq!(Interpolation::parse("linear").unwrap(), Interpolation::Linear);
     assert_eq!(Interpolation::parse("nearest").unwrap(), Interpolation::Nearest);
-    assert!(Interpolation::parse("cubic").is_err());
+    assert_eq!(Interpolation::parse("cubic").unwrap(), Interpolation::Cubic);
+    assert!(Interpolation::parse("quintic").unwrap_err().is_usage());
     let d = IradonOptions::default();
     assert_eq!((d.filter, d.interpolation, d.circle, d.output_size), (Filter::Ramp, Interpolation::Linear, true, None));
 }

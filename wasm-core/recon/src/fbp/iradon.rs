@@ -180,3 +180,32 @@ pub(crate) fn interp_cubic<T: Copy + Into<f64>>(col: &[T], m: &[f64], half: isiz
     let (y0, y1) = (col[k].into(), col[k + 1].into());
     v * y0 + u * y1 + ((v * v * v - v) * m[k] + (u * u * u - u) * m[k + 1]) / 6.0
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn not_a_knot_spline_reproduces_cubics_and_stays_inside() {
+        // A not-a-knot cubic spline is exact on any cubic polynomial (scipy's
+        // make_interp_spline property); outside the knots it is 0.
+        let p = |x: f64| 0.3 * x * x * x - 1.7 * x * x + 2.0 * x - 5.0;
+        for n in [4usize, 5, 6, 9, 40] {
+            let half = (n / 2) as isize;
+            let y: Vec<f64> = (0..n).map(|k| p((k as isize - half) as f64)).collect();
+            let mut m = Vec::new();
+            spline_second_derivatives(&y, &mut m);
+            let (lo, hi) = (-half as f64, (n as isize - 1 - half) as f64);
+            let mut t = lo;
+            while t <= hi {
+                let got = interp_cubic(&y, &m, half, t);
+                assert!((got - p(t)).abs() < 1e-9 * (1.0 + p(t).abs()), "n {n} t {t}: {got} vs {}", p(t));
+                t += 0.37;
+            }
+            assert!((interp_cubic(&y, &m, half, hi) - p(hi)).abs() < 1e-9 * (1.0 + p(hi).abs()));
+            assert_eq!(interp_cubic(&y, &m, half, lo - 1e-9), 0.0);
+            assert_eq!(interp_cubic(&y, &m, half, hi + 1e-9), 0.0);
+        }
+    }
+}
