@@ -60,7 +60,8 @@ pub fn extents(sils: &[Silhouette]) -> Vec<Vec<Option<(f64, f64)>>> {
         .collect()
 }
 
-fn median(v: &mut [f64]) -> f64 {
+/// Median (mean of the middle two for an even count); sorts `v`.
+pub(crate) fn median(v: &mut [f64]) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     let n = v.len();
     if n % 2 == 1 {

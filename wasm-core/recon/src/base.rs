@@ -12,6 +12,7 @@
 //! height that matches the observed rows, median over views, is the one the
 //! photos were taken from.
 
+use crate::axis::median;
 use crate::camera::{Camera, Direction, Projection, ViewPose};
 use crate::hull::{Bounds, Carver};
 use crate::silhouette::Silhouette;
@@ -224,14 +225,4 @@ pub fn fit_camera_height(sils: &[Silhouette], camera: &Camera, direction: Direct
         fit = Some(BaseFit { camera_height_mm: med, spread_mm: spread, views: est.len() });
     }
     fit
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(|a, b| a.total_cmp(b));
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
 }

@@ -450,7 +450,7 @@ pub fn reconstruct(
         t = n;
     };
     check_inputs(sils, settings, &mut warnings)?;
-    let (mut camera, camera_report) = build_camera(sils, info, plan, settings, &mut warnings)?;
+    let (mut camera, mut camera_report) = build_camera(sils, info, plan, settings, &mut warnings)?;
     let est = axis::estimate(sils)?;
     est.apply(&mut camera);
     axis_warnings(&est, sils, &mut warnings);
@@ -461,7 +461,6 @@ pub fn reconstruct(
     let vox = settings.voxel_mm.unwrap_or_else(|| default_voxel(&camera, &b));
     let (direction, direction_source) = choose_direction(sils, &camera, settings, vox)?;
     lap("direction", &mut timings);
-    let mut camera_report = camera_report;
     refine_camera_height(sils, &mut camera, &mut camera_report, settings, direction, &b, &mut warnings);
     lap("base", &mut timings);
 

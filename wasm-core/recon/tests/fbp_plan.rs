@@ -80,6 +80,14 @@ fn bad_input_is_an_error_not_a_panic() {
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(0), ..o }).is_err());
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(usize::MAX), ..o }).is_err());
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { circle: false, ..o }).is_ok()); // floor(4/sqrt2) = 2
+    // Cubic, like scipy's spline, needs 4 detector rows; a single row must
+    // not reach the spline at all.
+    let cubic = IradonOptions { interpolation: Interpolation::Cubic, circle: false, output_size: Some(1), ..o };
+    let e = iradon(&[1.0; 3], 3, &[0.0], &cubic).unwrap_err();
+    assert!(e.is_usage() && e.to_string().contains("cubic needs at least 4"), "{e}");
+    assert!(iradon(&[1.0; 1], 1, &[0.0], &cubic).is_err());
+    assert!(iradon(&[1.0; 4], 4, &[0.0], &cubic).is_ok());
+    assert!(FbpPlan::new(3, &[0.0], &cubic).is_err());
     assert!(iradon(&[0.0; 1], 1, &[0.0], &IradonOptions { circle: false, ..o }).is_err()); // floor(1/sqrt2) = 0
     assert!(FbpPlan::new(0, &[0.0], &o).is_err());
     let mut plan = FbpPlan::new(4, &[0.0, 90.0], &o).unwrap();

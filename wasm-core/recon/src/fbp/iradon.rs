@@ -117,7 +117,7 @@ pub(crate) fn interp_nearest(col: &[f64], half: isize, t: f64) -> f64 {
 /// M[n-1] = 2 M[n-2] - M[n-3]; substituted into the end equations that
 /// gives M1 and M[n-2] directly, and the interior is tridiagonal
 /// M[i-1] + 4 M[i] + M[i+1] = 6 (y[i+1] - 2 y[i] + y[i-1]) (Thomas).
-/// Fewer than 4 points: scipy refuses; here the spline degrades to the
+/// Fewer than 4 points (which `Geometry` refuses, as scipy does): the
 /// interpolating polynomial's (M = 0 for 2 points, constant M for 3).
 pub(crate) fn spline_second_derivatives<T: Copy + Into<f64>>(y: &[T], m: &mut Vec<f64>) {
     let n = y.len();
@@ -169,6 +169,9 @@ pub(crate) fn interp_cubic<T: Copy + Into<f64>>(col: &[T], m: &[f64], half: isiz
     let hi = (col.len() as isize - 1 - half) as f64;
     if !(t >= lo && t <= hi) {
         return 0.0;
+    }
+    if col.len() < 2 {
+        return col.first().map_or(0.0, |&v| v.into());
     }
     let k0 = t.floor();
     let mut k = (k0 as isize + half) as usize;

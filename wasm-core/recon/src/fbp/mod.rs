@@ -129,6 +129,10 @@ impl Geometry {
         if n_det == 0 {
             return Err(ReconError::parameter("n_det", "the sinogram has no detector rows"));
         }
+        if opts.interpolation == Interpolation::Cubic && n_det < 4 {
+            // scipy's cubic spline needs four points too.
+            return Err(ReconError::parameter("interpolation", format!("cubic needs at least 4 detector rows, the sinogram has {n_det}")));
+        }
         if thetas_deg.is_empty() {
             return Err(ReconError::parameter("thetas", "at least one projection angle is needed"));
         }

@@ -311,12 +311,13 @@ fn peak_sigma(g16: &[u16], w: usize, h: usize, i: usize) -> Option<f32> {
         (xx >= 0 && yy >= 0 && xx < w as i64 && yy < h as i64).then(|| g16[yy as usize * w + xx as usize] as f32)
     };
     // d[j] = a(k0 + j + 1) - a(k0 + j), the slope at k0 + j + 0.5.
+    // A fixed array: this runs for every boundary pixel of every photo.
     let k0 = -SEARCH;
-    let mut d = Vec::with_capacity(2 * SEARCH as usize + 1);
-    for k in k0..=SEARCH {
-        match (at(k), at(k + 1)) {
-            (Some(a), Some(b)) => d.push(b - a),
-            _ => d.push(f32::NEG_INFINITY),
+    let mut d = [f32::NEG_INFINITY; 2 * SEARCH as usize + 1];
+    for (j, dj) in d.iter_mut().enumerate() {
+        let k = k0 + j as i64;
+        if let (Some(a), Some(b)) = (at(k), at(k + 1)) {
+            *dj = b - a;
         }
     }
     let (j, &m) = d.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1))?;
