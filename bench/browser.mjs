@@ -24,7 +24,7 @@ if (!existsSync(join(root, 'dist/index.html'))) {
 }
 if (!existsSync(join(dir, 'view_035.jpg'))) {
   console.error(`bench: rendering 36 photos of 4000 x 3000 into ${dir} (once)…`);
-  const r = spawnSync('cargo', ['run', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render', '--',
+  const r = spawnSync('cargo', ['run', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render', '--',
     '--stl', join(root, '../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl'), '--scale-mm', '381',
     '--views', '36', '--distance-mm', String(CAL.distance), '--focal-35mm', '28', '--width', '4000', '--height', '3000',
     '--camera-height-mm', String(CAL.height), '--levels-mm', '20,40,60,80,100,120,140,160,180,200,220,240', '--quality', '90', '--out', dir],

@@ -35,7 +35,7 @@ function main() {
     if (probe.status !== 0) throw new Error(probe.stderr);
     const h = JSON.parse(readFileSync(join(tmp, 'probe/truth.json'), 'utf8')).height_mm;
     const levels = [];
-    // Up to 10 mm below the tip, as tomolimb's default levels (pipeline.rs TIP_MM).
+    // Up to 10 mm below the tip, as tomolimb's default levels (measure/levels.rs TIP_MM).
     for (let y = 20; y <= h - 10; y += 20) levels.push(y);
     const args = [...flags, '--levels-mm', levels.join(',')];
     const r = spawnSync(bins.render, [...args, '--out', join(tmp, 'set')], { encoding: 'utf8' });
@@ -110,7 +110,7 @@ ${rows}
 ## How it was made
 
 \`node bench/make-sample.mjs\` (after \`node scripts/setup.mjs --build\`) runs the
-project's renderer (wasm-core/recon/src/render, \`tomolimb-render\`) as
+project's renderer (wasm-core/testkit, \`tomolimb-render\`) as
 
 \`\`\`
 tomolimb-render ${cmd} --out web/public/sample

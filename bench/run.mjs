@@ -28,7 +28,7 @@ function photos12mp() {
   const dir = join(cache, 'mean-limb-36x12mp');
   if (existsSync(join(dir, 'truth.json'))) return dir;
   if (!existsSync(limb)) throw new Error(`${limb} is missing: the benchmark renders its photos from OpenLimbTT`);
-  sh('cargo', ['build', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render'], { cwd: join(root, 'wasm-core') });
+  sh('cargo', ['build', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render'], { cwd: join(root, 'wasm-core') });
   rmSync(dir, { recursive: true, force: true });
   mkdirSync(dir, { recursive: true });
   process.stderr.write('bench: rendering 36 photos of 4000 x 3000 (once; cached in .tomolimb-cache)\n');

@@ -25,7 +25,7 @@ const wasmEnv = { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test
 step('cargo test recon (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'recon', ...wasmTests], { cwd: wasmCore, env: wasmEnv });
 step('cargo test bindings (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], { cwd: wasmCore, env: wasmEnv });
 // The renderer the command-line tests make their photos with.
-step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render'], { cwd: wasmCore });
+step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render'], { cwd: wasmCore });
 step('typecheck (tsc)', process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json')]);
 step('vitest', process.execPath, [join(root, 'node_modules/vitest/vitest.mjs'), 'run']);
 if (existsSync(join(root, 'tests/e2e/run.mjs'))) {

@@ -19,7 +19,7 @@ export const cacheRoot = join(root, '.tomolimb-cache/validate');
 
 /** cargo build --release of the renderer and the thesis tool (quiet, incremental). */
 export function buildTools() {
-  const r = spawnSync('cargo', ['build', '--release', '-q', '-p', 'recon', '--bin', 'tomolimb-render', '--bin', 'tomolimb-thesis'], {
+  const r = spawnSync('cargo', ['build', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render', '--bin', 'tomolimb-thesis'], {
     cwd: join(root, 'wasm-core'),
     stdio: ['ignore', 'inherit', 'inherit'],
   });
@@ -31,18 +31,18 @@ let rendererHash;
 function rendererVersion() {
   if (rendererHash) return rendererHash;
   const h = createHash('sha1');
-  const src = join(root, 'wasm-core/recon/src');
+  const kit = join(root, 'wasm-core/testkit/src');
   const files = [
-    ...readdirSync(join(src, 'render')).filter((f) => f.endsWith('.rs')).map((f) => join(src, 'render', f)),
-    join(src, 'camera.rs'),
-    join(src, 'bin/tomolimb-render.rs'),
+    ...readdirSync(kit).filter((f) => f.endsWith('.rs')).map((f) => join(kit, f)),
+    join(root, 'wasm-core/recon/src/camera.rs'),
+    join(kit, 'bin/tomolimb-render.rs'),
   ].sort();
   for (const f of files) h.update(readFileSync(f));
   rendererHash = h.digest('hex').slice(0, 12);
   return rendererHash;
 }
 
-/** Distance below the tip where measured levels stop (pipeline.rs TIP_MM). */
+/** Distance below the tip where measured levels stop (measure/levels.rs TIP_MM). */
 export const TIP_MM = 10;
 
 /** Every 20 mm from 20 mm; the renderer leaves out levels above the top. */
@@ -140,7 +140,7 @@ const maxAbs = (xs) => xs.reduce((m, x) => (Math.abs(x) > Math.abs(m) ? x : m), 
 /** Errors of a report against the truth, level by level (matched by height). */
 export function compare(report, truth) {
   // Levels from 20 mm up to TIP_MM below the tip, the range tomolimb measures
-  // by default (wasm-core/recon/src/pipeline.rs); nearer the tip it warns.
+  // by default (wasm-core/recon/src/measure/levels.rs); nearer the tip it warns.
   const levels = truth.levels.filter((t) => t.height_mm <= truth.height_mm - TIP_MM).map((t) => {
     const r = report.levels.find((l) => Math.abs(l.height_mm - t.height_mm) < 1e-6);
     return {

@@ -6,9 +6,9 @@
 //! (the command line exits 2), so JavaScript can tell the two apart.
 
 use recon::decode::{self, DecodePlan, PhotoInfo};
-use recon::fbp::{self, Filter, Interpolation, IradonOptions};
 use recon::grid::Grey;
 use recon::pipeline;
+use recon::radon::{self, Filter, Interpolation, IradonOptions};
 use recon::segment::{self, ThresholdMode};
 use recon::settings::Settings;
 use recon::silhouette::{self, Silhouette, SilhouetteMeta};
@@ -45,7 +45,7 @@ pub fn probe_photo(bytes: &[u8], name: &str) -> Result<String, JsError> {
 pub fn plan_decode(info_json: &str, settings_json: &str) -> Result<String, JsError> {
     let info: PhotoInfo = serde_json::from_str(info_json).map_err(|e| json_err("photo info", e))?;
     let settings = Settings::from_json(settings_json).map_err(js_err)?;
-    let plan = pipeline::plan_decode(&info, &settings).map_err(js_err)?;
+    let plan = decode::plan_decode(&info, &settings).map_err(js_err)?;
     serde_json::to_string(&plan).map_err(|e| json_err("decode plan", e))
 }
 
@@ -85,7 +85,13 @@ impl PreparedPhoto {
 }
 
 #[wasm_bindgen(js_name = preparePhoto)]
-pub fn prepare_photo(bytes: &[u8], name: &str, plan_json: &str, threshold: &str, keep_grey: bool) -> Result<PreparedPhoto, JsError> {
+pub fn prepare_photo(
+    bytes: &[u8],
+    name: &str,
+    plan_json: &str,
+    threshold: &str,
+    keep_grey: bool,
+) -> Result<PreparedPhoto, JsError> {
     let plan: DecodePlan = serde_json::from_str(plan_json).map_err(|e| json_err("decode plan", e))?;
     let mode = ThresholdMode::parse(threshold).map_err(js_err)?;
     let (info, grey) = decode::decode_planned(bytes, name, &plan).map_err(js_err)?;
@@ -95,7 +101,13 @@ pub fn prepare_photo(bytes: &[u8], name: &str, plan_json: &str, threshold: &str,
 
 /// Re-segment a working grey image (the app's live threshold preview).
 #[wasm_bindgen(js_name = segmentGrey)]
-pub fn segment_grey(grey: &[u8], width: usize, height: usize, name: &str, threshold: &str) -> Result<PreparedPhotoSilhouette, JsError> {
+pub fn segment_grey(
+    grey: &[u8],
+    width: usize,
+    height: usize,
+    name: &str,
+    threshold: &str,
+) -> Result<PreparedPhotoSilhouette, JsError> {
     if width.checked_mul(height) != Some(grey.len()) {
         return Err(JsError::new(&format!("{name}: grey image size does not match {width} x {height}")));
     }
@@ -146,7 +158,12 @@ impl Job {
         Ok(())
     }
 
-    pub fn reconstruct(&self, info_json: &str, plan_json: &str, settings_json: &str) -> Result<Reconstruction, JsError> {
+    pub fn reconstruct(
+        &self,
+        info_json: &str,
+        plan_json: &str,
+        settings_json: &str,
+    ) -> Result<Reconstruction, JsError> {
         let info: PhotoInfo = serde_json::from_str(info_json).map_err(|e| json_err("photo info", e))?;
         let plan: DecodePlan = serde_json::from_str(plan_json).map_err(|e| json_err("decode plan", e))?;
         let settings = Settings::from_json(settings_json).map_err(js_err)?;
@@ -231,7 +248,7 @@ fn thetas_ok(thetas: &[f64]) -> Result<(), JsError> {
 #[wasm_bindgen]
 pub fn radon(image: &[f64], size: usize, thetas_deg: &[f64], circle: bool) -> Result<Vec<f64>, JsError> {
     thetas_ok(thetas_deg)?;
-    fbp::radon(image, size, thetas_deg, circle).map(|(s, _)| s).map_err(js_err)
+    radon::radon(image, size, thetas_deg, circle).map(|(s, _)| s).map_err(js_err)
 }
 
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
@@ -252,16 +269,22 @@ pub fn iradon(
         circle,
         output_size: (output_size > 0).then_some(output_size),
     };
-    fbp::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(js_err)
+    radon::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(js_err)
 }
 
 /// A stack of slices with one geometry (the thesis's 232 rows): sinograms
 /// n_slices x n_det x n_angles in, slices n_slices x size x size out, one
 /// filter and FFT plan for all. f32, like the reconstruction itself.
 #[wasm_bindgen(js_name = iradonStack)]
-pub fn iradon_stack(sinograms: &[f32], n_slices: usize, n_det: usize, thetas_deg: &[f64], filter: &str) -> Result<Vec<f32>, JsError> {
+pub fn iradon_stack(
+    sinograms: &[f32],
+    n_slices: usize,
+    n_det: usize,
+    thetas_deg: &[f64],
+    filter: &str,
+) -> Result<Vec<f32>, JsError> {
     thetas_ok(thetas_deg)?;
-    let per = n_det.checked_mul(thetas_deg.len()).unwrap_or(usize::MAX);
+    let per = n_det.saturating_mul(thetas_deg.len());
     if n_slices.checked_mul(per) != Some(sinograms.len()) {
         return Err(JsError::new(&format!(
             "usage: sinograms: {} values do not make {n_slices} sinograms of {n_det} x {}",
@@ -270,7 +293,7 @@ pub fn iradon_stack(sinograms: &[f32], n_slices: usize, n_det: usize, thetas_deg
         )));
     }
     let opts = IradonOptions { filter: Filter::parse(filter).map_err(js_err)?, ..IradonOptions::default() };
-    let mut plan = fbp::FbpPlan::new(n_det, thetas_deg, &opts).map_err(js_err)?;
+    let mut plan = radon::FbpPlan::new(n_det, thetas_deg, &opts).map_err(js_err)?;
     let o = plan.output_size();
     let mut out = vec![0f32; n_slices * o * o];
     for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {

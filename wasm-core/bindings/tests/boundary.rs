@@ -11,7 +11,11 @@ fn disk(size: usize, r: f64) -> Vec<f64> {
     (0..size * size)
         .map(|i| {
             let (x, y) = ((i % size) as f64 - c, (i / size) as f64 - c);
-            if x * x + y * y <= r * r { 1.0 } else { 0.0 }
+            if x * x + y * y <= r * r {
+                1.0
+            } else {
+                0.0
+            }
         })
         .collect()
 }
@@ -62,7 +66,11 @@ fn a_whole_reconstruction_through_the_boundary() {
     let (w, h, r_px, top, bottom) = (160u32, 200u32, 30.0f64, 40u32, 180u32);
     let png = png_of(w, h, |x, y| {
         let dx = (x as f64 + 0.5 - w as f64 / 2.0).abs();
-        if dx < r_px && y >= top && y < bottom { 200 } else { 12 }
+        if dx < r_px && y >= top && y < bottom {
+            200
+        } else {
+            12
+        }
     });
     let info = probe_photo(&png, "view.png").expect("probe");
     let plan = r#"{"factor":1,"exact_width":null}"#;

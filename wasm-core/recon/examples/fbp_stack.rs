@@ -4,7 +4,7 @@
 //!
 //!     cargo run --release -p recon --example fbp_stack
 
-use recon::fbp::{FbpPlan, IradonOptions};
+use recon::radon::{FbpPlan, IradonOptions};
 use std::time::Instant;
 
 const SLICES: usize = 232;

@@ -15,8 +15,20 @@ fn main() {
     let t2 = t.elapsed();
     let s = silhouette::from_segmentation(&g, &seg, "p").expect("silhouette");
     let t3 = t.elapsed();
-    println!("{}x{}: decode {:?}, segment {:?}, silhouette {:?} (crop {}x{})", g.width, g.height, t1, t2 - t1, t3 - t2, s.w, s.h);
-    println!("background {:.1} noise {:.2} threshold {} low {:?}", seg.background, seg.noise, seg.threshold, seg.low_threshold);
+    println!(
+        "{}x{}: decode {:?}, segment {:?}, silhouette {:?} (crop {}x{})",
+        g.width,
+        g.height,
+        t1,
+        t2 - t1,
+        t3 - t2,
+        s.w,
+        s.h
+    );
+    println!(
+        "background {:.1} noise {:.2} threshold {} low {:?}",
+        seg.background, seg.noise, seg.threshold, seg.low_threshold
+    );
     let y = g.height / 2;
     if let Some((l, r)) = s.row_extent(y) {
         println!("row {y}: edges {l:.3} .. {r:.3}, width {:.3} px", r - l);
@@ -29,7 +41,8 @@ fn main() {
         println!("sdf: {sd:?}\nmask: {m:?}");
         let raw = segment::signed_distance_subpixel(&g, &seg);
         let bin = segment::signed_distance(&seg.mask);
-        let at = |v: &Vec<f32>| -> Vec<String> { (li - 4..li + 12).map(|x| format!("{:.2}", v[y * g.width + x])).collect() };
+        let at =
+            |v: &Vec<f32>| -> Vec<String> { (li - 4..li + 12).map(|x| format!("{:.2}", v[y * g.width + x])).collect() };
         println!("raw subpixel: {:?}\nbinary: {:?}", at(&raw), at(&bin));
     }
 }

@@ -55,9 +55,7 @@ impl AxisEstimate {
 
 /// Per view, the sub-pixel extents of every working row (None where empty).
 pub fn extents(sils: &[Silhouette]) -> Vec<Vec<Option<(f64, f64)>>> {
-    sils.iter()
-        .map(|s| (0..s.height).map(|y| s.row_extent(y)).collect())
-        .collect()
+    sils.iter().map(|s| (0..s.height).map(|y| s.row_extent(y)).collect()).collect()
 }
 
 /// Median (mean of the middle two for an even count); sorts `v`.
@@ -148,7 +146,8 @@ pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
     let mut res: Vec<f64> = rows.iter().map(|p| (p.1 - c - s * (p.0 - cy)).abs()).collect();
     let mad = median(&mut res.clone()).max(0.05);
     res = rows.iter().map(|p| (p.1 - c - s * (p.0 - cy)).abs()).collect();
-    let kept: Vec<(f64, f64)> = rows.iter().zip(&res).filter(|(_, r)| **r <= 3.0 * 1.4826 * mad).map(|(p, _)| *p).collect();
+    let kept: Vec<(f64, f64)> =
+        rows.iter().zip(&res).filter(|(_, r)| **r <= 3.0 * 1.4826 * mad).map(|(p, _)| *p).collect();
     let (c, s) = if kept.len() >= 3 { fit(&kept) } else { (c, s) };
     let rms = (kept.iter().map(|p| (p.1 - c - s * (p.0 - cy)).powi(2)).sum::<f64>() / kept.len().max(1) as f64).sqrt();
 

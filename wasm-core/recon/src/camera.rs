@@ -183,11 +183,7 @@ impl Camera {
                 ([0.0, self.camera_height_mm, distance_mm], [dx / n, dy / n, -1.0 / n])
             }
             Projection::Orthographic { mm_per_px } => (
-                [
-                    (u - self.cx()) * mm_per_px,
-                    self.camera_height_mm - (v - self.cy()) * mm_per_px,
-                    10_000.0,
-                ],
+                [(u - self.cx()) * mm_per_px, self.camera_height_mm - (v - self.cy()) * mm_per_px, 10_000.0],
                 [0.0, 0.0, -1.0],
             ),
         }
@@ -227,7 +223,6 @@ mod tests {
     }
 
     #[cfg_attr(not(target_arch = "wasm32"), test)]
-
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn ray_passes_through_the_projected_point() {
         let c = cam();
@@ -244,7 +239,6 @@ mod tests {
     }
 
     #[cfg_attr(not(target_arch = "wasm32"), test)]
-
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn ccw_seen_from_above_moves_front_point_to_the_right() {
         // A point at +x (right) turning counter-clockwise seen from above
@@ -255,7 +249,6 @@ mod tests {
     }
 
     #[cfg_attr(not(target_arch = "wasm32"), test)]
-
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn axis_line_in_image_has_the_tilt_slope() {
         let c = cam();
@@ -266,7 +259,6 @@ mod tests {
     }
 
     #[cfg_attr(not(target_arch = "wasm32"), test)]
-
     #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn cipa_focal_length() {
         // A 36 x 24 mm frame at 3600 x 2400 px: 100 px per mm, 50 mm -> 5000 px.

@@ -3,18 +3,17 @@
 //! map of modules and the conventions.
 
 pub mod axis;
-pub mod base;
+pub mod calibrate;
 pub mod camera;
 pub mod decode;
+pub mod diagnostics;
 pub mod error;
-pub mod fbp;
-pub mod fbp_method;
 pub mod grid;
-pub mod hull;
 pub mod measure;
 pub mod mesh;
+pub mod method;
 pub mod pipeline;
-pub mod render;
+pub mod radon;
 pub mod report;
 pub mod segment;
 pub mod settings;

@@ -99,7 +99,9 @@ impl Settings {
             "ccw" => DirectionChoice::Fixed(Direction::Ccw),
             "cw" => DirectionChoice::Fixed(Direction::Cw),
             "auto" => DirectionChoice::Auto,
-            other => return Err(ReconError::parameter("--direction", format!("must be ccw, cw or auto, not '{other}'"))),
+            other => {
+                return Err(ReconError::parameter("--direction", format!("must be ccw, cw or auto, not '{other}'")))
+            }
         };
         let method = match raw.method.as_deref().unwrap_or("hull") {
             "hull" => Method::Hull,
@@ -111,13 +113,16 @@ impl Settings {
             None => None,
             Some(v) => {
                 if let Some(bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
-                    return Err(ReconError::parameter("--levels-mm", format!("heights must be positive millimetres, not {bad}")));
+                    return Err(ReconError::parameter(
+                        "--levels-mm",
+                        format!("heights must be positive millimetres, not {bad}"),
+                    ));
                 }
                 Some(v)
             }
         };
         let filter = raw.filter.unwrap_or_else(|| "ramp".to_string());
-        crate::fbp::Filter::parse(&filter)?;
+        crate::radon::Filter::parse(&filter)?;
         Ok(Settings {
             distance_mm: positive("--distance-mm", raw.distance_mm, "distance in millimetres")?,
             camera_height_mm: positive("--camera-height-mm", raw.camera_height_mm, "height in millimetres")?,
@@ -130,7 +135,8 @@ impl Settings {
             levels_mm: levels,
             threshold,
             working_width: count("working width", raw.working_width, 16)?,
-            working_mm_per_px: positive("working mm per px", raw.working_mm_per_px, "size in millimetres")?.unwrap_or(0.5),
+            working_mm_per_px: positive("working mm per px", raw.working_mm_per_px, "size in millimetres")?
+                .unwrap_or(0.5),
             filter,
             smoothing: count("smoothing", raw.smoothing, 0)?.unwrap_or(2),
         })

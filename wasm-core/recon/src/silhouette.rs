@@ -68,9 +68,18 @@ impl Silhouette {
 
     /// Rebuild from parts (as received from a worker), checking sizes.
     pub fn from_parts(meta: SilhouetteMeta, mask: Vec<u8>, sdf: Vec<f32>) -> Result<Self> {
-        let n = meta.w.checked_mul(meta.h).unwrap_or(usize::MAX);
-        if mask.len() != n || sdf.len() != n || meta.w < 2 || meta.h < 2 || meta.x0 + meta.w > meta.width || meta.y0 + meta.h > meta.height {
-            return Err(ReconError::input(&meta.name, "silhouette data is inconsistent (internal error; please reload)"));
+        let n = meta.w.saturating_mul(meta.h);
+        if mask.len() != n
+            || sdf.len() != n
+            || meta.w < 2
+            || meta.h < 2
+            || meta.x0 + meta.w > meta.width
+            || meta.y0 + meta.h > meta.height
+        {
+            return Err(ReconError::input(
+                &meta.name,
+                "silhouette data is inconsistent (internal error; please reload)",
+            ));
         }
         Ok(Silhouette {
             name: meta.name,

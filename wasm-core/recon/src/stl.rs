@@ -66,7 +66,10 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Mesh> {
     if (bytes.len() as u64) < expected && plausible_facets(&bytes[84..]) {
         Err(ReconError::input(
             name,
-            format!("is truncated: its header announces {n} triangles ({expected} bytes) but the file has {} bytes", bytes.len()),
+            format!(
+                "is truncated: its header announces {n} triangles ({expected} bytes) but the file has {} bytes",
+                bytes.len()
+            ),
         ))
     } else {
         Err(not_stl(&format!(
@@ -79,7 +82,9 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Mesh> {
 /// The complete facets present (up to 20) have finite coordinates and unit
 /// or zero normals, and there is at least one.
 fn plausible_facets(body: &[u8]) -> bool {
-    let f32s = |f: &[u8]| -> Vec<f32> { f[..48].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect() };
+    let f32s = |f: &[u8]| -> Vec<f32> {
+        f[..48].chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect()
+    };
     let facets: Vec<&[u8]> = body.chunks_exact(50).take(20).collect();
     !facets.is_empty()
         && facets.iter().all(|f| {
@@ -114,7 +119,8 @@ fn read_binary(body: &[u8], n: usize, name: &str) -> Result<Mesh> {
 fn read_ascii(bytes: &[u8], name: &str) -> Result<Mesh> {
     // looks_ascii checked every byte is ASCII, so this cannot fail.
     let text = std::str::from_utf8(bytes).map_err(|_| ReconError::input(name, "is not an STL file (not text)"))?;
-    let bad = |line: usize, why: &str| ReconError::input(name, format!("is not a valid ASCII STL file (line {line}: {why})"));
+    let bad =
+        |line: usize, why: &str| ReconError::input(name, format!("is not a valid ASCII STL file (line {line}: {why})"));
     let mut w = Welder::new(name);
     let mut verts: Vec<[f32; 3]> = Vec::with_capacity(3);
     for (i, line) in text.lines().enumerate() {

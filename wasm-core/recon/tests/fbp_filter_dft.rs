@@ -1,6 +1,6 @@
 //! The FFT-based filtering cross-checked against naive O(n^2) DFTs.
 
-use recon::fbp::{fourier_filter, iradon, Filter, Interpolation, IradonOptions};
+use recon::radon::{fourier_filter, iradon, Filter, Interpolation, IradonOptions};
 use std::f64::consts::PI;
 
 /// Naive DFT of a real sequence: (re, im).
@@ -48,10 +48,10 @@ fn naive_filter(size: usize, filter: Filter) -> Vec<f64> {
         .collect()
 }
 
-const ALL: [Filter; 6] = [Filter::Ramp, Filter::SheppLogan, Filter::Cosine, Filter::Hamming, Filter::Hann, Filter::None];
+const ALL: [Filter; 6] =
+    [Filter::Ramp, Filter::SheppLogan, Filter::Cosine, Filter::Hamming, Filter::Hann, Filter::None];
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn fourier_filter_matches_naive_dft() {
     for size in [64, 128, 256] {
@@ -83,7 +83,13 @@ fn ramp_is_close_to_abs_frequency() {
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn filtered_projection_matches_naive_dft() {
-    for (n, filter) in [(20usize, Filter::Ramp), (33, Filter::Hann), (40, Filter::SheppLogan), (31, Filter::Hamming), (32, Filter::Cosine)] {
+    for (n, filter) in [
+        (20usize, Filter::Ramp),
+        (33, Filter::Hann),
+        (40, Filter::SheppLogan),
+        (31, Filter::Hamming),
+        (32, Filter::Cosine),
+    ] {
         let proj: Vec<f64> = (0..n).map(|k| ((k * 7919) % 13) as f64 / 13.0 + (k as f64 * 0.3).sin()).collect();
         let o = IradonOptions { filter, interpolation: Interpolation::Linear, circle: false, output_size: Some(n) };
         let (rec, size) = iradon(&proj, n, &[0.0], &o).unwrap();

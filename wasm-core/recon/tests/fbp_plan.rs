@@ -3,7 +3,7 @@
 
 mod fbp_common;
 use fbp_common::*;
-use recon::fbp::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
+use recon::radon::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
 
 fn compare(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> f64 {
     let image = random_circle(n, seed);
@@ -22,7 +22,6 @@ fn compare(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> f64 {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn plan_agrees_with_iradon() {
     let turntable: Vec<f64> = (0..36).map(|k| k as f64 * 10.0).collect();
@@ -45,7 +44,6 @@ fn plan_agrees_with_iradon() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn parse_names() {
     assert_eq!(Filter::parse("ramp").unwrap(), Filter::Ramp);
@@ -65,7 +63,6 @@ fn parse_names() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn bad_input_is_an_error_not_a_panic() {
     let o = IradonOptions::default();
@@ -80,8 +77,8 @@ fn bad_input_is_an_error_not_a_panic() {
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(0), ..o }).is_err());
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { output_size: Some(usize::MAX), ..o }).is_err());
     assert!(iradon(&[0.0; 4], 4, &[0.0], &IradonOptions { circle: false, ..o }).is_ok()); // floor(4/sqrt2) = 2
-    // Cubic, like scipy's spline, needs 4 detector rows; a single row must
-    // not reach the spline at all.
+                                                                                          // Cubic, like scipy's spline, needs 4 detector rows; a single row must
+                                                                                          // not reach the spline at all.
     let cubic = IradonOptions { interpolation: Interpolation::Cubic, circle: false, output_size: Some(1), ..o };
     let e = iradon(&[1.0; 3], 3, &[0.0], &cubic).unwrap_err();
     assert!(e.is_usage() && e.to_string().contains("cubic needs at least 4"), "{e}");

@@ -2,7 +2,7 @@
 //! iradon, written by tests/fixtures/skimage/generate.py, must be matched to
 //! 1e-6 of their largest magnitude.
 
-use recon::fbp::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
+use recon::radon::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
 use std::collections::HashMap;
 use std::path::PathBuf;
 

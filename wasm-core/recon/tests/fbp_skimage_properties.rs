@@ -3,7 +3,7 @@
 
 mod fbp_common;
 use fbp_common::*;
-use recon::fbp::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
+use recon::radon::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
 
 const FILTERS: [Filter; 5] = [Filter::Ramp, Filter::SheppLogan, Filter::Cosine, Filter::Hamming, Filter::Hann];
 

@@ -37,7 +37,6 @@ fn sphere_sdf(p: [f64; 3]) -> f64 {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
     for h in [1.0, 2.0] {
@@ -45,7 +44,12 @@ fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
         let m = mesh_solid(&f, -100.0, &Smoothing { iterations: 0 }).unwrap();
         closed_outward(&m);
         let ev = rel(volume_mm3(&m), 4.0 / 3.0 * PI * R.powi(3));
-        println!("sphere h={h}: {} triangles, {} vertices, volume error {:+.3}%", m.triangles.len(), m.positions.len(), 100.0 * ev);
+        println!(
+            "sphere h={h}: {} triangles, {} vertices, volume error {:+.3}%",
+            m.triangles.len(),
+            m.positions.len(),
+            100.0 * ev
+        );
         assert!(ev.abs() < 0.005, "volume error {ev}");
         // Decimated (raw marching tetrahedra gives about 9 per mm^2 at 1 mm).
         let area = 4.0 * PI * R * R;
@@ -62,7 +66,6 @@ fn sphere_volume_and_sections_on_1mm_and_2mm_grids() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn capped_cylinder_is_flat_exact_in_height_and_volume() {
     let (r, top) = (30.0, 80.0);
@@ -101,7 +104,6 @@ fn capped_cylinder_is_flat_exact_in_height_and_volume() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn ellipsoid_widths() {
     let (a, b, c) = (50.0, 30.0, 40.0); // x, z, y semi-axes
@@ -117,14 +119,18 @@ fn ellipsoid_widths() {
     let (wa, wb) = (2.0 * a * k, 2.0 * b * k);
     let hh = ((a - b) / (a + b)).powi(2);
     let ramanujan = PI * (a + b) * k * (1.0 + 3.0 * hh / (10.0 + (4.0 - 3.0 * hh).sqrt()));
-    println!("ellipsoid widths {:.3}/{wa:.3}, {:.3}/{wb:.3}, circumference {:+.3}%", s.width_a_mm, s.width_b_mm, 100.0 * rel(s.circumference_mm, ramanujan));
+    println!(
+        "ellipsoid widths {:.3}/{wa:.3}, {:.3}/{wb:.3}, circumference {:+.3}%",
+        s.width_a_mm,
+        s.width_b_mm,
+        100.0 * rel(s.circumference_mm, ramanujan)
+    );
     assert!(rel(s.width_a_mm, wa).abs() < 0.005 && rel(s.width_b_mm, wb).abs() < 0.005);
     assert!(rel(s.circumference_mm, ramanujan).abs() < 0.005);
     assert!(s.outline.iter().all(|p| p[0].abs() <= a + 0.01 && p[1].abs() <= b + 0.01));
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn torus_section_has_a_hole() {
     let (big, small, cy) = (40.0, 12.0, 20.0);
@@ -136,13 +142,16 @@ fn torus_section_has_a_hole() {
     let s = section(&m, cy + 0.3).unwrap();
     let w = (small * small - 0.09f64).sqrt();
     let (ro, ri) = (big + w, big - w);
-    println!("torus: circumference {:+.3}%, area {:+.3}%", 100.0 * rel(s.circumference_mm, 2.0 * PI * ro), 100.0 * rel(s.area_mm2, PI * (ro * ro - ri * ri)));
+    println!(
+        "torus: circumference {:+.3}%, area {:+.3}%",
+        100.0 * rel(s.circumference_mm, 2.0 * PI * ro),
+        100.0 * rel(s.area_mm2, PI * (ro * ro - ri * ri))
+    );
     assert!(rel(s.circumference_mm, 2.0 * PI * ro).abs() < 0.005);
     assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri)).abs() < 0.01);
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn object_touching_the_grid_border_is_still_closed() {
     // Everything inside: the solid is the whole grid (plus a fraction of the pad).
@@ -152,7 +161,9 @@ fn object_touching_the_grid_border_is_still_closed() {
     let v = volume_mm3(&m);
     assert!((8000.0..22.0 * 22.0 * 21.0).contains(&v), "{v}");
     // NaN and exact zeros are outside, and harmless.
-    let mut g = field([-20.0, 0.0, -20.0], [20.0, 40.0, 20.0], 1.0, |p| 15.0 - (p[0].abs()).max(p[2].abs()).max((p[1] - 20.0).abs()));
+    let mut g = field([-20.0, 0.0, -20.0], [20.0, 40.0, 20.0], 1.0, |p| {
+        15.0 - (p[0].abs()).max(p[2].abs()).max((p[1] - 20.0).abs())
+    });
     g.data[5] = f32::NAN;
     let m = mesh_solid(&g, 0.0, &Smoothing::default()).unwrap();
     closed_outward(&m);
@@ -160,7 +171,6 @@ fn object_touching_the_grid_border_is_still_closed() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn empty_and_invalid_fields_are_errors() {
     let f = field([-5.0, 0.0, -5.0], [5.0, 10.0, 5.0], 1.0, |_| -1.0);
@@ -173,7 +183,6 @@ fn empty_and_invalid_fields_are_errors() {
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
     // A binary field puts every vertex at an edge midpoint: a voxel staircase.
@@ -206,7 +215,11 @@ fn timing_limb_sized_field() {
         let r = 55.0 - 0.06 * (400.0 - p[1]).max(0.0) * 0.0 - 0.05 * p[1];
         let rr = (p[0] * p[0] + p[2] * p[2]).sqrt();
         // Tapered cylinder with a rounded distal end at y = 40.
-        if p[1] < 40.0 { r - (rr * rr + (40.0 - p[1]).powi(2)).sqrt() } else { (r - rr).min(420.0 - p[1]) }
+        if p[1] < 40.0 {
+            r - (rr * rr + (40.0 - p[1]).powi(2)).sqrt()
+        } else {
+            (r - rr).min(420.0 - p[1])
+        }
     };
     let f = field([-75.0, -10.0, -75.0], [75.0, 440.0, 75.0], 1.0, limb);
     let t = std::time::Instant::now();
@@ -215,11 +228,19 @@ fn timing_limb_sized_field() {
     let s = mesh_solid(&f, 0.0, &Smoothing { iterations: 5 }).unwrap();
     let t2 = t.elapsed() - t1;
     check_closed(&s).unwrap();
-    println!("limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms", f.nx, f.ny, f.nz, m.triangles.len(), m.positions.len(), t1.as_secs_f64() * 1e3, t2.as_secs_f64() * 1e3);
+    println!(
+        "limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms",
+        f.nx,
+        f.ny,
+        f.nz,
+        m.triangles.len(),
+        m.positions.len(),
+        t1.as_secs_f64() * 1e3,
+        t2.as_secs_f64() * 1e3
+    );
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
     let (ro, ri) = (40.0, 25.0);
@@ -242,14 +263,14 @@ fn hollow_sphere_has_an_inner_wall_and_annular_sections() {
         let d = ((p[0] - C[0]).powi(2) + (p[1] - C[1]).powi(2) + (p[2] - C[2]).powi(2)).sqrt();
         shell(p).max(10.0 - d)
     };
-    let m = mesh_solid(&field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, nested), -100.0, &Smoothing::default()).unwrap();
+    let m = mesh_solid(&field([-45.0, 5.0, -45.0], [45.0, 95.0, 45.0], 1.0, nested), -100.0, &Smoothing::default())
+        .unwrap();
     closed_outward(&m);
     let s = section(&m, C[1]).unwrap();
     assert!(rel(s.area_mm2, PI * (ro * ro - ri * ri + 100.0)).abs() < 0.01, "{}", s.area_mm2);
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn smoothing_keeps_heights_within_a_tenth_of_a_voxel() {
     let (r, top) = (30.0, 80.0);

@@ -74,7 +74,11 @@ fn bad_files_give_plain_errors() {
         ("zero.stl", stl::write_binary(&Mesh::default(), "x"), "zero triangles"),
         ("ascii0.stl", b"solid x\nendsolid x\n".to_vec(), "zero triangles"),
         ("bad.stl", b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zz\n".to_vec(), "line 4"),
-        ("two.stl", b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n".to_vec(), "2 vertices"),
+        (
+            "two.stl",
+            b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n".to_vec(),
+            "2 vertices",
+        ),
     ];
     for (name, bytes, want) in cases {
         let e = stl::read(&bytes, name).expect_err(name).to_string();
@@ -105,14 +109,20 @@ fn largest_component_picks_the_part_with_most_triangles() {
 
 #[test]
 fn openlimb_mean_skin_loads_as_an_open_mesh() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl");
+    let path =
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl");
     let Ok(bytes) = std::fs::read(path) else {
         println!("note: {path} absent, skipping the OpenLimb test");
         return;
     };
     let all = stl::read(&bytes, "Mean_Skin_Shape.stl").unwrap();
     let skin = largest_component(&all);
-    println!("OpenLimb mean skin: {} of {} triangles, {} vertices", skin.triangles.len(), all.triangles.len(), skin.positions.len());
+    println!(
+        "OpenLimb mean skin: {} of {} triangles, {} vertices",
+        skin.triangles.len(),
+        all.triangles.len(),
+        skin.positions.len()
+    );
     assert!(skin.triangles.len() > 1000);
     assert!(skin.positions.iter().all(|p| p.iter().all(|x| x.is_finite())));
     let e = check_closed(&skin).expect_err("the proximal end is open");

@@ -96,8 +96,7 @@ fn skimage_test_properties() {
     let t = otsu_threshold_counts(&case("astronaut_rgb_flat").counts);
     assert!(109.0 < t && t < 111.0, "astronaut {t}");
     // TestSimpleImage.test_otsu: == 2.
-    let simple: [u8; 25] =
-        [0, 0, 1, 3, 5, 0, 1, 4, 3, 4, 1, 2, 5, 4, 1, 2, 4, 5, 2, 1, 4, 5, 1, 0, 0];
+    let simple: [u8; 25] = [0, 0, 1, 3, 5, 0, 1, 4, 3, 4, 1, 2, 5, 4, 1, 2, 4, 5, 2, 1, 4, 5, 1, 0, 0];
     assert_eq!(otsu_threshold(&simple), 2.0);
     // test_otsu_one_color_image: == 1 (a constant image returns its value).
     assert_eq!(otsu_threshold(&[1u8; 100]), 1.0);

@@ -109,11 +109,7 @@ fn auto_area_on_ellipse_and_limb() {
             let otsu = seg(&p, ThresholdMode::Otsu);
             let err = auto.area_px as f64 / p.area - 1.0;
             let oerr = otsu.area_px as f64 / p.area - 1.0;
-            eprintln!(
-                "{name} blur {blur}: Auto area {:+.3}%, Otsu {:+.1}%",
-                100.0 * err,
-                100.0 * oerr
-            );
+            eprintln!("{name} blur {blur}: Auto area {:+.3}%, Otsu {:+.1}%", 100.0 * err, 100.0 * oerr);
             assert!(err.abs() < 0.01, "{name} blur {blur}: area error {err}");
             assert!(oerr < -0.05, "{name} blur {blur}: Otsu should lose the shaded side ({oerr})");
         }
@@ -163,36 +159,20 @@ fn noise_speckle_dust_and_ringing_are_not_kept() {
 #[test]
 fn no_object_and_touching_edge() {
     // All dark, with noise.
-    let p = render(
-        W,
-        H,
-        &Ellipse { cx: -100.0, cy: -100.0, a: 1.0, b: 1.0 },
-        &Look::flat(12.0, 0.0, 3.0, 1),
-    );
+    let p = render(W, H, &Ellipse { cx: -100.0, cy: -100.0, a: 1.0, b: 1.0 }, &Look::flat(12.0, 0.0, 3.0, 1));
     for mode in [ThresholdMode::Auto, ThresholdMode::Otsu, ThresholdMode::Fixed(60)] {
         let e = segment(&p.grey, mode, "IMG_0001.jpg").unwrap_err().to_string();
         assert!(e.starts_with("IMG_0001.jpg: no object found against the background"), "{e}");
     }
     // Pure black and constant images.
     let black = Grey::new(64, 48);
-    assert!(segment(&black, ThresholdMode::Auto, "b.png")
-        .unwrap_err()
-        .to_string()
-        .contains("no object found"));
+    assert!(segment(&black, ThresholdMode::Auto, "b.png").unwrap_err().to_string().contains("no object found"));
     let mut grey = Grey::new(64, 48);
     grey.data.fill(128);
     assert!(segment(&grey, ThresholdMode::Auto, "c.png").is_err());
     // A tiny object (< 0.1 % of the image).
-    let tiny = render(
-        W,
-        H,
-        &Ellipse { cx: 100.0, cy: 100.0, a: 3.0, b: 3.0 },
-        &Look::flat(200.0, 0.0, 2.0, 2),
-    );
-    assert!(segment(&tiny.grey, ThresholdMode::Auto, "t.jpg")
-        .unwrap_err()
-        .to_string()
-        .contains("no object"));
+    let tiny = render(W, H, &Ellipse { cx: 100.0, cy: 100.0, a: 3.0, b: 3.0 }, &Look::flat(200.0, 0.0, 2.0, 2));
+    assert!(segment(&tiny.grey, ThresholdMode::Auto, "t.jpg").unwrap_err().to_string().contains("no object"));
     // Empty image.
     assert!(segment(&Grey::new(0, 0), ThresholdMode::Auto, "e.jpg").is_err());
 
@@ -202,9 +182,7 @@ fn no_object_and_touching_edge() {
     for mode in [ThresholdMode::Auto, ThresholdMode::Otsu, ThresholdMode::Fixed(50)] {
         assert!(seg(&p, mode).touches_edge);
     }
-    assert!(
-        !seg(&render(W, H, &disk(), &Look::side_lit(0.0, 9)), ThresholdMode::Auto).touches_edge
-    );
+    assert!(!seg(&render(W, H, &disk(), &Look::side_lit(0.0, 9)), ThresholdMode::Auto).touches_edge);
 }
 
 #[test]
@@ -251,15 +229,7 @@ fn mask_from(rows: &[&str]) -> Mask {
 
 #[test]
 fn largest_component_and_fill_holes() {
-    let m = mask_from(&[
-        "##.......",
-        "##..###..",
-        "...#...#.",
-        "...#.#.#.",
-        "...#...#.",
-        "....###..",
-        "#........",
-    ]);
+    let m = mask_from(&["##.......", "##..###..", "...#...#.", "...#.#.#.", "...#...#.", "....###..", "#........"]);
     // The ring (8-connected through its corners) is the largest component.
     let l = largest_component(&m);
     assert_eq!(l.count(), 12);
@@ -314,7 +284,11 @@ fn auto_survives_jpeg() {
         let r_lit = sector_radius(&s.mask, CX, CY, PI, PI / 4.0);
         eprintln!(
             "JPEG q{q} blur {blur}: Auto area {:+.3}% dark {:+.3} lit {:+.3} px (low {:.1}, noise {:.2})",
-            100.0 * err, r_dark - R, r_lit - R, s.low_threshold.unwrap(), s.noise
+            100.0 * err,
+            r_dark - R,
+            r_lit - R,
+            s.low_threshold.unwrap(),
+            s.noise
         );
         assert!(err.abs() < 0.01, "area {err}");
         assert!((r_dark - R).abs() < 0.4 && (r_lit - R).abs() < 0.4);

@@ -18,8 +18,7 @@ fn brute(m: &Mask) -> Vec<f32> {
             for yy in 0..h {
                 for xx in 0..w {
                     if m.get(xx, yy) != inside {
-                        let d = ((x as f64 - xx as f64).powi(2) + (y as f64 - yy as f64).powi(2))
-                            .sqrt();
+                        let d = ((x as f64 - xx as f64).powi(2) + (y as f64 - yy as f64).powi(2)).sqrt();
                         best = best.min(d);
                     }
                 }
@@ -45,12 +44,7 @@ fn exact_against_brute_force() {
         let got = signed_distance(&m);
         let want = brute(&m);
         for i in 0..w * h {
-            assert!(
-                (got[i] - want[i]).abs() < 1e-4,
-                "case {case} {w}x{h} pixel {i}: {} vs {}",
-                got[i],
-                want[i]
-            );
+            assert!((got[i] - want[i]).abs() < 1e-4, "case {case} {w}x{h} pixel {i}: {} vs {}", got[i], want[i]);
         }
     }
 }
@@ -205,10 +199,7 @@ fn uneven_background_uses_the_local_level() {
     let sp = signed_distance_subpixel(&p.grey, &s);
     let dark = positive_radius(&sp, W, H, CX, CY, R, 0.0, PI / 4.0) - R;
     let lit = positive_radius(&sp, W, H, CX, CY, R, PI, PI / 4.0) - R;
-    eprintln!(
-        "uneven background: Auto area {:+.3}%, sub-pixel dark {dark:+.3} lit {lit:+.3} px",
-        100.0 * err
-    );
+    eprintln!("uneven background: Auto area {:+.3}%, sub-pixel dark {dark:+.3} lit {lit:+.3} px", 100.0 * err);
     assert!(err.abs() < 0.01);
     assert!(dark.abs() < 0.12 && lit.abs() < 0.12, "{dark} {lit}");
 }
@@ -296,8 +287,7 @@ fn subpixel_equals_binary_on_a_pixel_aligned_sharp_object() {
     let mut g = Grey::new(w, h);
     for y in 0..h {
         for x in 0..w {
-            g.data[y * w + x] =
-                if (30..85).contains(&x) && (20..70).contains(&y) { 200 } else { 12 };
+            g.data[y * w + x] = if (30..85).contains(&x) && (20..70).contains(&y) { 200 } else { 12 };
         }
     }
     let s = segment(&g, ThresholdMode::Auto, "rect.png").unwrap();

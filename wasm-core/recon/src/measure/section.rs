@@ -38,7 +38,11 @@ pub fn section(mesh: &Mesh, level_mm: f64) -> Option<Section> {
             continue;
         }
         // Nesting depth below the outer contour decides hole (-) or island (+).
-        let depth = loops.iter().enumerate().filter(|&(j, m)| j != i && j != outer && areas[j] != 0.0 && inside(&l[0], m)).count();
+        let depth = loops
+            .iter()
+            .enumerate()
+            .filter(|&(j, m)| j != i && j != outer && areas[j] != 0.0 && inside(&l[0], m))
+            .count();
         area += if depth % 2 == 0 { -areas[i].abs() } else { areas[i].abs() };
     }
     let perim: f64 = (0..o.len()).map(|i| dist(&o[i], &o[(i + 1) % o.len()])).sum();

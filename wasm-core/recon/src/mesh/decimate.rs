@@ -30,8 +30,16 @@ impl Quadric {
     fn eval(&self, p: [f64; 3]) -> f64 {
         let [x, y, z] = p;
         let a = &self.a;
-        let e = a[0] * x * x + 2.0 * a[1] * x * y + 2.0 * a[2] * x * z + 2.0 * a[3] * x + a[4] * y * y + 2.0 * a[5] * y * z
-            + 2.0 * a[6] * y + a[7] * z * z + 2.0 * a[8] * z + a[9];
+        let e = a[0] * x * x
+            + 2.0 * a[1] * x * y
+            + 2.0 * a[2] * x * z
+            + 2.0 * a[3] * x
+            + a[4] * y * y
+            + 2.0 * a[5] * y * z
+            + 2.0 * a[6] * y
+            + a[7] * z * z
+            + 2.0 * a[8] * z
+            + a[9];
         e.max(0.0) / self.w.max(1e-300)
     }
     /// The minimiser, if the system is well conditioned.
@@ -244,9 +252,11 @@ fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], c
     if na.len() + nb.len() - 4 > MAX_VALENCE {
         return false;
     }
-    let far = |w: &u32| *w != a && *w != b && {
-        let d = sub(s.p[*w as usize], p);
-        dot(d, d) > s.max_len2
+    let far = |w: &u32| {
+        *w != a && *w != b && {
+            let d = sub(s.p[*w as usize], p);
+            dot(d, d) > s.max_len2
+        }
     };
     if na.iter().chain(nb.iter()).any(far) {
         return false;

@@ -34,7 +34,10 @@ pub(super) struct Extracted {
 pub(super) fn extract(field: &Field, base_y: f64) -> Result<Extracted> {
     let (nx, ny, nz, h) = (field.nx, field.ny, field.nz, field.spacing);
     if nx == 0 || ny == 0 || nz == 0 || field.data.len() != nx * ny * nz {
-        return Err(ReconError::parameter("field", format!("has {} values for a {nx} x {ny} x {nz} grid", field.data.len())));
+        return Err(ReconError::parameter(
+            "field",
+            format!("has {} values for a {nx} x {ny} x {nz} grid", field.data.len()),
+        ));
     }
     if !(h.is_finite() && h > 0.0) || field.origin.iter().any(|o| !o.is_finite()) {
         return Err(ReconError::parameter("field", "needs a finite positive spacing and a finite origin"));
@@ -161,7 +164,16 @@ impl<'a> Extractor<'a> {
     /// of opposite inside/outside state. `d` is the direction bits, n0 the
     /// lower node. Created once and shared through the edge tables.
     #[allow(clippy::too_many_arguments)]
-    fn edge_vertex(&mut self, n0: usize, l0: usize, d: usize, v: (f32, f32), y: (f64, f64), n1: usize, base: bool) -> u32 {
+    fn edge_vertex(
+        &mut self,
+        n0: usize,
+        l0: usize,
+        d: usize,
+        v: (f32, f32),
+        y: (f64, f64),
+        n1: usize,
+        base: bool,
+    ) -> u32 {
         let slot = if d & 2 == 0 {
             let table = if l0 == 0 { &self.bottom } else { &self.top };
             table[n0][horiz_slot(d)]
@@ -183,7 +195,11 @@ impl<'a> Extractor<'a> {
         let id = self.push(p, in_plane);
         if d & 2 == 0 {
             let k = horiz_slot(d);
-            if l0 == 0 { self.bottom[n0][k] = id } else { self.top[n0][k] = id }
+            if l0 == 0 {
+                self.bottom[n0][k] = id
+            } else {
+                self.top[n0][k] = id
+            }
         } else {
             self.cross[n0][cross_slot(d)] = id;
         }
@@ -196,7 +212,16 @@ impl<'a> Extractor<'a> {
 
     /// Vertex between cube corners `a` and `b` (bit sets, one a subset of the other).
     #[allow(clippy::too_many_arguments)]
-    fn corner_edge(&mut self, ix: usize, iz: usize, a: usize, b: usize, val: &[f32; 8], y: (f64, f64), base: bool) -> u32 {
+    fn corner_edge(
+        &mut self,
+        ix: usize,
+        iz: usize,
+        a: usize,
+        b: usize,
+        val: &[f32; 8],
+        y: (f64, f64),
+        base: bool,
+    ) -> u32 {
         let (lo, hi) = if a & b == a { (a, b) } else { (b, a) };
         let ly = |c: usize| if c & 2 == 0 { y.0 } else { y.1 };
         let (n0, n1) = (self.node(ix, iz, lo), self.node(ix, iz, hi));
@@ -235,7 +260,16 @@ impl<'a> Extractor<'a> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn tet(&mut self, ix: usize, iz: usize, mut c: [usize; 4], mut even: bool, val: &[f32; 8], y: (f64, f64), base: bool) {
+    fn tet(
+        &mut self,
+        ix: usize,
+        iz: usize,
+        mut c: [usize; 4],
+        mut even: bool,
+        val: &[f32; 8],
+        y: (f64, f64),
+        base: bool,
+    ) {
         let ins = |c: usize| val[c] > 0.0;
         // Inside corners first; each swap flips the orientation.
         for i in 0..4 {

@@ -176,6 +176,5 @@ pub(crate) fn touches_border(mask: &Mask) -> bool {
         return false;
     }
     let d = &mask.data;
-    (0..w).any(|x| d[x] != 0 || d[(h - 1) * w + x] != 0)
-        || (0..h).any(|y| d[y * w] != 0 || d[y * w + w - 1] != 0)
+    (0..w).any(|x| d[x] != 0 || d[(h - 1) * w + x] != 0) || (0..h).any(|y| d[y * w] != 0 || d[y * w + w - 1] != 0)
 }

@@ -365,8 +365,7 @@ mod tests {
             let (w, h) = (1 + case % 13, 1 + (case * 7) % 11);
             let data: Vec<u8> = (0..w * h)
                 .map(|_| {
-                    state =
-                        state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
                     ((state >> 33) % 10 < 7) as u8
                 })
                 .collect();

@@ -33,14 +33,12 @@ mod otsu;
 mod sdf;
 
 pub use components::{fill_holes, largest_component};
-pub use otsu::{histogram, otsu_threshold, otsu_threshold_counts};
+pub use otsu::{histogram, otsu_float, otsu_threshold, otsu_threshold_counts};
 pub use sdf::{signed_distance, signed_distance_subpixel};
 
 use crate::grid::{Grey, Mask};
 use crate::{ReconError, Result};
-use hysteresis::{
-    background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN,
-};
+use hysteresis::{background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN};
 
 /// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -129,8 +127,7 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
         ThresholdMode::Fixed(t) => t as usize,
         _ => otsu as usize,
     };
-    let mut bg =
-        background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
+    let mut bg = background_stats(&hist, split, 1.0).unwrap_or(Background { level: 0.0, noise: 0.5 });
     // The noise from neighbour differences is not inflated by an uneven
     // background; the histogram's spread is the fallback.
     if let Some(n) = difference_noise_of(grey, |i| grey.data[i] as u16, 1.0, split as f64) {
@@ -201,12 +198,7 @@ fn difference_noise(grey: &Grey, g16: &[u16], split: f64) -> Option<f64> {
 
 /// As `difference_noise` for any per-pixel value `v(i)` in `scale` units
 /// per grey level (values up to 4080).
-fn difference_noise_of(
-    grey: &Grey,
-    v: impl Fn(usize) -> u16,
-    scale: f64,
-    split: f64,
-) -> Option<f64> {
+fn difference_noise_of(grey: &Grey, v: impl Fn(usize) -> u16, scale: f64, split: f64) -> Option<f64> {
     let (w, h) = (grey.width, grey.height);
     if w <= NOISE_LAG {
         return None;
@@ -277,13 +269,7 @@ fn clean(mask: &Mask) -> Mask {
 
 /// Errors out when the histogram shows no object brighter than the
 /// background.
-fn check_histogram(
-    hist: &[u64; 256],
-    otsu: f64,
-    bg: &Background,
-    n: usize,
-    name: &str,
-) -> Result<()> {
+fn check_histogram(hist: &[u64; 256], otsu: f64, bg: &Background, n: usize, name: &str) -> Result<()> {
     let t = otsu as usize;
     let (mut cnt, mut sum) = (0u64, 0f64);
     for (v, &c) in hist.iter().enumerate().skip(t + 1) {
@@ -291,10 +277,7 @@ fn check_histogram(
         sum += v as f64 * c as f64;
     }
     if (cnt as f64) < MIN_OBJECT_FRACTION * n as f64 {
-        return Err(no_object(
-            name,
-            format!("only {cnt} of {n} pixels are brighter than the Otsu threshold {t}"),
-        ));
+        return Err(no_object(name, format!("only {cnt} of {n} pixels are brighter than the Otsu threshold {t}")));
     }
     let fg_mean = sum / cnt as f64;
     let need = MIN_CONTRAST.max(MIN_CONTRAST_SIGMA * bg.noise);

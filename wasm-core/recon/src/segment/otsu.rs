@@ -94,3 +94,51 @@ pub fn otsu_threshold_counts(counts: &[u64; 256]) -> f64 {
     }
     (lo + idx) as f64
 }
+
+/// scikit-image's threshold_otsu on a float image: 256 bins over
+/// [min, max], bin centres, argmax of the between-class variance.
+pub fn otsu_float(values: &[f32]) -> f64 {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
+        lo = lo.min(v as f64);
+        hi = hi.max(v as f64);
+    }
+    if !(hi > lo) {
+        return lo;
+    }
+    const NB: usize = 256;
+    let mut hist = [0f64; NB];
+    let width = (hi - lo) / NB as f64;
+    for &v in values {
+        // numpy.histogram: the last bin is closed on the right.
+        let b = (((v as f64 - lo) / width) as usize).min(NB - 1);
+        hist[b] += 1.0;
+    }
+    let centres: Vec<f64> = (0..NB).map(|i| lo + width * (i as f64 + 0.5)).collect();
+    let mut w1 = [0f64; NB];
+    let mut m1 = [0f64; NB];
+    let (mut cw, mut cm) = (0.0, 0.0);
+    for i in 0..NB {
+        cw += hist[i];
+        cm += hist[i] * centres[i];
+        w1[i] = cw;
+        m1[i] = if cw > 0.0 { cm / cw } else { 0.0 };
+    }
+    let mut w2 = [0f64; NB];
+    let mut m2 = [0f64; NB];
+    let (mut cw, mut cm) = (0.0, 0.0);
+    for i in (0..NB).rev() {
+        cw += hist[i];
+        cm += hist[i] * centres[i];
+        w2[i] = cw;
+        m2[i] = if cw > 0.0 { cm / cw } else { 0.0 };
+    }
+    let mut best = (f64::NEG_INFINITY, 0usize);
+    for i in 0..NB - 1 {
+        let v = w1[i] * w2[i + 1] * (m1[i] - m2[i + 1]).powi(2);
+        if v > best.0 {
+            best = (v, i);
+        }
+    }
+    centres[best.1]
+}

@@ -17,9 +17,7 @@
 //! nearest boundary site s of the other class, as in the anti-aliased EDT of
 //! Gustavson & Strand (2011), where the binary map uses sigma = -+0.5.
 
-use super::hysteresis::{
-    bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN,
-};
+use super::hysteresis::{bbox, crop, local_levels, smooth16, Rect, MIN_LOCAL_CONTRAST, WORK_MARGIN};
 use super::Segmentation;
 use crate::grid::{Grey, Mask};
 
@@ -54,12 +52,7 @@ impl Edt {
     /// Runs the transform with sites where `site(mask_value)` holds and calls
     /// `emit(pixel, squared distance, nearest site index)` for every pixel
     /// that is not a site and has a site somewhere.
-    fn run<const FEATURES: bool>(
-        &mut self,
-        mask: &[u8],
-        site_value: bool,
-        mut emit: impl FnMut(usize, i64, usize),
-    ) {
+    fn run<const FEATURES: bool>(&mut self, mask: &[u8], site_value: bool, mut emit: impl FnMut(usize, i64, usize)) {
         let (w, h) = (self.w, self.h);
         let is_site = |v: u8| (v != 0) == site_value;
         // Column pass, forward then backward, row by row (cache friendly,
@@ -99,9 +92,7 @@ impl Edt {
                 let (sh, st) = self.col_site.split_at_mut((y + 1) * w);
                 let scur = &mut sh[y * w..];
                 let sbelow = &st[..w];
-                for (((c, &b), sc), &sb) in
-                    cur.iter_mut().zip(below).zip(scur.iter_mut()).zip(sbelow)
-                {
+                for (((c, &b), sc), &sb) in cur.iter_mut().zip(below).zip(scur.iter_mut()).zip(sbelow) {
                     let nb = b.saturating_add(1);
                     if nb < *c {
                         *c = nb;
@@ -138,8 +129,7 @@ impl Edt {
                 let mut s;
                 loop {
                     let p = self.v[k] as i64;
-                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64
-                        / (2 * (qi - p)) as f64;
+                    s = ((fq + qi * qi) - (self.f[p as usize] + p * p)) as f64 / (2 * (qi - p)) as f64;
                     if s <= self.z[k] {
                         // z[0] = -inf, so k > 0 here.
                         k -= 1;
@@ -202,9 +192,7 @@ pub fn signed_distance(mask: &Mask) -> Vec<f32> {
         let sub = crop(&mask.data, w, r);
         let cw = r.width();
         let mut edt = Edt::new(cw, r.height(), false);
-        edt.run::<false>(&sub, false, |c, d2, _| {
-            out[(r.y0 + c / cw) * w + r.x0 + c % cw] = (d2 as f32).sqrt() - 0.5
-        });
+        edt.run::<false>(&sub, false, |c, d2, _| out[(r.y0 + c / cw) * w + r.x0 + c % cw] = (d2 as f32).sqrt() - 0.5);
     }
     // Outside pixels: distance to the nearest inside pixel.
     let mut edt = Edt::new(w, h, false);
@@ -248,14 +236,7 @@ fn gradient_axis(g16: &[u16], w: usize, h: usize, x: i64, y: i64) -> Option<(i64
 /// coverage edge (positive if the edge lies outward of it, i.e. the centre
 /// is inside), measured on the smoothed grey profile through `i` along the
 /// image axis closest to the grey gradient. `None` if no edge is found.
-fn boundary_sigma(
-    g16: &[u16],
-    w: usize,
-    h: usize,
-    i: usize,
-    mid16: f32,
-    inside: bool,
-) -> Option<f32> {
+fn boundary_sigma(g16: &[u16], w: usize, h: usize, i: usize, mid16: f32, inside: bool) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     let at = |xx: i64, yy: i64| -> i32 {
         let xx = xx.clamp(0, w as i64 - 1) as usize;
@@ -270,14 +251,7 @@ fn boundary_sigma(
     for k in -SEARCH..SEARCH {
         let (ax, ay) = (x + k * ux, y + k * uy);
         let (bx, by) = (ax + ux, ay + uy);
-        if ax < 0
-            || ay < 0
-            || bx < 0
-            || by < 0
-            || ax >= w as i64
-            || bx >= w as i64
-            || ay >= h as i64
-            || by >= h as i64
+        if ax < 0 || ay < 0 || bx < 0 || by < 0 || ax >= w as i64 || bx >= w as i64 || ay >= h as i64 || by >= h as i64
         {
             continue;
         }
@@ -339,7 +313,16 @@ fn peak_sigma(g16: &[u16], w: usize, h: usize, i: usize) -> Option<f32> {
 /// brightness falls steeply towards the silhouette (the surface turns away),
 /// so a level read deeper inside puts the edge too far in.
 #[allow(clippy::too_many_arguments)]
-fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: usize, bg: f32, noise: f32) -> Option<f32> {
+fn coverage_sigma(
+    g16: &[u16],
+    grey: &[u8],
+    mask: &[u8],
+    w: usize,
+    h: usize,
+    i: usize,
+    bg: f32,
+    noise: f32,
+) -> Option<f32> {
     let (x, y) = ((i % w) as i64, (i / w) as i64);
     let (ux, uy, cosang) = gradient_axis(g16, w, h, x, y)?;
     let inb = |k: i64| -> Option<usize> {
@@ -383,7 +366,6 @@ fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: 
     Some(-e * cosang)
 }
 
-
 /// Sub-pixel signed distance: as [`signed_distance`], but every boundary
 /// pixel's distance to the edge is measured where the smoothed grey crosses
 /// the local midpoint between the background level and the local object
@@ -392,12 +374,9 @@ fn coverage_sigma(g16: &[u16], grey: &[u8], mask: &[u8], w: usize, h: usize, i: 
 /// contrast is too low or no crossing is found.
 pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
     // Start from the whole grown region when there is one (see `rim`).
-    let mask = seg.rim.as_ref().filter(|r| r.width == seg.mask.width && r.height == seg.mask.height).unwrap_or(&seg.mask);
-    if !valid(mask)
-        || grey.width != mask.width
-        || grey.height != mask.height
-        || grey.data.len() != mask.data.len()
-    {
+    let mask =
+        seg.rim.as_ref().filter(|r| r.width == seg.mask.width && r.height == seg.mask.height).unwrap_or(&seg.mask);
+    if !valid(mask) || grey.width != mask.width || grey.height != mask.height || grey.data.len() != mask.data.len() {
         return signed_distance(mask);
     }
     let (w, h) = (mask.width, mask.height);

@@ -2,7 +2,7 @@
 //! cargo does not build it as a test target of its own.
 #![allow(dead_code)]
 
-use recon::fbp::{iradon, radon, Filter, Interpolation, IradonOptions};
+use recon::radon::{iradon, radon, Filter, Interpolation, IradonOptions};
 
 pub fn linspace180(n: usize) -> Vec<f64> {
     (0..n).map(|k| 180.0 * k as f64 / n as f64).collect()
@@ -30,7 +30,11 @@ pub fn random_circle(n: usize, seed: u64) -> Vec<f64> {
             state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             let v = (state >> 11) as f64 / (1u64 << 53) as f64;
             let (r, col) = ((p / n) as f64, (p % n) as f64);
-            if ((r - c).powi(2) + (col - c).powi(2)).sqrt() > radius { 0.0 } else { v }
+            if ((r - c).powi(2) + (col - c).powi(2)).sqrt() > radius {
+                0.0
+            } else {
+                v
+            }
         })
         .collect()
 }

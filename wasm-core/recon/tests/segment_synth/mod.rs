@@ -205,10 +205,7 @@ pub fn render(w: usize, h: usize, shape: &dyn Shape, look: &Look) -> Photo {
         img = gaussian_blur(&img, w, h, look.blur_sigma);
     }
     let mut rng = Rng::new(look.seed);
-    let data = img
-        .iter()
-        .map(|&v| (v + look.noise_sigma * rng.gauss()).round().clamp(0.0, 255.0) as u8)
-        .collect();
+    let data = img.iter().map(|&v| (v + look.noise_sigma * rng.gauss()).round().clamp(0.0, 255.0) as u8).collect();
     let area = coverage.iter().sum();
     Photo { grey: Grey { width: w, height: h, data }, coverage, area }
 }
@@ -301,16 +298,7 @@ pub fn radius_errors(
 /// pixel) within the sector |theta - centre| <= half of a disk centred at
 /// (cx, cy) with nominal radius r: the volume-relevant boundary position.
 #[allow(clippy::too_many_arguments)] // a test helper; the names document the call sites
-pub fn positive_radius(
-    sdf: &[f32],
-    w: usize,
-    h: usize,
-    cx: f64,
-    cy: f64,
-    r: f64,
-    centre: f64,
-    half: f64,
-) -> f64 {
+pub fn positive_radius(sdf: &[f32], w: usize, h: usize, cx: f64, cy: f64, r: f64, centre: f64, half: f64) -> f64 {
     use std::f64::consts::PI;
     let s = 11usize;
     let (ri, ro) = (r - 6.0, r + 6.0);

@@ -1,0 +1,105 @@
+//! The camera as the user described it (distance, camera height, focal
+//! length), before the photos refine it; or the orthographic camera of the
+//! thesis, scaled by a reference height.
+
+use crate::camera::{Camera, Projection};
+use crate::decode::{focal_full_px, DecodePlan, PhotoInfo};
+use crate::error::{ReconError, Result};
+use crate::report::CameraReport;
+use crate::settings::Settings;
+use crate::silhouette::Silhouette;
+
+/// Build the camera from the calibration; estimates what can be estimated.
+pub fn initial_camera(
+    sils: &[Silhouette],
+    info: &PhotoInfo,
+    plan: &DecodePlan,
+    settings: &Settings,
+    warnings: &mut Vec<String>,
+) -> Result<(Camera, CameraReport)> {
+    let (w, h) = (sils[0].width, sils[0].height);
+    let scale = plan.scale(info.width, info.height);
+    let (focal_full, focal_source) = focal_full_px(info, settings);
+    // Vertical extent of the object over all views (continuous rows).
+    let (mut top, mut bottom) = (usize::MAX, 0usize);
+    for s in sils {
+        let (t, b) = s.row_range();
+        top = top.min(t);
+        bottom = bottom.max(b);
+    }
+    let base_row = bottom as f64 + 1.0;
+    let cy = h as f64 / 2.0;
+    let mut report = CameraReport {
+        model: "pinhole",
+        distance_mm: settings.distance_mm,
+        camera_height_mm: 0.0,
+        camera_height_source: "user",
+        camera_height_given_mm: None,
+        focal_px: focal_full,
+        focal_source,
+        photo_width: info.width,
+        photo_height: info.height,
+        working_width: w,
+        working_height: h,
+    };
+    let camera = match settings.distance_mm {
+        Some(d) => {
+            let f_full = focal_full.ok_or_else(|| {
+                ReconError::parameter(
+                    "--focal-px",
+                    "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
+                )
+            })?;
+            let f = f_full / scale;
+            let camera_height = match settings.camera_height_mm {
+                Some(ch) => ch,
+                None => {
+                    // The near edge of the base is the lowest silhouette row;
+                    // it sits about one base radius in front of the axis.
+                    let mid = sils
+                        .iter()
+                        .filter_map(|s| s.row_extent(bottom.saturating_sub(2)))
+                        .map(|(l, r)| r - l)
+                        .fold(0.0, f64::max);
+                    let r_base = 0.5 * mid * d / f;
+                    let est = (base_row - cy) * (d - r_base) / f;
+                    report.camera_height_source = "estimated";
+                    warnings.push(format!(
+                        "camera height not given; estimated {est:.0} mm from the base of the object (type the measured height for best accuracy)"
+                    ));
+                    est
+                }
+            };
+            Camera {
+                width: w,
+                height: h,
+                projection: Projection::Pinhole { focal_px: f, distance_mm: d },
+                camera_height_mm: camera_height,
+                axis_offset_mm: 0.0,
+                axis_tilt_rad: 0.0,
+            }
+        }
+        None => {
+            let r = settings.reference_height_mm.ok_or_else(|| {
+                ReconError::parameter(
+                    "--distance-mm",
+                    "is needed (with the camera height and a focal length), or give --reference-height-mm, the measured height of the object, for the orthographic model",
+                )
+            })?;
+            let px = base_row - top as f64;
+            let mmpp = r / px;
+            report.model = "orthographic";
+            report.camera_height_source = "from the base row";
+            Camera {
+                width: w,
+                height: h,
+                projection: Projection::Orthographic { mm_per_px: mmpp },
+                camera_height_mm: (base_row - cy) * mmpp,
+                axis_offset_mm: 0.0,
+                axis_tilt_rad: 0.0,
+            }
+        }
+    };
+    report.camera_height_mm = camera.camera_height_mm;
+    Ok((camera, report))
+}

@@ -1,0 +1,430 @@
+//! Photo ingest: JPEG and PNG to a BT.601 grey image at the working
+//! resolution, EXIF orientation applied, EXIF FocalLengthIn35mmFilm read.
+//!
+//! One photo at a time: the full-size decode lives only inside
+//! `decode_grey`, so memory does not grow with photo size times count.
+//! Pixel limits are checked from the headers before anything is decoded.
+
+mod plan;
+
+pub use plan::{focal_full_px, plan_decode};
+
+use crate::error::{ReconError, Result};
+use crate::grid::Grey;
+use image::ImageDecoder;
+use std::io::Cursor;
+use zune_core::bytestream::ZCursor;
+use zune_core::colorspace::ColorSpace;
+use zune_core::options::DecoderOptions;
+use zune_jpeg::JpegDecoder;
+
+/// Largest photo accepted, in pixels (a 100 megapixel camera is far beyond
+/// what a clinic needs; anything larger is almost certainly a mistake).
+pub const MAX_PIXELS: usize = 100_000_000;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Format {
+    Jpeg,
+    Png,
+}
+
+/// What the headers say about a photo, after EXIF orientation.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PhotoInfo {
+    pub format: Format,
+    /// Size after orientation, full resolution.
+    pub width: usize,
+    pub height: usize,
+    /// EXIF orientation, 1-8 (1 when absent).
+    pub orientation: u8,
+    /// EXIF FocalLengthIn35mmFilm, mm, when present and non-zero.
+    pub focal_35mm: Option<f64>,
+}
+
+impl PhotoInfo {
+    fn swaps_axes(&self) -> bool {
+        self.orientation >= 5
+    }
+}
+
+fn sniff(bytes: &[u8], name: &str) -> Result<Format> {
+    if bytes.is_empty() {
+        return Err(ReconError::input(name, "is empty (0 bytes)"));
+    }
+    if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        return Ok(Format::Jpeg);
+    }
+    if bytes.starts_with(&[0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A]) {
+        return Ok(Format::Png);
+    }
+    if bytes.len() >= 12 && &bytes[4..8] == b"ftyp" {
+        let brand = &bytes[8..12];
+        if [b"heic", b"heix", b"hevc", b"mif1", b"msf1", b"heim", b"heis"].iter().any(|b| brand == *b) {
+            return Err(ReconError::input(
+                name,
+                "is a HEIC/HEIF photo, which tomolimb cannot read; export it as JPEG (on iPhone: Settings > Camera > Formats > Most Compatible)",
+            ));
+        }
+    }
+    Err(ReconError::input(name, "is not a JPEG or PNG image"))
+}
+
+fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>) {
+    let Ok(exif) = exif::Reader::new().read_raw(raw) else {
+        return (1, None);
+    };
+    let orientation = exif
+        .get_field(exif::Tag::Orientation, exif::In::PRIMARY)
+        .and_then(|f| f.value.get_uint(0))
+        .filter(|&o| (1..=8).contains(&o))
+        .unwrap_or(1) as u8;
+    let focal = exif
+        .get_field(exif::Tag::FocalLengthIn35mmFilm, exif::In::PRIMARY)
+        .and_then(|f| f.value.get_uint(0))
+        .filter(|&f| f > 0)
+        .map(|f| f as f64);
+    (orientation, focal)
+}
+
+fn check_pixels(name: &str, w: usize, h: usize) -> Result<()> {
+    if w == 0 || h == 0 {
+        return Err(ReconError::input(name, "has an image size of zero"));
+    }
+    if w.saturating_mul(h) > MAX_PIXELS {
+        return Err(ReconError::input(
+            name,
+            format!("is {w} x {h} pixels, more than the {} megapixel limit", MAX_PIXELS / 1_000_000),
+        ));
+    }
+    Ok(())
+}
+
+fn jpeg_options() -> DecoderOptions {
+    DecoderOptions::default()
+        .jpeg_set_out_colorspace(ColorSpace::Luma)
+        .set_max_width(1 << 16)
+        .set_max_height(1 << 16)
+        // Strict: a truncated or corrupt file is an error, not a grey smear.
+        .set_strict_mode(true)
+}
+
+fn jpeg_problem(e: impl std::fmt::Display) -> String {
+    let msg = e.to_string();
+    let lower = msg.to_lowercase();
+    if lower.contains("no more bytes")
+        || lower.contains("eof")
+        || lower.contains("end of")
+        || lower.contains("exhausted")
+    {
+        "is a truncated or damaged JPEG (the file ends before the image data does)".to_string()
+    } else {
+        format!("is a damaged JPEG ({msg})")
+    }
+}
+
+/// Read the headers (size, orientation, focal length) without decoding pixels.
+pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
+    let format = sniff(bytes, name)?;
+    let (w, h, orientation, focal_35mm) = match format {
+        Format::Jpeg => {
+            let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
+            dec.decode_headers().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
+            let (w, h) =
+                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            let (o, f) = dec.exif().map(|e| exif_fields(e.clone())).unwrap_or((1, None));
+            (w, h, o, f)
+        }
+        Format::Png => {
+            let mut dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
+                .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+            let (w, h) = dec.dimensions();
+            let (o, f) = dec.exif_metadata().ok().flatten().map(exif_fields).unwrap_or((1, None));
+            (w as usize, h as usize, o, f)
+        }
+    };
+    check_pixels(name, w, h)?;
+    let mut info = PhotoInfo { format, width: w, height: h, orientation, focal_35mm };
+    if info.swaps_axes() {
+        std::mem::swap(&mut info.width, &mut info.height);
+    }
+    Ok(info)
+}
+
+/// Box-average an 8-bit single-channel buffer by an integer factor. Partial
+/// blocks at the right and bottom edges average the pixels they have.
+fn box_reduce(src: &[u8], w: usize, h: usize, factor: usize) -> Grey {
+    if factor <= 1 {
+        return Grey { width: w, height: h, data: src.to_vec() };
+    }
+    let ow = w.div_ceil(factor);
+    let oh = h.div_ceil(factor);
+    let mut out = Grey::new(ow, oh);
+    let mut sums = vec![0u32; ow];
+    for oy in 0..oh {
+        sums.iter_mut().for_each(|s| *s = 0);
+        let y0 = oy * factor;
+        let y1 = (y0 + factor).min(h);
+        for y in y0..y1 {
+            let row = &src[y * w..(y + 1) * w];
+            for (ox, chunk) in row.chunks(factor).enumerate() {
+                sums[ox] += chunk.iter().map(|&v| v as u32).sum::<u32>();
+            }
+        }
+        let rows = (y1 - y0) as u32;
+        for ox in 0..ow {
+            let cols = (((ox + 1) * factor).min(w) - ox * factor) as u32;
+            let n = rows * cols;
+            out.data[oy * ow + ox] = ((sums[ox] + n / 2) / n) as u8;
+        }
+    }
+    out
+}
+
+/// Apply an EXIF orientation (1-8) so the image is upright.
+pub fn orient(img: Grey, orientation: u8) -> Grey {
+    if orientation <= 1 || orientation > 8 {
+        return img;
+    }
+    let (w, h) = (img.width, img.height);
+    let swap = orientation >= 5;
+    let (ow, oh) = if swap { (h, w) } else { (w, h) };
+    let mut out = Grey::new(ow, oh);
+    for y in 0..h {
+        for x in 0..w {
+            // Where the stored pixel (x, y) goes in the upright image.
+            let (nx, ny) = match orientation {
+                2 => (w - 1 - x, y),
+                3 => (w - 1 - x, h - 1 - y),
+                4 => (x, h - 1 - y),
+                5 => (y, x),
+                6 => (h - 1 - y, x),
+                7 => (h - 1 - y, w - 1 - x),
+                8 => (y, w - 1 - x),
+                _ => (x, y),
+            };
+            out.data[ny * ow + nx] = img.data[y * w + x];
+        }
+    }
+    out
+}
+
+/// BT.601 luma of 8-bit RGB.
+#[inline]
+pub fn bt601(r: u8, g: u8, b: u8) -> u8 {
+    ((299 * r as u32 + 587 * g as u32 + 114 * b as u32 + 500) / 1000) as u8
+}
+
+fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
+    let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
+        .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+    let (w, h) = dec.dimensions();
+    let (w, h) = (w as usize, h as usize);
+    check_pixels(name, w, h)?;
+    let img = image::DynamicImage::from_decoder(dec)
+        .map_err(|e| ReconError::input(name, format!("is a truncated or damaged PNG ({e})")))?;
+    let grey: Vec<u8> = match img {
+        image::DynamicImage::ImageLuma8(g) => g.into_raw(),
+        image::DynamicImage::ImageLumaA8(g) => g.pixels().map(|p| p.0[0]).collect(),
+        other => {
+            let rgb = other.to_rgb8();
+            rgb.pixels().map(|p| bt601(p.0[0], p.0[1], p.0[2])).collect()
+        }
+    };
+    Ok((grey, w, h))
+}
+
+/// Area-average resampling to an exact size (the thesis's 309 x 232), used
+/// after the integer box reduction has done most of the work.
+pub fn resize_area(src: &Grey, ow: usize, oh: usize) -> Grey {
+    if ow == src.width && oh == src.height {
+        return src.clone();
+    }
+    // Separable: weights of source pixels covering each output pixel.
+    fn weights(n_in: usize, n_out: usize) -> Vec<Vec<(usize, f32)>> {
+        let s = n_in as f64 / n_out as f64;
+        (0..n_out)
+            .map(|o| {
+                let a = o as f64 * s;
+                let b = ((o + 1) as f64 * s).min(n_in as f64);
+                let mut w = Vec::new();
+                let mut i = a.floor() as usize;
+                while (i as f64) < b && i < n_in {
+                    let lo = (i as f64).max(a);
+                    let hi = ((i + 1) as f64).min(b);
+                    if hi > lo {
+                        w.push((i, ((hi - lo) / (b - a)) as f32));
+                    }
+                    i += 1;
+                }
+                w
+            })
+            .collect()
+    }
+    let wx = weights(src.width, ow);
+    let wy = weights(src.height, oh);
+    let mut tmp = vec![0f32; ow * src.height];
+    for y in 0..src.height {
+        let row = &src.data[y * src.width..(y + 1) * src.width];
+        for (ox, ws) in wx.iter().enumerate() {
+            tmp[y * ow + ox] = ws.iter().map(|&(i, w)| row[i] as f32 * w).sum();
+        }
+    }
+    let mut out = Grey::new(ow, oh);
+    for (oy, ws) in wy.iter().enumerate() {
+        for ox in 0..ow {
+            let v: f32 = ws.iter().map(|&(j, w)| tmp[j * ow + ox] * w).sum();
+            out.data[oy * ow + ox] = v.round().clamp(0.0, 255.0) as u8;
+        }
+    }
+    out
+}
+
+/// How photos are reduced to the working resolution.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct DecodePlan {
+    /// Integer box-reduction factor applied while decoding.
+    pub factor: usize,
+    /// Optional exact working width (height follows the aspect ratio).
+    pub exact_width: Option<usize>,
+}
+
+impl DecodePlan {
+    /// Working size for a photo of the given (oriented) full size.
+    pub fn working_size(&self, width: usize, height: usize) -> (usize, usize) {
+        match self.exact_width {
+            Some(w) => (w, ((height as f64 * w as f64 / width as f64).round() as usize).max(1)),
+            None => (width.div_ceil(self.factor.max(1)), height.div_ceil(self.factor.max(1))),
+        }
+    }
+    /// Full-resolution pixels per working pixel.
+    pub fn scale(&self, width: usize, height: usize) -> f64 {
+        width as f64 / self.working_size(width, height).0 as f64
+    }
+}
+
+/// Decode following a plan: box reduction, then exact resize if asked.
+pub fn decode_planned(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result<(PhotoInfo, Grey)> {
+    let (info, g) = decode_grey(bytes, name, plan.factor)?;
+    match plan.exact_width {
+        Some(_) => {
+            let (w, h) = plan.working_size(info.width, info.height);
+            Ok((info, resize_area(&g, w, h)))
+        }
+        None => Ok((info, g)),
+    }
+}
+
+/// Decode a photo to grey, reduce it by `factor` (box average), orient it.
+pub fn decode_grey(bytes: &[u8], name: &str, factor: usize) -> Result<(PhotoInfo, Grey)> {
+    let info = probe(bytes, name)?;
+    let (raw, w, h) = match info.format {
+        Format::Jpeg => {
+            let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
+            let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
+            let (w, h) =
+                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            if pixels.len() != w * h {
+                return Err(ReconError::input(
+                    name,
+                    "is a JPEG tomolimb cannot convert to grey (unexpected colour layout)",
+                ));
+            }
+            (pixels, w, h)
+        }
+        Format::Png => png_grey(bytes, name)?,
+    };
+    let reduced = box_reduce(&raw, w, h, factor.max(1));
+    drop(raw);
+    Ok((info.clone(), orient(reduced, info.orientation)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn jpeg(w: u32, h: u32) -> Vec<u8> {
+        let img = image::GrayImage::from_fn(w, h, |x, y| image::Luma([((x * 7 + y * 3) % 256) as u8]));
+        let mut out = Vec::new();
+        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut out, 95).encode_image(&img).expect("encode");
+        out
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn box_reduce_averages_blocks_and_partial_edges() {
+        let src: Vec<u8> = (0..15).map(|v| v as u8 * 10).collect(); // 5 x 3
+        let g = box_reduce(&src, 5, 3, 2);
+        assert_eq!((g.width, g.height), (3, 2));
+        // block (0,0): 0,10,50,60 -> 30
+        assert_eq!(g.get(0, 0), 30);
+        // right column partial: 40, 90 -> 65
+        assert_eq!(g.get(2, 0), 65);
+        // bottom row partial: 100,110 -> 105
+        assert_eq!(g.get(0, 1), 105);
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn orientation_6_rotates_clockwise() {
+        // Stored 2 x 1: [a b]; orientation 6 means rotate 90 cw to display:
+        // upright is 1 x 2 with a on top.
+        let g = Grey { width: 2, height: 1, data: vec![1, 2] };
+        let o = orient(g, 6);
+        assert_eq!((o.width, o.height), (1, 2));
+        assert_eq!(o.data, vec![1, 2]);
+        let g = Grey { width: 2, height: 1, data: vec![1, 2] };
+        let o = orient(g, 8);
+        assert_eq!(o.data, vec![2, 1]);
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn decodes_jpeg_to_luma_and_reduces() {
+        let bytes = jpeg(64, 48);
+        let (info, g) = decode_grey(&bytes, "a.jpg", 4).expect("decode");
+        assert_eq!((info.width, info.height), (64, 48));
+        assert_eq!((g.width, g.height), (16, 12));
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn truncated_jpeg_is_a_plain_error() {
+        let bytes = jpeg(256, 256);
+        let cut = &bytes[..bytes.len() / 2];
+        let err = decode_grey(cut, "cut.jpg", 1).expect_err("must fail");
+        let msg = err.to_string();
+        assert!(msg.starts_with("cut.jpg: "), "{msg}");
+        assert!(msg.contains("truncated") || msg.contains("damaged"), "{msg}");
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn not_an_image_names_the_file() {
+        let err = probe(b"hello, world", "notes.txt").expect_err("must fail");
+        assert_eq!(err.to_string(), "notes.txt: is not a JPEG or PNG image");
+        let err = probe(b"", "empty.jpg").expect_err("must fail");
+        assert!(err.to_string().contains("empty"));
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn heic_gets_advice() {
+        let mut b = vec![0, 0, 0, 24];
+        b.extend_from_slice(b"ftypheic");
+        b.extend_from_slice(&[0; 16]);
+        let err = probe(&b, "IMG_0001.HEIC").expect_err("must fail");
+        assert!(err.to_string().contains("export it as JPEG"));
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn png_rgb_uses_bt601() {
+        let img = image::RgbImage::from_pixel(4, 4, image::Rgb([200, 100, 50]));
+        let mut out = Vec::new();
+        img.write_to(&mut Cursor::new(&mut out), image::ImageFormat::Png).expect("png");
+        let (_, g) = decode_grey(&out, "a.png", 1).expect("decode");
+        assert_eq!(g.get(0, 0), bt601(200, 100, 50));
+        assert_eq!(bt601(200, 100, 50), 124);
+    }
+}

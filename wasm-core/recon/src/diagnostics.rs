@@ -1,0 +1,55 @@
+//! Warnings about the photos themselves: views that disagree with their
+//! opposite, segmentation that jumps between neighbouring photos.
+
+use crate::axis::AxisEstimate;
+use crate::silhouette::Silhouette;
+
+pub fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<String>) {
+    let n = sils.len();
+    let mut sorted: Vec<f64> = est.pair_disagreement_px.iter().copied().filter(|v| v.is_finite()).collect();
+    sorted.sort_by(|a, b| a.total_cmp(b));
+    if sorted.is_empty() {
+        return;
+    }
+    let median = sorted[sorted.len() / 2];
+    // Perspective makes opposite views differ by a few pixels even on a
+    // perfect turntable; only clear outliers mean a moved object.
+    let limit = (4.0 * median).max(6.0);
+    let bad: Vec<&str> = est
+        .pair_disagreement_px
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| **v > limit)
+        .map(|(k, _)| sils[k].name.as_str())
+        .collect();
+    if !bad.is_empty() && bad.len() < n {
+        warnings.push(format!(
+            "silhouettes disagree with the opposite views in {} (by more than {limit:.1} px): the object may have moved on the turntable, or photos are missing or out of order",
+            bad.join(", ")
+        ));
+    }
+    if median > 8.0 {
+        warnings.push(format!(
+            "opposite views are not mirror images (median disagreement {median:.1} px): the turntable may have moved, or the photos do not cover one full turn"
+        ));
+    }
+}
+
+pub fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<String>) {
+    let n = sils.len();
+    for k in 0..n {
+        let a = sils[k].area_px as f64;
+        let b = sils[(k + 1) % n].area_px as f64;
+        let ta = sils[k].threshold;
+        let tb = sils[(k + 1) % n].threshold;
+        if a.max(b) > 1.35 * a.min(b) || (ta - tb).abs() > 40.0 {
+            warnings.push(format!(
+                "segmentation changed a lot between {} and {} (area {:.0} vs {:.0} px, threshold {ta:.0} vs {tb:.0}): check those photos' outlines",
+                sils[k].name,
+                sils[(k + 1) % n].name,
+                a,
+                b
+            ));
+        }
+    }
+}

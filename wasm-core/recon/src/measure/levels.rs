@@ -1,0 +1,135 @@
+//! Where the model is measured: the default levels, the flat-top check, and
+//! the sections at the levels asked for, with the warnings about them.
+
+use crate::camera::{Camera, Projection};
+use crate::grid::Mesh;
+use crate::measure;
+use crate::report::Level;
+
+/// Within this distance of the tip the photos cannot resolve a rounded end
+/// well (its sections are small and seen nearly edge-on): default levels
+/// stop there, and levels asked for there carry a warning.
+pub const TIP_MM: f64 = 10.0;
+
+/// Default measurement levels: every 20 mm from the base, up to TIP_MM
+/// below the top.
+pub fn default_levels(height_mm: f64) -> Vec<f64> {
+    let mut v = Vec::new();
+    let mut y = 20.0;
+    while y <= height_mm - TIP_MM {
+        v.push(y);
+        y += 20.0;
+    }
+    v
+}
+
+/// A flat distal end above the camera is never seen: every photo looks at
+/// it from below, so the hull closes it with a roof of the cameras' rays,
+/// which rises only (top - h) r / (d - r) above the rim. A rounded end
+/// closes over a depth comparable to its radius. So the top is flagged as
+/// unseen when the hull's sections reach 90% of their radius within 1.5
+/// roof heights of the top. Returns the height above which nothing is
+/// measured.
+pub fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<String>) -> Option<f64> {
+    let Projection::Pinhole { distance_mm, .. } = camera.projection else { return None };
+    let above = height - camera.camera_height_mm;
+    if above <= 0.0 {
+        return None;
+    }
+    let probe = (0.5 * above).min(40.0);
+    // Only the top of the mesh matters here: cut it out once.
+    let floor = (height - probe - 1.0) as f32;
+    let top = Mesh {
+        positions: mesh.positions.clone(),
+        triangles: mesh
+            .triangles
+            .iter()
+            .filter(|t| t.iter().any(|&i| mesh.positions[i as usize][1] >= floor))
+            .copied()
+            .collect(),
+    };
+    let radius_at = |depth: f64| -> f64 {
+        measure::section(&top, height - depth).map(|s| (s.area_mm2 / std::f64::consts::PI).sqrt()).unwrap_or(0.0)
+    };
+    let r_ref = radius_at(probe);
+    if r_ref <= 0.0 {
+        return None;
+    }
+    let roof = above * r_ref / (distance_mm - r_ref).max(1.0);
+    let mut depth = 0.5;
+    while depth < probe && radius_at(depth) < 0.9 * r_ref {
+        depth += 0.5;
+    }
+    if depth > 1.5 * roof {
+        return None;
+    }
+    let rim = height - roof;
+    warnings.push(format!(
+        "the top of the object looks flat and is above the camera ({:.0} mm high), so no photo sees it: the top {:.0} mm of the model and its height are not reliable; raise the camera to the top of the object, or measure the length with a tape",
+        camera.camera_height_mm, roof
+    ));
+    Some((rim - 1.0).max(0.0))
+}
+
+/// The sections at the levels asked for (the default levels when none), in
+/// the report's form, with their outlines for display.
+pub struct Measured {
+    pub levels: Vec<Level>,
+    pub outlines: Vec<Vec<[f64; 2]>>,
+}
+
+/// Measure `mesh` (of height `height` above y = 0) at `levels_mm`, or at
+/// the default levels; levels above the model, in a part no photo sees, or
+/// near the tip are warned about.
+pub fn measure_levels(
+    mesh: &Mesh,
+    camera: &Camera,
+    height: f64,
+    levels_mm: Option<&[f64]>,
+    warnings: &mut Vec<String>,
+) -> Measured {
+    let unseen_above = flat_top(mesh, camera, height, warnings);
+    let levels_asked = levels_mm.map(<[f64]>::to_vec).unwrap_or_else(|| default_levels(height));
+    let mut levels = Vec::new();
+    let mut outlines = Vec::new();
+    let mut above = Vec::new();
+    let mut unseen = Vec::new();
+    for &y in &levels_asked {
+        if unseen_above.is_some_and(|u| y > u) {
+            unseen.push(format!("{y}"));
+            continue;
+        }
+        match measure::section(mesh, y) {
+            Some(s) if y < height => {
+                levels.push(Level {
+                    height_mm: y,
+                    circumference_mm: s.circumference_mm,
+                    area_mm2: s.area_mm2,
+                    width_a_mm: s.width_a_mm,
+                    width_b_mm: s.width_b_mm,
+                });
+                outlines.push(s.outline);
+            }
+            _ => above.push(format!("{y}")),
+        }
+    }
+    if !above.is_empty() {
+        warnings.push(format!(
+            "levels {} mm are above the model ({height:.1} mm high) and were not measured",
+            above.join(", ")
+        ));
+    }
+    let near_tip: Vec<String> =
+        levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", l.height_mm)).collect();
+    if !near_tip.is_empty() {
+        warnings.push(format!(
+            "levels {} mm are within {TIP_MM:.0} mm of the tip, where the photos cannot resolve the rounded end well: expect errors of a few percent there",
+            near_tip.join(", ")
+        ));
+    }
+    if !unseen.is_empty() {
+        warnings
+            .push(format!("levels {} mm are in the top part no photo sees and were not measured", unseen.join(", ")));
+    }
+    Measured { levels, outlines }
+}

@@ -1,0 +1,117 @@
+//! From silhouettes to a measured mesh, one stage after another: input
+//! checks, the camera as typed, the turntable axis, the direction, the
+//! camera height from the base, the reconstruction (hull or fbp), the mesh,
+//! the measurements and the report. Each stage lives in the module named
+//! for it; this file is only their order.
+//!
+//! Photos are decoded and segmented one at a time elsewhere (in workers);
+//! this stage receives their small silhouettes.
+
+mod inputs;
+
+pub use inputs::{ACCURATE_VIEWS, MIN_VIEWS};
+
+use crate::axis;
+use crate::calibrate::{camera_height, direction, initial};
+use crate::decode::{DecodePlan, PhotoInfo};
+use crate::diagnostics;
+use crate::error::Result;
+use crate::grid::{Field, Mesh};
+use crate::measure::{self, levels};
+use crate::mesh::{self, Smoothing};
+use crate::method::hull::{self, HullOptions};
+use crate::report::{AxisReport, MeshReport, Report};
+use crate::settings::{Method, Settings};
+use crate::silhouette::Silhouette;
+use std::collections::BTreeMap;
+
+pub struct Output {
+    pub mesh: Mesh,
+    pub report: Report,
+    /// Sections at the report's levels, as (x, z) outlines, for display.
+    pub outlines: Vec<Vec<[f64; 2]>>,
+    pub field: Field,
+}
+
+/// Run the reconstruction. `now` is a millisecond clock (the WebAssembly
+/// build has no `std::time`), used only for the report's timings.
+pub fn reconstruct(
+    sils: &[Silhouette],
+    info: &PhotoInfo,
+    plan: &DecodePlan,
+    settings: &Settings,
+    now: &dyn Fn() -> f64,
+) -> Result<Output> {
+    let mut warnings = Vec::new();
+    let mut timings = BTreeMap::new();
+    let mut t = now();
+    let mut lap = |name: &str, timings: &mut BTreeMap<String, f64>| {
+        let n = now();
+        timings.insert(name.to_string(), n - t);
+        t = n;
+    };
+    inputs::check_inputs(sils, settings, &mut warnings)?;
+    let (mut camera, mut camera_report) = initial::initial_camera(sils, info, plan, settings, &mut warnings)?;
+    let est = axis::estimate(sils)?;
+    est.apply(&mut camera);
+    diagnostics::axis_warnings(&est, sils, &mut warnings);
+    diagnostics::segmentation_warnings(sils, &mut warnings);
+    lap("geometry", &mut timings);
+
+    let b = hull::bounds(sils, &camera)?;
+    let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&camera, &b));
+    let (direction, direction_source) = direction::choose_direction(sils, &camera, settings, vox)?;
+    lap("direction", &mut timings);
+    camera_height::refine_camera_height(sils, &mut camera, &mut camera_report, settings, direction, &b, &mut warnings);
+    lap("base", &mut timings);
+
+    let field = match settings.method {
+        Method::Hull => hull::carve(sils, &camera, direction, &HullOptions { voxel_mm: vox })?,
+        Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, direction, settings)?,
+    };
+    lap("reconstruct", &mut timings);
+    let smoothing = Smoothing { iterations: settings.smoothing };
+    let mesh = mesh::mesh_solid(&field, 0.0, &smoothing)?;
+    let closed = mesh::check_closed(&mesh).is_ok();
+    if !closed {
+        warnings.push("the mesh is not closed; the volume may be wrong".to_string());
+    }
+    lap("mesh", &mut timings);
+
+    let height = measure::height_mm(&mesh, 0.0);
+    let volume = measure::volume_mm3(&mesh);
+    let measured = levels::measure_levels(&mesh, &camera, height, settings.levels_mm.as_deref(), &mut warnings);
+    lap("measure", &mut timings);
+
+    let scale = plan.scale(info.width, info.height);
+    let report = Report {
+        tomolimb: env!("CARGO_PKG_VERSION"),
+        method: settings.method.name(),
+        views: sils.len(),
+        direction: direction.name(),
+        direction_source,
+        height_mm: height,
+        volume_ml: volume / 1000.0,
+        levels: measured.levels,
+        axis: AxisReport {
+            column: est.column * scale,
+            tilt_deg: est.tilt_rad().to_degrees(),
+            offset_mm: camera.axis_offset_mm,
+            residual_px: est.residual_px,
+        },
+        mm_per_px: camera.mm_per_px_at_axis(),
+        voxel_mm: vox,
+        threshold_mode: match settings.threshold {
+            crate::segment::ThresholdMode::Otsu => "otsu".to_string(),
+            crate::segment::ThresholdMode::Auto => "auto".to_string(),
+            crate::segment::ThresholdMode::Fixed(t) => t.to_string(),
+        },
+        thresholds: sils.iter().map(|s| s.threshold).collect(),
+        photos: sils.iter().map(|s| s.name.clone()).collect(),
+        camera: camera_report,
+        mesh: MeshReport { vertices: mesh.positions.len(), triangles: mesh.triangles.len(), closed },
+        warnings,
+        timings_ms: timings,
+    };
+    Ok(Output { mesh, report, outlines: measured.outlines, field })
+}

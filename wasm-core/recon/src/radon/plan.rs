@@ -1,0 +1,460 @@
+//! Fast f32 filtered back-projection for stacks of slices sharing one
+//! geometry (the thesis stack: 232 slices of 309 detectors, 36 views).
+//! Everything that depends only on the geometry is computed once; a slice
+//! costs one complex FFT pair per two projections and a back-projection that
+//! touches only pixels inside the circle.
+
+use super::filter::{fourier_filter, symmetrised};
+use super::{Geometry, Interpolation, IradonOptions};
+use crate::error::{ReconError, Result};
+use rustfft::{num_complex::Complex, Fft, FftPlanner};
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// Groups accumulated per pass over an output row.
+const PASS: usize = 3;
+
+/// Zero samples kept on each side of a combined column so the fast loop may
+/// read one neighbour past either end without a bounds branch.
+const MARGIN: usize = 2;
+
+/// Projections back-projected together: an angle and, when present, its
+/// opposite (theta + 180 degrees), whose detector axis is the mirror image.
+struct Group {
+    cos: f32,
+    sin: f32,
+    /// (projection index, mirrored)
+    members: Vec<(usize, bool)>,
+}
+
+/// How the per-pixel loop runs.
+enum Mode {
+    /// Linear interpolation, every pixel's detector position provably inside
+    /// the projection, so no range test; opposite views share one column.
+    Fast,
+    /// The general case (nearest, or pixels that may fall off the detector):
+    /// positions computed in f64 exactly as skimage, with its range rules.
+    Exact,
+}
+
+pub struct FbpPlan {
+    g: Geometry,
+    interpolation: Interpolation,
+    mode: Mode,
+    fwd: Arc<dyn Fft<f32>>,
+    inv: Arc<dyn Fft<f32>>,
+    scratch: Vec<Complex<f32>>,
+    buf: Vec<Complex<f32>>,
+    /// Symmetrised filter divided by the FFT length (rustfft does not normalise).
+    filter: Vec<f32>,
+    /// Filtered projections, angle-major, `n_rows` each.
+    filtered: Vec<f32>,
+    groups: Vec<Group>,
+    /// Combined columns, `stride` each, sample k at `MARGIN + k`.
+    columns: Vec<f32>,
+    /// Per combined column and sample interval, (b, s) with value `b + t s`.
+    lines: Vec<[f32; 2]>,
+    /// The same for each combined column mirrored about t = 0, so the pixel
+    /// at (-x, -y), which sees -t, reuses the index computed at (x, y).
+    mirror_lines: Vec<[f32; 2]>,
+    stride: usize,
+    /// Per output row, the half-open range of columns to reconstruct.
+    spans: Vec<(usize, usize)>,
+}
+
+impl FbpPlan {
+    pub fn new(n_det: usize, thetas_deg: &[f64], opts: &IradonOptions) -> Result<Self> {
+        let g = Geometry::new(n_det, thetas_deg, opts)?;
+        let size = g.output_size;
+        let radius = (size / 2) as isize;
+        let spans: Vec<(usize, usize)> = (0..size)
+            .map(|i| {
+                let x = i as isize - radius;
+                if !opts.circle {
+                    return (0, size);
+                }
+                let room = radius * radius - x * x;
+                if room < 0 {
+                    return (0, 0);
+                }
+                let mut w = (room as f64).sqrt() as isize;
+                while w * w > room {
+                    w -= 1;
+                }
+                while (w + 1) * (w + 1) <= room {
+                    w += 1;
+                }
+                let lo = (radius - w).max(0) as usize;
+                let hi = ((radius + w + 1) as usize).min(size);
+                (lo, hi)
+            })
+            .collect();
+        // Largest |t| any reconstructed pixel can see.
+        let far = radius.max(size as isize - 1 - radius) as f64;
+        let t_max = if opts.circle { radius as f64 } else { far * std::f64::consts::SQRT_2 };
+        let half = (g.n_rows / 2) as f64;
+        let top = (g.n_rows - 1) as f64 - half;
+        // One sample of slack covers f32 rounding of the position.
+        let fast = opts.interpolation == Interpolation::Linear && t_max + 1.0 < half.min(top);
+        let mode = if fast { Mode::Fast } else { Mode::Exact };
+        let groups = group_angles(&g.angles_rad, fast);
+        let stride = g.n_rows + 2 * MARGIN;
+        let norm = 1.0 / g.fft_len as f64;
+        let filter = symmetrised(&fourier_filter(g.fft_len, opts.filter)).iter().map(|h| (h * norm) as f32).collect();
+        let mut planner = FftPlanner::new();
+        let fwd = planner.plan_fft_forward(g.fft_len);
+        let inv = planner.plan_fft_inverse(g.fft_len);
+        let scratch_len = fwd.get_inplace_scratch_len().max(inv.get_inplace_scratch_len());
+        let n_angles = g.angles_rad.len();
+        Ok(FbpPlan {
+            interpolation: opts.interpolation,
+            mode,
+            fwd,
+            inv,
+            scratch: vec![Complex::new(0.0, 0.0); scratch_len],
+            buf: vec![Complex::new(0.0, 0.0); g.fft_len],
+            filter,
+            filtered: vec![0.0; g.n_rows * n_angles],
+            columns: vec![0.0; stride * groups.len()],
+            lines: vec![[0.0; 2]; stride * groups.len()],
+            mirror_lines: vec![[0.0; 2]; stride * groups.len()],
+            groups,
+            stride,
+            spans,
+            g,
+        })
+    }
+
+    pub fn output_size(&self) -> usize {
+        self.g.output_size
+    }
+
+    /// Reconstructs one `n_det x n_angles` row-major sinogram into `out`
+    /// (`output_size^2`, row-major), matching [`super::iradon`] to f32 precision.
+    pub fn reconstruct(&mut self, sinogram: &[f32], out: &mut [f32]) -> Result<()> {
+        self.g.check_sinogram(sinogram.len())?;
+        let size = self.g.output_size;
+        if out.len() != size * size {
+            return Err(ReconError::parameter(
+                "out",
+                format!("the output buffer holds {} values, not {size} x {size}", out.len()),
+            ));
+        }
+        self.filter_projections(sinogram);
+        out.fill(0.0);
+        match self.mode {
+            Mode::Fast => {
+                self.combine_columns();
+                self.backproject_fast(out);
+            }
+            Mode::Exact => self.backproject_exact(out),
+        }
+        let scale = (PI / (2 * self.g.angles_rad.len()) as f64) as f32;
+        for v in out.iter_mut() {
+            *v *= scale;
+        }
+        Ok(())
+    }
+
+    /// Two real projections ride in one complex FFT (real and imaginary
+    /// parts); exact because the filter is symmetric, see `symmetrised`.
+    fn filter_projections(&mut self, sinogram: &[f32]) {
+        let g = &self.g;
+        let n_angles = g.angles_rad.len();
+        let mut a = 0;
+        while a < n_angles {
+            let pair = a + 1 < n_angles;
+            self.buf.fill(Complex::new(0.0, 0.0));
+            for (d, row) in sinogram.chunks_exact(n_angles).enumerate() {
+                let im = if pair { row[a + 1] } else { 0.0 };
+                self.buf[g.pad_before + d] = Complex::new(row[a], im);
+            }
+            self.fwd.process_with_scratch(&mut self.buf, &mut self.scratch);
+            for (b, h) in self.buf.iter_mut().zip(&self.filter) {
+                *b *= *h;
+            }
+            self.inv.process_with_scratch(&mut self.buf, &mut self.scratch);
+            let n = g.n_rows;
+            let (first, rest) = self.filtered[a * n..].split_at_mut(n);
+            for (o, b) in first.iter_mut().zip(&self.buf) {
+                *o = b.re;
+            }
+            if pair {
+                for (o, b) in rest[..n].iter_mut().zip(&self.buf) {
+                    *o = b.im;
+                }
+            }
+            a += 2;
+        }
+    }
+
+    /// Sums each group's projections into one column on the first member's
+    /// detector axis: sample k (x = k - half) of a mirrored member is its
+    /// sample at -x, index 2 half - k.
+    fn combine_columns(&mut self) {
+        let n = self.g.n_rows;
+        let twice_half = 2 * (n / 2);
+        self.columns.fill(0.0);
+        for (group, col) in self.groups.iter().zip(self.columns.chunks_exact_mut(self.stride)) {
+            let col = &mut col[MARGIN..MARGIN + n];
+            for &(a, mirrored) in &group.members {
+                let p = &self.filtered[a * n..(a + 1) * n];
+                if mirrored {
+                    for (k, c) in col.iter_mut().enumerate() {
+                        if let Some(v) = twice_half.checked_sub(k).and_then(|m| p.get(m)) {
+                            *c += v;
+                        }
+                    }
+                } else {
+                    for (c, v) in col.iter_mut().zip(p) {
+                        *c += v;
+                    }
+                }
+            }
+        }
+        // Interval k spans [k, k+1] in column index u = t + centre.
+        let centre = n / 2 + MARGIN;
+        let stride = self.stride;
+        let tables = self.lines.chunks_exact_mut(stride).zip(self.mirror_lines.chunks_exact_mut(stride));
+        for (col, (lines, mirror)) in self.columns.chunks_exact(stride).zip(tables) {
+            line_table(centre, lines, |u| col.get(u).copied());
+            line_table(centre, mirror, |u| (2 * centre).checked_sub(u).and_then(|m| col.get(m)).copied());
+        }
+    }
+
+    /// Row outer, group middle, pixel inner: the output rows and the tables
+    /// stay in L1. Along a row t = y cos - x sin grows by cos per pixel; each
+    /// sample interval k holds (b, s) with value b + t s on it, so a pixel
+    /// costs one truncation, one paired load and one multiply-add, and its
+    /// point mirror (-x, -y) reuses the truncation.
+    fn backproject_fast(&self, out: &mut [f32]) {
+        let size = self.g.output_size;
+        let r = size / 2;
+        // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
+        // other about column r, as they do inside the circle.
+        let pairable = |i: usize| {
+            let m = 2 * r - i;
+            let (j0, j1) = self.spans[i];
+            i < r && m < size && j0 < j1 && self.spans[m] == (j0, j1) && j0 + j1 - 1 == 2 * r
+        };
+        let (top, bottom) = out.split_at_mut(r * size);
+        for (i, row) in top.chunks_exact_mut(size).enumerate() {
+            let (j0, j1) = self.spans[i];
+            if pairable(i) {
+                let m = 2 * r - i - r;
+                let mrow = &mut bottom[m * size..(m + 1) * size];
+                self.row(i, &mut row[j0..j1], Some(&mut mrow[j0..j1]));
+            } else if j0 < j1 {
+                self.row(i, &mut row[j0..j1], None);
+            }
+        }
+        for (m, row) in bottom.chunks_exact_mut(size).enumerate() {
+            let i = m + r;
+            let (j0, j1) = self.spans[i];
+            let paired = i > r && i <= 2 * r && pairable(2 * r - i);
+            if !paired && j0 < j1 {
+                self.row(i, &mut row[j0..j1], None);
+            }
+        }
+    }
+
+    /// One output row's span (and its point mirror, written in reverse),
+    /// three groups per pass so the rows are loaded and stored a third as often.
+    fn row(&self, i: usize, row: &mut [f32], mut mirror: Option<&mut [f32]>) {
+        let radius = (self.g.output_size / 2) as f32;
+        let centre = (self.g.n_rows / 2 + MARGIN) as f32;
+        let j0 = self.spans[i].0;
+        let x = i as f32 - radius;
+        let y0 = j0 as f32 - radius;
+        let stride = self.stride;
+        let lines = &self.lines;
+        let mlines = &self.mirror_lines;
+        let mut g = 0;
+        while g < self.groups.len() {
+            let n = (self.groups.len() - g).min(PASS);
+            let gs = &self.groups[g..g + n];
+            let t0 = |q: &Group| y0 * q.cos - x * q.sin;
+            let ts: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, t0));
+            let cs: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, |q| q.cos));
+            match (n, mirror.as_deref_mut()) {
+                (PASS, Some(m)) => accumulate_pair(
+                    row,
+                    m,
+                    ts,
+                    cs,
+                    std::array::from_fn(|k| table(lines, g + k, stride)),
+                    std::array::from_fn(|k| table(mlines, g + k, stride)),
+                    centre,
+                ),
+                (PASS, None) => accumulate(row, ts, cs, std::array::from_fn(|k| table(lines, g + k, stride)), centre),
+                (_, mut m) => {
+                    for (k, q) in gs.iter().enumerate() {
+                        accumulate(row, [t0(q)], [q.cos], [table(lines, g + k, stride)], centre);
+                        if let Some(m) = m.as_deref_mut() {
+                            mirror_only(m, t0(q), q.cos, table(mlines, g + k, stride), centre);
+                        }
+                    }
+                }
+            }
+            g += n;
+        }
+    }
+
+    /// skimage's per-pixel arithmetic in f64 over the f32 filtered projections.
+    fn backproject_exact(&self, out: &mut [f32]) {
+        let size = self.g.output_size;
+        let n = self.g.n_rows;
+        let radius = (size / 2) as isize;
+        let half = (n / 2) as isize;
+        let lo = -half as f64;
+        let hi = (n as isize - 1 - half) as f64;
+        // Cubic: each projection's spline second derivatives.
+        let mut m = Vec::new();
+        for (a, angle) in self.g.angles_rad.iter().enumerate() {
+            let col = &self.filtered[a * n..(a + 1) * n];
+            if self.interpolation == Interpolation::Cubic {
+                super::iradon::spline_second_derivatives(col, &mut m);
+            }
+            let (s, c) = (angle.sin(), angle.cos());
+            for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
+                let x = (i as isize - radius) as f64;
+                for (j, acc) in row.iter_mut().enumerate().take(j1).skip(j0) {
+                    let t = (j as isize - radius) as f64 * c - x * s;
+                    if !(t >= lo && t <= hi) {
+                        continue;
+                    }
+                    let k0 = t.floor();
+                    let k = (k0 as isize + half) as usize;
+                    let v = match self.interpolation {
+                        Interpolation::Linear => match (col.get(k), col.get(k + 1)) {
+                            (Some(&v0), Some(&v1)) => (v1 - v0) as f64 * (t - k0) + v0 as f64,
+                            (Some(&v0), None) => v0 as f64,
+                            _ => 0.0,
+                        },
+                        Interpolation::Nearest => {
+                            let k = if t > k0 + 0.5 { k + 1 } else { k };
+                            col.get(k).map_or(0.0, |&v| v as f64)
+                        }
+                        Interpolation::Cubic => super::iradon::interp_cubic(col, &m, half, t),
+                    };
+                    *acc += v as f32;
+                }
+            }
+        }
+        // Pixels outside the circle are outside every span: they stay zero.
+    }
+}
+
+/// Pairs each angle with an unpaired opposite (theta + 180 degrees) when
+/// `pair` is set; otherwise one group per angle.
+fn group_angles(angles: &[f64], pair: bool) -> Vec<Group> {
+    let mut used = vec![false; angles.len()];
+    let mut groups = Vec::new();
+    for a in 0..angles.len() {
+        if used[a] {
+            continue;
+        }
+        used[a] = true;
+        let mut members = vec![(a, false)];
+        if pair {
+            let opposite = (a + 1..angles.len()).find(|&b| {
+                let d = (angles[b] - angles[a] - PI).rem_euclid(2.0 * PI);
+                !used[b] && (d < 1e-9 || 2.0 * PI - d < 1e-9)
+            });
+            if let Some(b) = opposite {
+                used[b] = true;
+                members.push((b, true));
+            }
+        }
+        let (s, c) = angles[a].sin_cos();
+        groups.push(Group { cos: c as f32, sin: s as f32, members });
+    }
+    groups
+}
+
+/// Adds N groups' interpolated values along one output row: pixel j of the
+/// row sees t = t0 + j cos in each group.
+#[inline(always)]
+fn accumulate<const N: usize>(row: &mut [f32], t0: [f32; N], cos: [f32; N], lines: [&[[f32; 2]]; N], centre: f32) {
+    // Adding 1.5 * 2^23 leaves round(u - 1/2) = floor(u) in the low mantissa
+    // bits, cheaper than a saturating cast; at a knot it may pick the left
+    // interval, which has the same value there. Two additions because
+    // 1.5 * 2^23 + (centre - 1/2) is not representable in f32.
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for acc in row.iter_mut() {
+        let mut sum = 0.0f32;
+        for n in 0..N {
+            let t = t0[n] + jf * cos[n];
+            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let l = lines[n];
+            let [b, s] = l[k.min(l.len() - 1)];
+            sum += b + t * s;
+        }
+        *acc += sum;
+        jf += 1.0;
+    }
+}
+
+fn table(v: &[[f32; 2]], g: usize, stride: usize) -> &[[f32; 2]] {
+    &v[g * stride..(g + 1) * stride]
+}
+
+/// Fills `lines[k]` with (b, s) such that `b + t s` interpolates the samples
+/// `value(k)`, `value(k + 1)` for t = u - centre in [k, k + 1] (u = k + frac).
+fn line_table(centre: usize, lines: &mut [[f32; 2]], value: impl Fn(usize) -> Option<f32>) {
+    for (k, line) in lines.iter_mut().enumerate() {
+        let v0 = value(k).unwrap_or(0.0) as f64;
+        let slope = value(k + 1).unwrap_or(0.0) as f64 - v0;
+        let tk = k as f64 - centre as f64;
+        *line = [(v0 - tk * slope) as f32, slope as f32];
+    }
+}
+
+/// As [`accumulate`], and also adds to the point-mirrored row (`mirror`,
+/// walked backwards): it sees -t, read from the mirrored table at the same index.
+#[inline(always)]
+fn accumulate_pair<const N: usize>(
+    row: &mut [f32],
+    mirror: &mut [f32],
+    t0: [f32; N],
+    cos: [f32; N],
+    lines: [&[[f32; 2]]; N],
+    mirror_lines: [&[[f32; 2]]; N],
+    centre: f32,
+) {
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for (acc, macc) in row.iter_mut().zip(mirror.iter_mut().rev()) {
+        let mut sum = 0.0f32;
+        let mut msum = 0.0f32;
+        for n in 0..N {
+            let t = t0[n] + jf * cos[n];
+            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let (l, m) = (lines[n], mirror_lines[n]);
+            let [b, s] = l[k.min(l.len() - 1)];
+            let [mb, ms] = m[k.min(m.len() - 1)];
+            sum += b + t * s;
+            msum += mb + t * ms;
+        }
+        *acc += sum;
+        *macc += msum;
+        jf += 1.0;
+    }
+}
+
+/// The mirrored half of [`accumulate_pair`] alone, for leftover groups.
+fn mirror_only(mirror: &mut [f32], t0: f32, cos: f32, mirror_lines: &[[f32; 2]], centre: f32) {
+    const MAGIC: f32 = 12_582_912.0;
+    let below = centre - 0.5;
+    let mut jf = 0.0f32;
+    for macc in mirror.iter_mut().rev() {
+        let t = t0 + jf * cos;
+        let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+        let [mb, ms] = mirror_lines[k.min(mirror_lines.len() - 1)];
+        *macc += mb + t * ms;
+        jf += 1.0;
+    }
+}
