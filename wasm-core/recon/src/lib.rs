@@ -14,6 +14,7 @@ pub mod mesh;
 pub mod method;
 pub mod pipeline;
 pub mod radon;
+pub mod rectify;
 pub mod report;
 pub mod segment;
 pub mod settings;

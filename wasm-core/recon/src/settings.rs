@@ -95,7 +95,7 @@ impl Settings {
     }
 
     pub fn from_raw(raw: RawSettings) -> Result<Self> {
-        let direction = match raw.direction.as_deref().unwrap_or("ccw") {
+        let direction = match raw.direction.as_deref().unwrap_or("auto") {
             "ccw" => DirectionChoice::Fixed(Direction::Ccw),
             "cw" => DirectionChoice::Fixed(Direction::Cw),
             "auto" => DirectionChoice::Auto,

@@ -12,6 +12,11 @@ fn main() {
         camera_height_mm: 150.0,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [960.0 / 2.0, 1600.0 / 2.0],
     };
     let truth = 2.0 * 1400.0 * 50.0 / (700.0f64 * 700.0 - 2500.0).sqrt();
     for (blur, amb, noise) in [

@@ -26,6 +26,11 @@ fn camera(height_mm: f64) -> Camera {
         camera_height_mm: height_mm,
         axis_offset_mm: 5.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [W as f64 / 2.0, H as f64 / 2.0],
     }
 }
 

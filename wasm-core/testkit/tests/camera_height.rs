@@ -27,6 +27,11 @@ fn photos(solid: &Solid) -> Vec<Silhouette> {
         camera_height_mm: TRUE_H,
         axis_offset_mm: -4.0,
         axis_tilt_rad: 0.4f64.to_radians(),
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [W as f64 / 2.0, H as f64 / 2.0],
     };
     let mut rs = RenderSettings::new(cam);
     rs.views = 24;

@@ -23,6 +23,11 @@ fn bias_by_direction(light: Light, blur: f64, noise: f64) -> [f64; 12] {
         camera_height_mm: ch,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [w as f64 / 2.0, h as f64 / 2.0],
     };
     let c = [0.0, r - ch, -d];
     let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();

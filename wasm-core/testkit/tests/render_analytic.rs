@@ -19,6 +19,11 @@ fn pinhole(offset: f64, tilt_deg: f64) -> Camera {
         camera_height_mm: 120.0,
         axis_offset_mm: offset,
         axis_tilt_rad: tilt_deg.to_radians(),
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [W as f64 / 2.0, H as f64 / 2.0],
     }
 }
 
@@ -173,6 +178,11 @@ fn opposite_views_are_mirror_images_about_the_tilted_axis_orthographic() {
         camera_height_mm: 110.0,
         axis_offset_mm: 6.0,
         axis_tilt_rad: 1.5f64.to_radians(),
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [W as f64 / 2.0, H as f64 / 2.0],
     };
     let s = flat(cam, 4);
     let solid = Solid::Ellipsoid(Ellipsoid { rx: 40.0, ry: 100.0, rz: 25.0, centre_xz: [20.0, 12.0] });

@@ -15,6 +15,11 @@ fn photo() -> Grey {
         camera_height_mm: 120.0,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [320.0 / 2.0, 240.0 / 2.0],
     };
     let mut s = RenderSettings::new(cam);
     s.noise_sigma = 2.0;
@@ -171,6 +176,11 @@ fn colour_photos_are_the_grey_photo_tinted_and_keep_their_exif() {
         camera_height_mm: 120.0,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [320.0 / 2.0, 240.0 / 2.0],
     };
     let s = RenderSettings::new(cam);
     let solid = Solid::Frustum(Frustum::new(55.0, 30.0, 230.0));

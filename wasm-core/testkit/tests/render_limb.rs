@@ -66,6 +66,11 @@ fn prepared_mean_limb_is_a_closed_standing_solid_of_plausible_size() {
         camera_height_mm: h / 2.0,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [320.0 / 2.0, 240.0 / 2.0],
     };
     let g = render_view(&prep.solid, &RenderSettings::new(cam), 0);
     assert_eq!(g.get(5, 5), 12);
@@ -135,6 +140,11 @@ fn time_a_12_megapixel_photo_of_the_mean_limb() {
             camera_height_mm: t.height_mm / 2.0,
             axis_offset_mm: 0.0,
             axis_tilt_rad: 0.0,
+            pitch_rad: 0.0,
+            roll_rad: 0.0,
+            k1: 0.0,
+            k2: 0.0,
+            principal: [4000.0 / 2.0, 3000.0 / 2.0],
         };
         for ss in [1usize, 4] {
             {
@@ -205,6 +215,11 @@ fn orthographic_silhouette_widths_of_the_limb_equal_the_truth_widths() {
         camera_height_mm: 130.0,
         axis_offset_mm: 0.0,
         axis_tilt_rad: 0.0,
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [w as f64 / 2.0, h as f64 / 2.0],
     };
     let mut s = RenderSettings::new(cam);
     s.views = 4;

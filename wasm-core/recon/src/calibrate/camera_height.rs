@@ -13,7 +13,7 @@
 //! photos were taken from.
 
 use crate::axis::median;
-use crate::camera::{Camera, Direction, Projection, ViewPose};
+use crate::camera::{Camera, Projection, Turn};
 use crate::method::hull::{Bounds, Carver};
 use crate::report::CameraReport;
 use crate::settings::Settings;
@@ -175,12 +175,7 @@ fn section_outline(carver: &Carver, radius: f64, y: f64, step: f64) -> Vec<[f64;
 /// reaches down exactly to that view's lowest silhouette row. `None` for the
 /// orthographic model (it has no camera height to find) or when too few
 /// views have a clear bottom.
-pub fn fit_camera_height(
-    sils: &[Silhouette],
-    camera: &Camera,
-    direction: Direction,
-    bounds: &Bounds,
-) -> Option<BaseFit> {
+pub fn fit_camera_height(sils: &[Silhouette], camera: &Camera, turn: &Turn, bounds: &Bounds) -> Option<BaseFit> {
     let Projection::Pinhole { focal_px, .. } = camera.projection else { return None };
     let n = sils.len();
     let mut cam = *camera;
@@ -190,7 +185,7 @@ pub fn fit_camera_height(
     // if that height is 10 mm off (below the base the hull is a cone that
     // shrinks fast); the second, in the corrected frame, those near it.
     for (pass, (y_low, y_high)) in [(12.0, 20.0), (SECTION_MM, CHECK_MM)].into_iter().enumerate() {
-        let carver = Carver::new(sils, &cam, direction, 1.0);
+        let carver = Carver::new(sils, &cam, turn, 1.0);
         let step = cam.mm_per_px_at_axis().clamp(0.25, 2.0);
         let low = section_outline(&carver, bounds.radius_mm + 2.0, y_low, step);
         let high = section_outline(&carver, bounds.radius_mm + 2.0, y_high, step);
@@ -200,7 +195,7 @@ pub fn fit_camera_height(
         let (mut est, mut change) = (Vec::with_capacity(n), Vec::with_capacity(n));
         for (k, s) in sils.iter().enumerate() {
             let Some(v_obs) = lowest_row(s) else { continue };
-            let pose = ViewPose::new(k, n, direction);
+            let pose = turn.pose(k);
             // The outline point nearest the camera in this view and its depth.
             let nearest = |o: &[[f64; 3]]| {
                 o.iter().map(|p| cam.project(*p, &pose)).fold((f64::NEG_INFINITY, 0.0), |b, q| {
@@ -251,7 +246,7 @@ pub fn refine_camera_height(
     camera: &mut Camera,
     report: &mut CameraReport,
     settings: &Settings,
-    direction: Direction,
+    turn: &Turn,
     b: &Bounds,
     warnings: &mut Vec<String>,
 ) {
@@ -260,7 +255,7 @@ pub fn refine_camera_height(
     }
     let given = camera.camera_height_mm;
     let typed = settings.camera_height_mm.is_some();
-    let Some(fit) = fit_camera_height(sils, camera, direction, b) else {
+    let Some(fit) = fit_camera_height(sils, camera, turn, b) else {
         if typed {
             warnings.push("the base of the object is not flat or not clear in the photos, so the camera height is used as typed (it cannot be checked)".to_string());
         }

@@ -77,6 +77,11 @@ pub fn initial_camera(
                 camera_height_mm: camera_height,
                 axis_offset_mm: 0.0,
                 axis_tilt_rad: 0.0,
+                pitch_rad: 0.0,
+                roll_rad: 0.0,
+                k1: 0.0,
+                k2: 0.0,
+                principal: [w as f64 / 2.0, h as f64 / 2.0],
             }
         }
         None => {
@@ -97,6 +102,11 @@ pub fn initial_camera(
                 camera_height_mm: (base_row - cy) * mmpp,
                 axis_offset_mm: 0.0,
                 axis_tilt_rad: 0.0,
+                pitch_rad: 0.0,
+                roll_rad: 0.0,
+                k1: 0.0,
+                k2: 0.0,
+                principal: [w as f64 / 2.0, h as f64 / 2.0],
             }
         }
     };

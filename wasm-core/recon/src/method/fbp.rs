@@ -10,7 +10,7 @@
 //! turntable point (x, z) seen in view k lands at x cos(theta) + z sin(theta),
 //! so columns are +x and rows run towards -z, with theta the turn angle.
 
-use crate::camera::{Camera, Direction};
+use crate::camera::{Camera, Turn};
 use crate::error::{ReconError, Result};
 use crate::grid::{Field, Mask};
 use crate::radon::{FbpPlan, Filter, Interpolation, IradonOptions};
@@ -21,12 +21,7 @@ use crate::silhouette::Silhouette;
 /// The stacked, thresholded slices as a field: positive inside the kept
 /// component of each slice, with the slice grey level giving the sub-voxel
 /// position of the boundary.
-pub fn reconstruct_field(
-    sils: &[Silhouette],
-    camera: &Camera,
-    direction: Direction,
-    settings: &Settings,
-) -> Result<Field> {
+pub fn reconstruct_field(sils: &[Silhouette], camera: &Camera, turn: &Turn, settings: &Settings) -> Result<Field> {
     let n_views = sils.len();
     let w = sils[0].width;
     let cy = camera.cy();
@@ -52,7 +47,7 @@ pub fn reconstruct_field(
     // Detectors: the thesis used the whole image row; at working resolution
     // we keep the object's reach (same reconstruction, much less work).
     let n_det = ((2.0 * reach).ceil() as usize + 8).min(w.max(16));
-    let thetas: Vec<f64> = (0..n_views).map(|k| direction.sign() * k as f64 * 360.0 / n_views as f64).collect();
+    let thetas: Vec<f64> = turn.degrees();
     let opts = IradonOptions {
         filter: Filter::parse(&settings.filter)?,
         interpolation: Interpolation::Linear,

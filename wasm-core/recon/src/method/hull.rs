@@ -13,7 +13,7 @@
 //! further than band + L * radius from zero (L bounds the field's gradient)
 //! are filled without visiting their nodes.
 
-use crate::camera::{Camera, Direction, Projection, ViewPose};
+use crate::camera::{Camera, Projection, Turn, ViewPose};
 use crate::error::{ReconError, Result};
 use crate::grid::Field;
 use crate::silhouette::Silhouette;
@@ -117,9 +117,12 @@ pub struct Carver<'a> {
 }
 
 impl<'a> Carver<'a> {
-    pub fn new(sils: &'a [Silhouette], camera: &Camera, direction: Direction, band_mm: f64) -> Self {
+    pub fn new(sils: &'a [Silhouette], camera: &Camera, turn: &Turn, band_mm: f64) -> Self {
+        // The inner loop projects through a level, distortion-free camera;
+        // photos from any other camera are rectified first (`rectify`).
+        debug_assert!(camera.is_level(), "the hull is carved from rectified silhouettes");
         let n = sils.len();
-        let views = (0..n).map(|k| ViewGeom::new(camera, ViewPose::new(k, n, direction))).collect();
+        let views = (0..n).map(|k| ViewGeom::new(camera, turn.pose(k))).collect();
         Carver { sils, views, order: spread_order(n), band: band_mm }
     }
 
@@ -267,7 +270,7 @@ pub fn bounds(sils: &[Silhouette], camera: &Camera) -> Result<Bounds> {
 
 /// Carve the visual hull on a grid of `voxel_mm`, nodes straddling y = 0 so
 /// the base can be capped exactly there.
-pub fn carve(sils: &[Silhouette], camera: &Camera, direction: Direction, opts: &HullOptions) -> Result<Field> {
+pub fn carve(sils: &[Silhouette], camera: &Camera, turn: &Turn, opts: &HullOptions) -> Result<Field> {
     let vox = opts.voxel_mm;
     if !(vox > 0.0) {
         return Err(ReconError::parameter("--voxel-mm", "must be a positive number of millimetres"));
@@ -287,7 +290,7 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, direction: Direction, opts: &
     let origin = [-half, -0.5 * vox, -half];
     let band = 3.0 * vox;
     let mut field = Field::new(n_xz, ny, n_xz, origin, vox, -band as f32);
-    Carver::new(sils, camera, direction, band).fill(&mut field);
+    Carver::new(sils, camera, turn, band).fill(&mut field);
     Ok(field)
 }
 

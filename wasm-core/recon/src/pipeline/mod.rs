@@ -13,6 +13,7 @@ pub use inputs::{ACCURATE_VIEWS, MIN_VIEWS};
 
 use crate::axis;
 use crate::calibrate::{camera_height, direction, initial};
+use crate::camera::Turn;
 use crate::decode::{DecodePlan, PhotoInfo};
 use crate::diagnostics;
 use crate::error::Result;
@@ -60,14 +61,16 @@ pub fn reconstruct(
 
     let b = hull::bounds(sils, &camera)?;
     let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&camera, &b));
-    let (direction, direction_source) = direction::choose_direction(sils, &camera, settings, vox)?;
+    let step = std::f64::consts::TAU / sils.len() as f64;
+    let check = direction::choose_direction(sils, &camera, settings, step, vox, &mut warnings)?;
+    let turn = Turn::with_step(sils.len(), step, check.direction);
     lap("direction", &mut timings);
-    camera_height::refine_camera_height(sils, &mut camera, &mut camera_report, settings, direction, &b, &mut warnings);
+    camera_height::refine_camera_height(sils, &mut camera, &mut camera_report, settings, &turn, &b, &mut warnings);
     lap("base", &mut timings);
 
     let field = match settings.method {
-        Method::Hull => hull::carve(sils, &camera, direction, &HullOptions { voxel_mm: vox })?,
-        Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, direction, settings)?,
+        Method::Hull => hull::carve(sils, &camera, &turn, &HullOptions { voxel_mm: vox })?,
+        Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, &turn, settings)?,
     };
     lap("reconstruct", &mut timings);
     let smoothing = Smoothing { iterations: settings.smoothing };
@@ -88,8 +91,8 @@ pub fn reconstruct(
         tomolimb: env!("CARGO_PKG_VERSION"),
         method: settings.method.name(),
         views: sils.len(),
-        direction: direction.name(),
-        direction_source,
+        direction: check.direction.name(),
+        direction_source: check.source,
         height_mm: height,
         volume_ml: volume / 1000.0,
         levels: measured.levels,

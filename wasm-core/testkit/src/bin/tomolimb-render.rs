@@ -244,6 +244,11 @@ fn run(args: &[String]) -> Result<String, Fail> {
         camera_height_mm: num(&m, "camera-height-mm")?.unwrap_or(bmax[1] / 2.0),
         axis_offset_mm: num(&m, "axis-offset-mm")?.unwrap_or(0.0),
         axis_tilt_rad: tilt_deg.to_radians(),
+        pitch_rad: 0.0,
+        roll_rad: 0.0,
+        k1: 0.0,
+        k2: 0.0,
+        principal: [width as f64 / 2.0, height as f64 / 2.0],
     };
     let mut s = RenderSettings::new(camera);
     s.views = uint(&m, "views")?.unwrap_or(36);
