@@ -84,14 +84,13 @@ fn right_at(ext: &[Vec<Option<(f64, f64)>>], t: f64, y: usize) -> Option<f64> {
     Some(r0 * (1.0 - w) + r1 * w)
 }
 
-/// Estimate the axis line from the silhouettes of N views over a full turn.
-pub fn estimate(sils: &[Silhouette]) -> Result<AxisEstimate> {
+/// Estimate the axis line from the silhouettes of N views over a full turn,
+/// taken by a level camera whose principal row is `cy`.
+pub fn estimate(sils: &[Silhouette], cy: f64) -> Result<AxisEstimate> {
     let n = sils.len();
     if n < 2 {
         return Err(ReconError::reconstruction("at least two views are needed to find the turntable axis"));
     }
-    let height = sils[0].height;
-    let cy = height as f64 / 2.0;
     let ext = extents(sils);
     // Rows seen in every view, trimmed at top and bottom, where edges are
     // steep and the mirror relation is least reliable.

@@ -34,6 +34,21 @@ pub struct CameraReport {
     /// Focal length in the original photo's pixels.
     pub focal_px: Option<f64>,
     pub focal_source: &'static str,
+    /// The camera's downward pitch as used, degrees; where it came from
+    /// ("given", "from the base", "from the turntable", "assumed level")
+    /// and, when estimated, one standard error.
+    pub pitch_deg: f64,
+    pub pitch_source: &'static str,
+    pub pitch_sigma_deg: Option<f64>,
+    /// Roll about the optical axis as used, degrees, and its source.
+    pub roll_deg: f64,
+    pub roll_source: &'static str,
+    /// Radial distortion as used, and its source.
+    pub k1: f64,
+    pub k2: f64,
+    pub distortion_source: &'static str,
+    /// One standard error of the camera height fitted from the base, mm.
+    pub camera_height_sigma_mm: Option<f64>,
     pub photo_width: usize,
     pub photo_height: usize,
     pub working_width: usize,
@@ -57,6 +72,10 @@ pub struct Report {
     pub height_mm: f64,
     pub volume_ml: f64,
     pub levels: Vec<Level>,
+    /// The turn angle of each view as used, degrees (counter-clockwise seen
+    /// from above positive), in photo order, and where they came from.
+    pub view_angles_deg: Vec<f64>,
+    pub view_angles_source: &'static str,
     pub axis: AxisReport,
     /// Working millimetres per pixel at the turntable axis.
     pub mm_per_px: f64,

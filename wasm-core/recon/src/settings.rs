@@ -51,6 +51,16 @@ pub struct RawSettings {
     pub filter: Option<String>,
     /// Taubin smoothing passes over the mesh (0 = off).
     pub smoothing: Option<f64>,
+    /// The camera's downward pitch, degrees, when known (a rig profile, a
+    /// level on the phone); estimated from the photos otherwise.
+    pub pitch_deg: Option<f64>,
+    /// The camera's roll about its optical axis, degrees, when known.
+    pub roll_deg: Option<f64>,
+    /// Radial lens distortion on normalised coordinates (barrel < 0).
+    pub k1: Option<f64>,
+    pub k2: Option<f64>,
+    /// The turn between photos, degrees, when it is not 360 / N.
+    pub step_deg: Option<f64>,
 }
 
 #[derive(Clone, Debug)]
@@ -69,6 +79,11 @@ pub struct Settings {
     pub working_mm_per_px: f64,
     pub filter: String,
     pub smoothing: usize,
+    pub pitch_deg: Option<f64>,
+    pub roll_deg: Option<f64>,
+    pub k1: Option<f64>,
+    pub k2: Option<f64>,
+    pub step_deg: Option<f64>,
 }
 
 fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
@@ -76,6 +91,14 @@ fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
         None => Ok(None),
         Some(x) if x.is_finite() && x > 0.0 => Ok(Some(x)),
         Some(x) => Err(ReconError::parameter(name, format!("must be a positive {what}, not {x}"))),
+    }
+}
+
+fn within(name: &str, v: Option<f64>, lo: f64, hi: f64, unit: &str) -> Result<Option<f64>> {
+    match v {
+        None => Ok(None),
+        Some(x) if x.is_finite() && (lo..=hi).contains(&x) => Ok(Some(x)),
+        Some(x) => Err(ReconError::parameter(name, format!("must be between {lo} and {hi} {unit}, not {x}"))),
     }
 }
 
@@ -139,6 +162,11 @@ impl Settings {
                 .unwrap_or(0.5),
             filter,
             smoothing: count("smoothing", raw.smoothing, 0)?.unwrap_or(2),
+            pitch_deg: within("--pitch-deg", raw.pitch_deg, -30.0, 30.0, "degrees")?,
+            roll_deg: within("--roll-deg", raw.roll_deg, -10.0, 10.0, "degrees")?,
+            k1: within("--k1", raw.k1, -1.0, 1.0, "(a distortion coefficient)")?,
+            k2: within("--k2", raw.k2, -1.0, 1.0, "(a distortion coefficient)")?,
+            step_deg: within("--step-deg", raw.step_deg, 0.5, 180.0, "degrees")?,
         })
     }
 }

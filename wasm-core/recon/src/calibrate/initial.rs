@@ -37,6 +37,15 @@ pub fn initial_camera(
         camera_height_given_mm: None,
         focal_px: focal_full,
         focal_source,
+        pitch_deg: 0.0,
+        pitch_source: "assumed level",
+        pitch_sigma_deg: None,
+        roll_deg: 0.0,
+        roll_source: "assumed level",
+        k1: 0.0,
+        k2: 0.0,
+        distortion_source: "none assumed",
+        camera_height_sigma_mm: None,
         photo_width: info.width,
         photo_height: info.height,
         working_width: w,
@@ -77,10 +86,10 @@ pub fn initial_camera(
                 camera_height_mm: camera_height,
                 axis_offset_mm: 0.0,
                 axis_tilt_rad: 0.0,
-                pitch_rad: 0.0,
-                roll_rad: 0.0,
-                k1: 0.0,
-                k2: 0.0,
+                pitch_rad: settings.pitch_deg.unwrap_or(0.0).to_radians(),
+                roll_rad: settings.roll_deg.unwrap_or(0.0).to_radians(),
+                k1: settings.k1.unwrap_or(0.0),
+                k2: settings.k2.unwrap_or(0.0),
                 principal: [w as f64 / 2.0, h as f64 / 2.0],
             }
         }
@@ -111,5 +120,18 @@ pub fn initial_camera(
         }
     };
     report.camera_height_mm = camera.camera_height_mm;
+    report.pitch_deg = camera.pitch_rad.to_degrees();
+    report.roll_deg = camera.roll_rad.to_degrees();
+    report.k1 = camera.k1;
+    report.k2 = camera.k2;
+    if settings.pitch_deg.is_some() {
+        report.pitch_source = "given";
+    }
+    if settings.roll_deg.is_some() {
+        report.roll_source = "given";
+    }
+    if settings.k1.is_some() || settings.k2.is_some() {
+        report.distortion_source = "given";
+    }
     Ok((camera, report))
 }

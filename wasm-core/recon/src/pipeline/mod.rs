@@ -11,9 +11,7 @@ mod inputs;
 
 pub use inputs::{ACCURATE_VIEWS, MIN_VIEWS};
 
-use crate::axis;
-use crate::calibrate::{camera_height, direction, initial};
-use crate::camera::Turn;
+use crate::calibrate::{self, initial};
 use crate::decode::{DecodePlan, PhotoInfo};
 use crate::diagnostics;
 use crate::error::Result;
@@ -52,25 +50,18 @@ pub fn reconstruct(
         t = n;
     };
     inputs::check_inputs(sils, settings, &mut warnings)?;
-    let (mut camera, mut camera_report) = initial::initial_camera(sils, info, plan, settings, &mut warnings)?;
-    let est = axis::estimate(sils)?;
-    est.apply(&mut camera);
-    diagnostics::axis_warnings(&est, sils, &mut warnings);
+    let (photo_camera, mut camera_report) = initial::initial_camera(sils, info, plan, settings, &mut warnings)?;
+    let cal = calibrate::calibrate(sils, photo_camera, settings, &mut camera_report, &mut warnings)?;
+    let (camera, turn, est) = (cal.camera, &cal.turn, &cal.axis);
+    let sils = &cal.silhouettes[..];
+    diagnostics::axis_warnings(est, sils, &mut warnings);
     diagnostics::segmentation_warnings(sils, &mut warnings);
-    lap("geometry", &mut timings);
+    lap("calibrate", &mut timings);
 
-    let b = hull::bounds(sils, &camera)?;
-    let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&camera, &b));
-    let step = std::f64::consts::TAU / sils.len() as f64;
-    let check = direction::choose_direction(sils, &camera, settings, step, vox, &mut warnings)?;
-    let turn = Turn::with_step(sils.len(), step, check.direction);
-    lap("direction", &mut timings);
-    camera_height::refine_camera_height(sils, &mut camera, &mut camera_report, settings, &turn, &b, &mut warnings);
-    lap("base", &mut timings);
-
+    let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&camera, &cal.bounds));
     let field = match settings.method {
-        Method::Hull => hull::carve(sils, &camera, &turn, &HullOptions { voxel_mm: vox })?,
-        Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, &turn, settings)?,
+        Method::Hull => hull::carve(sils, &camera, turn, &HullOptions { voxel_mm: vox })?,
+        Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, turn, settings)?,
     };
     lap("reconstruct", &mut timings);
     let smoothing = Smoothing { iterations: settings.smoothing };
@@ -91,13 +82,17 @@ pub fn reconstruct(
         tomolimb: env!("CARGO_PKG_VERSION"),
         method: settings.method.name(),
         views: sils.len(),
-        direction: check.direction.name(),
-        direction_source: check.source,
+        direction: cal.direction.direction.name(),
+        direction_source: cal.direction.source,
         height_mm: height,
         volume_ml: volume / 1000.0,
         levels: measured.levels,
+        view_angles_deg: turn.degrees(),
+        view_angles_source: if settings.step_deg.is_some() { "given step" } else { "even steps over one turn" },
         axis: AxisReport {
-            column: est.column * scale,
+            column: crate::rectify::to_photo(&camera, &cal.photo_camera, est.column, camera.cy())
+                .map_or(est.column, |p| p.0)
+                * scale,
             tilt_deg: est.tilt_rad().to_degrees(),
             offset_mm: camera.axis_offset_mm,
             residual_px: est.residual_px,
