@@ -9,6 +9,7 @@
 //! hull rebuilt, two or three times (each pass moves the estimate by a
 //! fraction of the one before).
 
+pub mod angles;
 pub mod direction;
 pub mod from_base;
 pub mod initial;

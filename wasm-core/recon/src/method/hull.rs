@@ -294,6 +294,25 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, turn: &Turn, opts: &HullOptio
     Ok(field)
 }
 
+/// Volume (mm^3) of {field > 0, y > 0} with each node counted by how far
+/// inside it is (a linear ramp one voxel wide): smooth in the camera's
+/// parameters, so a scan over them has a clean maximum.
+pub fn soft_volume(field: &Field) -> f64 {
+    let cell = field.spacing.powi(3);
+    let inv = 1.0 / field.spacing as f32;
+    let mut v = 0.0f64;
+    for k in 0..field.nz {
+        for j in 0..field.ny {
+            if field.origin[1] + field.spacing * j as f64 <= 0.0 {
+                continue;
+            }
+            let row = field.index(0, j, k);
+            v += field.data[row..row + field.nx].iter().map(|&f| (0.5 + f * inv).clamp(0.0, 1.0) as f64).sum::<f64>();
+        }
+    }
+    v * cell
+}
+
 /// Volume (mm^3) of {field > 0, y > 0}, counting nodes: a coarse measure for
 /// comparing directions.
 pub fn node_volume(field: &Field) -> f64 {
