@@ -82,6 +82,58 @@ impl Bvh {
         self.intersect_slot(o, d).map(|(t, i)| (t, self.order[i] as usize))
     }
 
+    /// Whether the ray (o, d) meets any triangle (a shadow ray: the first
+    /// hit found ends the search).
+    pub fn occluded(&self, o: [f64; 3], d: [f64; 3]) -> bool {
+        if self.nodes.is_empty() {
+            return false;
+        }
+        let inv = [1.0 / d[0], 1.0 / d[1], 1.0 / d[2]];
+        let mut stack = [0u32; 128];
+        let mut sp = 0usize;
+        if slab(&self.nodes[0], o, inv, f64::INFINITY).is_none() {
+            return false;
+        }
+        let mut node = 0usize;
+        loop {
+            let n = &self.nodes[node];
+            if n.count > 0 {
+                let first = n.index as usize;
+                if self.tris[first..first + n.count as usize].iter().any(|t| tri_hit(t, o, d).is_some()) {
+                    return true;
+                }
+            } else {
+                let (l, r) = (node + 1, n.index as usize);
+                let hl = slab(&self.nodes[l], o, inv, f64::INFINITY).is_some();
+                let hr = slab(&self.nodes[r], o, inv, f64::INFINITY).is_some();
+                match (hl, hr) {
+                    (true, true) => {
+                        if sp < stack.len() {
+                            stack[sp] = r as u32;
+                            sp += 1;
+                        }
+                        node = l;
+                        continue;
+                    }
+                    (true, false) => {
+                        node = l;
+                        continue;
+                    }
+                    (false, true) => {
+                        node = r;
+                        continue;
+                    }
+                    (false, false) => {}
+                }
+            }
+            if sp == 0 {
+                return false;
+            }
+            sp -= 1;
+            node = stack[sp] as usize;
+        }
+    }
+
     fn intersect_slot(&self, o: [f64; 3], d: [f64; 3]) -> Option<(f64, usize)> {
         if self.nodes.is_empty() {
             return None;

@@ -1,18 +1,26 @@
 //! Turntable photo renderer: photos of a known solid, with the exact truth.
 //!
 //! Used by the analytic accuracy tests, the validation benchmark and the
-//! bundled sample. Every ray comes from [`Camera::ray`] and every bounding box
-//! is projected with [`Camera::project`], so the renderer and the
-//! reconstruction share one camera and turntable model (`camera.rs`).
+//! bundled sample. Every ray comes from the shared camera's [`Frame::ray`]
+//! and every bounding box and mesh vertex is projected with
+//! [`Frame::project`] (`recon/src/camera.rs`: pitch, roll, lens distortion,
+//! axis offset and tilt, per-view turn angles), so the renderer and the
+//! reconstruction cannot disagree about the camera.
 //!
 //! - Solids ([`Solid`]) live in the turntable frame at view 0: y up, base on
 //!   y = 0, axis x = z = 0. Analytic cylinders, frustums and ellipsoids are
 //!   ray-cast exactly; closed meshes through a BVH ([`bvh`]).
-//! - [`render_view`] draws one photo: Lambert shading from a light fixed to
-//!   the camera (not to the turntable) plus ambient, a black background, an
-//!   invisible (black) turntable, optional supersampling of edge pixels
-//!   (partial pixel coverage like a real lens), optional Gaussian blur, then
-//!   seeded Gaussian sensor noise. Deterministic for a given seed and view.
+//! - [`render`] draws the scene of one view: the model with Lambert shading
+//!   from a light fixed in the world ([`light`]) plus ambient, optionally
+//!   the turntable disc under it ([`disc`]) with the model's soft shadow
+//!   ([`shadow`]), in front of a flat grey background or a coloured wall or
+//!   cloth ([`background`]); edge pixels supersampled (partial coverage
+//!   like a real lens), optional Gaussian blur.
+//! - [`photo`] turns the scene into the photo: vignetting ([`vignette`]),
+//!   per-photo exposure and white balance ([`exposure`]), seeded Gaussian
+//!   sensor noise, 8 bit grey or RGB. Deterministic for a given seed and
+//!   view, whatever the thread count.
+//! - [`turn`] makes hand-turned tables: per-view angle errors, other steps.
 //! - [`encode`] writes JPEG (with an EXIF APP1: FocalLengthIn35mmFilm and
 //!   Orientation) and PNG.
 //! - [`solid::prepare_limb`] closes an OpenLimbTT skin into a standing solid;
@@ -21,16 +29,31 @@
 // `!(x > 0.0)` is used on purpose: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod background;
 pub mod bvh;
+pub mod disc;
 pub mod encode;
+pub mod exposure;
+pub mod light;
+pub mod photo;
 pub mod raster;
+pub mod render;
+pub mod shadow;
 pub mod shapes;
 pub mod solid;
 pub mod truth;
+pub mod turn;
+pub mod vignette;
 
-use recon::camera::{Camera, Direction, ViewPose};
+pub use background::Backdrop;
+pub use disc::Disc;
+pub use exposure::{Exposure, PhotoGains};
+pub use light::Light;
+pub use photo::{render_photo, render_view, render_view_rgb, Image};
+use recon::camera::{Camera, Direction, Frame, Turn, ViewPose};
 use recon::error::{ReconError, Result};
-use recon::grid::{Grey, Mesh};
+use recon::grid::Mesh;
+pub use render::{render_scene, render_view_f32, Linear};
 pub use shapes::{Cylinder, Ellipsoid, Frustum, Hit};
 
 /// A closed triangle mesh ready to ray-cast.
@@ -150,6 +173,21 @@ impl MeshSolid {
     }
 }
 
+impl MeshSolid {
+    /// Distance along the ray (o, d) to the plane of triangle `tri` (where
+    /// the visibility rasteriser says the ray meets it).
+    pub fn hit_t(&self, tri: usize, o: [f64; 3], d: [f64; 3]) -> f64 {
+        let Some(t) = self.mesh.triangles.get(tri) else { return f64::INFINITY };
+        let (a, b, c) = (self_p(&self.mesh, t[0]), self_p(&self.mesh, t[1]), self_p(&self.mesh, t[2]));
+        let n = shapes::cross(shapes::sub(b, a), shapes::sub(c, a));
+        let den = shapes::dot(n, d);
+        if den == 0.0 {
+            return f64::INFINITY;
+        }
+        shapes::dot(n, shapes::sub(a, o)) / den
+    }
+}
+
 fn self_p(m: &Mesh, i: u32) -> [f64; 3] {
     let q = m.positions.get(i as usize).copied().unwrap_or([0.0; 3]);
     [q[0] as f64, q[1] as f64, q[2] as f64]
@@ -174,6 +212,15 @@ impl Solid {
             Solid::Frustum(f) => f.intersect(o, d),
             Solid::Ellipsoid(e) => e.intersect(o, d),
             Solid::Mesh(m) => m.bvh.intersect_id(o, d).map(|(t, id)| Hit { t, normal: m.shading_normal(id, o, d) }),
+        }
+    }
+
+    /// Whether the ray (origin, unit direction) meets the solid at all (a
+    /// shadow ray: meshes stop at the first triangle found).
+    pub fn occludes(&self, o: [f64; 3], d: [f64; 3]) -> bool {
+        match self {
+            Solid::Mesh(m) => m.bvh.occluded(o, d),
+            other => other.intersect(o, d).is_some(),
         }
     }
 
@@ -235,37 +282,36 @@ impl Solid {
     }
 }
 
-/// A directional light fixed to the camera: unit vector towards the light,
-/// world frame.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Light {
-    pub towards: [f64; 3],
-}
-
-impl Light {
-    /// From near the camera, a little above it.
-    pub fn front() -> Self {
-        Light { towards: shapes::normalize([0.0, 0.25, 1.0]) }
-    }
-    /// From the side (+x for `sign` > 0, -x otherwise), a little in front and
-    /// above, so the far side of the limb is in shade (ambient only).
-    pub fn side(sign: f64) -> Self {
-        Light { towards: shapes::normalize([sign.signum(), 0.3, 0.35]) }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RenderSettings {
     pub camera: Camera,
     pub views: usize,
     pub direction: Direction,
+    /// The exact turn of every view (a hand-turned table, a step other than
+    /// 360/N: see [`turn`]); None: `views` evenly over one turn in
+    /// `direction`, as a motorised table.
+    pub turn: Option<Turn>,
     pub light: Light,
     /// Fraction of the albedo lit by ambient light (0..1); the rest is Lambert.
     pub ambient: f64,
     /// Surface reflectance 0..1 (255 * albedo is the brightest grey).
     pub albedo: f64,
-    /// Grey level of the black background and turntable.
+    /// The model's colour: reflectance per channel relative to `albedo`
+    /// (`tint::PLASTER`, `tint::SKIN`; [1, 1, 1] is grey).
+    pub model_colour: [f64; 3],
+    /// Grey level of the flat background when there is no `backdrop`.
     pub background: f64,
+    /// A wall or cloth of any colour, gradient and texture; None: flat grey
+    /// at `background`, as before.
+    pub backdrop: Option<Backdrop>,
+    /// The turntable disc under the model; None: the table is not drawn.
+    pub disc: Option<Disc>,
+    /// Shadows of the model on the disc (soft, from the light's size).
+    pub shadows: bool,
+    /// Corner darkening of the lens (0.25: the corners lose 25 %); 0: none.
+    pub vignette: f64,
+    /// Per-photo auto exposure and white balance.
+    pub exposure: Exposure,
     /// Samples per pixel side on silhouette edges (1 = none).
     pub supersample: usize,
     /// Lens blur, Gaussian sigma in pixels (0 = none).
@@ -285,16 +331,24 @@ pub struct RenderSettings {
 impl RenderSettings {
     /// Clinic-like defaults around a camera: 36 views ccw, front light,
     /// albedo 0.8, ambient 0.15 (shade ~31 over a background of 12), 4x4
-    /// edge supersampling, no blur, no noise.
+    /// edge supersampling, no blur, no noise; no disc, no backdrop, no
+    /// vignetting, constant exposure (the kind photos of before issue 8).
     pub fn new(camera: Camera) -> Self {
         RenderSettings {
             camera,
             views: 36,
             direction: Direction::Ccw,
+            turn: None,
             light: Light::front(),
             ambient: 0.15,
             albedo: 0.8,
+            model_colour: [1.0; 3],
             background: 12.0,
+            backdrop: None,
+            disc: None,
+            shadows: false,
+            vignette: 0.0,
+            exposure: Exposure::NONE,
             supersample: 4,
             blur_sigma_px: 0.0,
             noise_sigma: 0.0,
@@ -324,14 +378,89 @@ impl RenderSettings {
                 }
             }
         }
+        let within = |v: f64, lo: f64, hi: f64| v.is_finite() && v >= lo && v <= hi;
+        if !within(c.pitch_rad.to_degrees(), -30.0, 30.0) {
+            return Err(ReconError::parameter("pitch", "must be between -30 and 30 degrees"));
+        }
+        if !within(c.roll_rad.to_degrees(), -10.0, 10.0) {
+            return Err(ReconError::parameter("roll", "must be between -10 and 10 degrees"));
+        }
+        if !within(c.k1, -0.5, 0.5) || !within(c.k2, -0.5, 0.5) {
+            return Err(ReconError::parameter("lens distortion", "k1 and k2 must be between -0.5 and 0.5"));
+        }
+        if !distortion_is_one_to_one(c) {
+            return Err(ReconError::parameter(
+                "lens distortion",
+                "folds the photo over itself before its corners (k1, k2 too strong for this focal length)",
+            ));
+        }
         if self.views == 0 || self.views > 3600 {
             return Err(ReconError::parameter("views", "must be between 1 and 3600"));
+        }
+        if let Some(t) = &self.turn {
+            if t.len() != self.views {
+                return Err(ReconError::parameter(
+                    "turn angles",
+                    format!("give one angle per view ({} angles for {} views)", t.len(), self.views),
+                ));
+            }
+            if t.angles_rad.iter().any(|a| !a.is_finite()) {
+                return Err(ReconError::parameter("turn angles", "must be numbers of degrees"));
+            }
         }
         if !(0.0..=1.0).contains(&self.ambient) {
             return Err(ReconError::parameter("ambient", "must be between 0 and 1"));
         }
         if !(0.0..=1.0).contains(&self.albedo) {
             return Err(ReconError::parameter("albedo", "must be between 0 and 1"));
+        }
+        if !self.model_colour.iter().all(|&v| within(v, 0.0, 1.0)) {
+            return Err(ReconError::parameter("model colour", "each channel must be between 0 and 1"));
+        }
+        let l = self.light.towards;
+        if !(l.iter().all(|v| v.is_finite()) && (shapes::dot(l, l) - 1.0).abs() < 1e-6) {
+            return Err(ReconError::parameter("light", "must be a unit direction"));
+        }
+        if !within(self.light.size_rad.to_degrees(), 0.0, 60.0) {
+            return Err(ReconError::parameter("light size", "must be between 0 and 60 degrees"));
+        }
+        if let Some(b) = &self.backdrop {
+            if !b.colour.iter().all(|&v| within(v, 0.0, 255.0)) {
+                return Err(ReconError::parameter("background colour", "each channel must be between 0 and 255"));
+            }
+            if !within(b.gradient, -1.0, 1.0) {
+                return Err(ReconError::parameter("background gradient", "must be between -1 and 1"));
+            }
+            if !within(b.cloth, 0.0, 3.0) {
+                return Err(ReconError::parameter("cloth", "must be between 0 and 3"));
+            }
+        }
+        if let Some(d) = &self.disc {
+            if !within(d.radius_mm, 1.0, 5000.0) {
+                return Err(ReconError::parameter("disc radius", "must be between 1 and 5000 mm"));
+            }
+            if !within(d.thickness_mm, 0.1, 500.0) {
+                return Err(ReconError::parameter("disc thickness", "must be between 0.1 and 500 mm"));
+            }
+            if !d.colour.iter().all(|&v| within(v, 0.0, 1.0)) {
+                return Err(ReconError::parameter("disc colour", "each channel must be between 0 and 1"));
+            }
+            let per_turn = 360.0 / d.marks_deg;
+            if d.marks_deg != 0.0 && !(within(d.marks_deg, 1.0, 360.0) && (per_turn - per_turn.round()).abs() < 1e-9) {
+                return Err(ReconError::parameter(
+                    "disc marks",
+                    "must be 0 or a whole fraction of 360 degrees (5, 10, 15, ...)",
+                ));
+            }
+        }
+        if !within(self.vignette, 0.0, 0.9) {
+            return Err(ReconError::parameter("vignette", "must be between 0 and 0.9"));
+        }
+        if !within(self.exposure.gain, 0.0, 0.5) {
+            return Err(ReconError::parameter("exposure", "must be between 0 and 0.5 (a relative gain change)"));
+        }
+        if !within(self.exposure.white_balance, 0.0, 0.3) {
+            return Err(ReconError::parameter("white balance", "must be between 0 and 0.3 (a relative gain change)"));
         }
         if self.supersample == 0 || self.supersample > 16 {
             return Err(ReconError::parameter("supersample", "must be between 1 and 16"));
@@ -345,25 +474,136 @@ impl RenderSettings {
         Ok(())
     }
 
+    /// The pose of a view: the exact `turn` angle when given, otherwise
+    /// `ViewPose::new` (even steps over one turn).
     pub fn pose(&self, view: usize) -> ViewPose {
-        ViewPose::new(view, self.views, self.direction)
+        match &self.turn {
+            Some(t) => t.pose(view),
+            None => ViewPose::new(view, self.views, self.direction),
+        }
     }
+
+    /// The turn angle of every view, radians (what [`pose`](Self::pose) uses).
+    pub fn angles_rad(&self) -> Vec<f64> {
+        match &self.turn {
+            Some(t) => t.angles_rad.clone(),
+            // The very expression of `ViewPose::new`.
+            None => (0..self.views)
+                .map(|k| self.direction.sign() * k as f64 * std::f64::consts::TAU / self.views.max(1) as f64)
+                .collect(),
+        }
+    }
+
+    /// The gains of photo `view` (auto exposure and white balance).
+    pub fn photo_gains(&self, view: usize) -> PhotoGains {
+        self.exposure.photo(self.seed, view)
+    }
+
+    /// A scene with nothing but the model over a flat grey background (the
+    /// photos of before issue 8): a model colour then tints the model's
+    /// shading above the background level, exactly as it always did.
+    pub fn is_plain_scene(&self) -> bool {
+        self.backdrop.is_none() && self.disc.is_none()
+    }
+
+    /// Whether the scene itself has colour (so it is rendered in RGB).
+    pub fn scene_has_colour(&self) -> bool {
+        if self.is_plain_scene() {
+            return false;
+        }
+        !neutral(self.model_colour)
+            || self.backdrop.is_some_and(|b| !neutral(b.colour))
+            || self.disc.is_some_and(|d| d.has_colour())
+    }
+
+    /// Whether the photos are RGB (anything coloured, or a white balance
+    /// that changes); otherwise grey, as before.
+    pub fn photo_has_colour(&self) -> bool {
+        !neutral(self.model_colour) || self.scene_has_colour() || self.exposure.white_balance > 0.0
+    }
+}
+
+fn neutral(c: [f64; 3]) -> bool {
+    c[0] == c[1] && c[1] == c[2]
+}
+
+/// Radial distortion must be one-to-one out to the photo's corners, or a
+/// pixel would have no single ray.
+fn distortion_is_one_to_one(c: &Camera) -> bool {
+    let Some(f) = c.focal_px() else { return true };
+    if c.k1 == 0.0 && c.k2 == 0.0 {
+        return true;
+    }
+    let (w, h) = (c.width as f64, c.height as f64);
+    let corner = [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)]
+        .iter()
+        .map(|(u, v)| ((u - c.principal[0]).powi(2) + (v - c.principal[1]).powi(2)).sqrt() / f)
+        .fold(0.0f64, f64::max);
+    // Walk the undistorted radius out until its image passes the corner,
+    // with the image radius growing all the way.
+    let mut r = 0.0f64;
+    let step = (corner / 2000.0).max(1e-6);
+    while r < 10.0 {
+        let r2 = r * r;
+        if 1.0 + 3.0 * c.k1 * r2 + 5.0 * c.k2 * r2 * r2 <= 0.05 {
+            return false;
+        }
+        if r * (1.0 + c.k1 * r2 + c.k2 * r2 * r2) >= corner {
+            return true;
+        }
+        r += step;
+    }
+    false
 }
 
 /// The pixel rectangle [x0, x1) x [y0, y1) that can contain the solid in a
 /// view (projected bounding box, padded by 2 px, clipped to the image).
 pub fn projected_box(solid: &Solid, camera: &Camera, pose: &ViewPose) -> (usize, usize, usize, usize) {
     let (mn, mx) = solid.bounds();
+    box_of_bounds(mn, mx, &camera.frame(), camera.width, camera.height, pose)
+}
+
+/// The pixel rectangle that can contain an axis-aligned box (turntable
+/// frame) in a view: its corners projected (a pinhole maps the box into the
+/// hull of their images); under lens distortion straight edges bow, so
+/// points along every edge, padded by 2 px and clipped to the image. The
+/// whole image when a corner is behind the camera.
+pub fn box_of_bounds(
+    mn: [f64; 3],
+    mx: [f64; 3],
+    frame: &Frame,
+    width: usize,
+    height: usize,
+    pose: &ViewPose,
+) -> (usize, usize, usize, usize) {
     let (mut u0, mut u1, mut v0, mut v1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
-    for i in 0..8 {
-        let p = [
+    let corner = |i: usize| {
+        [
             if i & 1 == 0 { mn[0] } else { mx[0] },
             if i & 2 == 0 { mn[1] } else { mx[1] },
             if i & 4 == 0 { mn[2] } else { mx[2] },
-        ];
-        let q = camera.project(p, pose);
+        ]
+    };
+    let distorted = frame.k1 != 0.0 || frame.k2 != 0.0;
+    let mut points: Vec<[f64; 3]> = (0..8).map(corner).collect();
+    if distorted {
+        // The 12 edges join corners that differ in one bit.
+        for a in 0..8 {
+            for bit in [1, 2, 4] {
+                if a & bit == 0 {
+                    let (p, q) = (corner(a), corner(a | bit));
+                    for s in 1..16 {
+                        let t = s as f64 / 16.0;
+                        points.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])]);
+                    }
+                }
+            }
+        }
+    }
+    for p in points {
+        let q = frame.project(p, pose);
         if !(q.depth > 0.0) || !q.u.is_finite() || !q.v.is_finite() {
-            return (0, camera.width, 0, camera.height);
+            return (0, width, 0, height);
         }
         u0 = u0.min(q.u);
         u1 = u1.max(q.u);
@@ -372,177 +612,11 @@ pub fn projected_box(solid: &Solid, camera: &Camera, pose: &ViewPose) -> (usize,
     }
     let clip = |x: f64, n: usize| -> usize { x.max(0.0).min(n as f64) as usize };
     (
-        clip((u0 - 2.0).floor(), camera.width),
-        clip((u1 + 3.0).ceil(), camera.width),
-        clip((v0 - 2.0).floor(), camera.height),
-        clip((v1 + 3.0).ceil(), camera.height),
+        clip((u0 - 2.0).floor(), width),
+        clip((u1 + 3.0).ceil(), width),
+        clip((v0 - 2.0).floor(), height),
+        clip((v1 + 3.0).ceil(), height),
     )
-}
-
-/// Render one view as linear grey levels (before noise and quantisation).
-pub fn render_view_f32(solid: &Solid, s: &RenderSettings, view: usize) -> Vec<f32> {
-    let cam = &s.camera;
-    let (w, h) = (cam.width, cam.height);
-    let pose = s.pose(view);
-    // Light in the turntable frame of this view (the light is fixed to the camera).
-    let l = {
-        let d = s.light.towards;
-        let (sn, cs) = cam.axis_tilt_rad.sin_cos();
-        pose.unrotate([d[0] * cs + d[1] * sn, -d[0] * sn + d[1] * cs, d[2]])
-    };
-    let bg = s.background as f32;
-    let mut img = vec![bg; w * h];
-    let (x0, x1, y0, y1) = projected_box(solid, cam, &pose);
-    if x0 >= x1 || y0 >= y1 {
-        return img;
-    }
-    let bw = x1 - x0;
-    let bh = y1 - y0;
-    let threads = if s.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { s.threads }
-        .clamp(1, 64);
-
-    let is_mesh = matches!(solid, Solid::Mesh(_));
-    let shade = |u: f64, v: f64| -> Option<f32> {
-        let (o, d) = cam.ray(u, v, &pose);
-        solid.intersect(o, d).map(|hit| {
-            let mut n = hit.normal;
-            // Mesh shading normals already face the camera (by their triangle).
-            if !is_mesh && shapes::dot(n, d) > 0.0 {
-                n = [-n[0], -n[1], -n[2]];
-            }
-            let lam = shapes::dot(n, l).max(0.0);
-            (255.0 * s.albedo * (s.ambient + (1.0 - s.ambient) * lam)) as f32
-        })
-    };
-
-    // Pass 1: pixel centres. NaN marks background.
-    let mut centre = vec![f32::NAN; bw * bh];
-    let rows_per = bh.div_ceil(threads * 4).max(1);
-    let visible = match (solid, s.raster) {
-        (Solid::Mesh(m), true) => raster::visible_triangles(m, cam, &pose, (x0, y0, bw, bh), threads),
-        _ => None,
-    };
-    let lambert = |n: [f64; 3]| -> f32 {
-        let lam = shapes::dot(n, l).max(0.0);
-        (255.0 * s.albedo * (s.ambient + (1.0 - s.ambient) * lam)) as f32
-    };
-    let chunks: Vec<_> = centre.chunks_mut(rows_per * bw).enumerate().collect();
-    let next = std::sync::Mutex::new(chunks.into_iter());
-    std::thread::scope(|sc| {
-        for _ in 0..threads {
-            sc.spawn(|| loop {
-                let job = match next.lock() {
-                    Ok(mut it) => it.next(),
-                    Err(_) => None,
-                };
-                let Some((ci, chunk)) = job else { break };
-                for (k, px) in chunk.iter_mut().enumerate() {
-                    let jj = ci * rows_per + k / bw;
-                    let ii = k % bw;
-                    let (u, v) = ((x0 + ii) as f64 + 0.5, (y0 + jj) as f64 + 0.5);
-                    *px = match (&visible, solid) {
-                        (Some(ids), Solid::Mesh(m)) => {
-                            let id = ids[jj * bw + ii];
-                            if id == u32::MAX {
-                                f32::NAN
-                            } else {
-                                let (o, d) = cam.ray(u, v, &pose);
-                                lambert(m.shading_normal(id as usize, o, d))
-                            }
-                        }
-                        _ => shade(u, v).unwrap_or(f32::NAN),
-                    };
-                }
-            });
-        }
-    });
-
-    // Pass 2: supersample pixels on a silhouette edge (any 8-neighbour
-    // differs in hit / miss), and write the result.
-    let ss = s.supersample;
-    let centre_ref = &centre;
-    let is_hit = |i: isize, j: isize| -> bool {
-        if i < 0 || j < 0 || i >= bw as isize || j >= bh as isize {
-            return false;
-        }
-        !centre_ref[j as usize * bw + i as usize].is_nan()
-    };
-    let mut out = vec![bg; bw * bh];
-    let chunks: Vec<_> = out.chunks_mut(rows_per * bw).enumerate().collect();
-    let next = std::sync::Mutex::new(chunks.into_iter());
-    std::thread::scope(|sc| {
-        for _ in 0..threads {
-            sc.spawn(|| loop {
-                let job = match next.lock() {
-                    Ok(mut it) => it.next(),
-                    Err(_) => None,
-                };
-                let Some((ci, chunk)) = job else { break };
-                for (k, px) in chunk.iter_mut().enumerate() {
-                    let jj = ci * rows_per + k / bw;
-                    let ii = k % bw;
-                    let c = centre_ref[jj * bw + ii];
-                    let here = !c.is_nan();
-                    let mut edge = false;
-                    if ss > 1 {
-                        'n: for dj in -1..=1isize {
-                            for di in -1..=1isize {
-                                if is_hit(ii as isize + di, jj as isize + dj) != here {
-                                    edge = true;
-                                    break 'n;
-                                }
-                            }
-                        }
-                    }
-                    if edge {
-                        let (i, j) = ((x0 + ii) as f64, (y0 + jj) as f64);
-                        let mut sum = 0.0f64;
-                        for b in 0..ss {
-                            for a in 0..ss {
-                                let u = i + (a as f64 + 0.5) / ss as f64;
-                                let v = j + (b as f64 + 0.5) / ss as f64;
-                                sum += shade(u, v).unwrap_or(bg) as f64;
-                            }
-                        }
-                        *px = (sum / (ss * ss) as f64) as f32;
-                    } else if here {
-                        *px = c;
-                    }
-                }
-            });
-        }
-    });
-    for jj in 0..bh {
-        let row = (y0 + jj) * w;
-        img[row + x0..row + x1].copy_from_slice(&out[jj * bw..(jj + 1) * bw]);
-    }
-    if s.blur_sigma_px > 0.0 {
-        // Outside the box the photo is flat background, which blurring leaves
-        // unchanged: blur only the box grown by the kernel radius (edges
-        // clamp, like the whole-image blur).
-        let r = (3.0 * s.blur_sigma_px).ceil() as usize + 1;
-        let (bx0, bx1) = (x0.saturating_sub(r), (x1 + r).min(w));
-        let (by0, by1) = (y0.saturating_sub(r), (y1 + r).min(h));
-        let (rw, rh) = (bx1 - bx0, by1 - by0);
-        let mut sub = vec![0.0f32; rw * rh];
-        for j in 0..rh {
-            sub[j * rw..(j + 1) * rw].copy_from_slice(&img[(by0 + j) * w + bx0..(by0 + j) * w + bx1]);
-        }
-        gaussian_blur(&mut sub, rw, rh, s.blur_sigma_px);
-        for j in 0..rh {
-            img[(by0 + j) * w + bx0..(by0 + j) * w + bx1].copy_from_slice(&sub[j * rw..(j + 1) * rw]);
-        }
-    }
-    img
-}
-
-/// Render one photo (grey, 8 bit): shading, blur, then seeded sensor noise.
-/// The noise of row j depends only on (seed, view, j), so the photo is the
-/// same whatever the thread count.
-pub fn render_view(solid: &Solid, s: &RenderSettings, view: usize) -> Grey {
-    let img = render_view_f32(solid, s, view);
-    let data = finish(&img, s, view, None);
-    Grey { width: s.camera.width, height: s.camera.height, data }
 }
 
 /// An 8-bit RGB photo, row-major, `data[(y * width + x) * 3 + c]`.
@@ -560,67 +634,10 @@ pub mod tint {
     pub const SKIN: [f64; 3] = [1.0, 0.80, 0.68];
 }
 
-/// Render one colour photo: the grey rendering's surface tinted per channel
-/// (`tint`, 0..1 each) over a neutral background, with independent seeded
-/// noise per channel. Its BT.601 grey is the grey photo scaled by the luma
-/// of the tint, plus noise.
-pub fn render_view_rgb(solid: &Solid, s: &RenderSettings, view: usize, tint: [f64; 3]) -> Rgb {
-    let img = render_view_f32(solid, s, view);
-    let t = [tint[0] as f32, tint[1] as f32, tint[2] as f32];
-    let data = finish(&img, s, view, Some(t));
-    Rgb { width: s.camera.width, height: s.camera.height, data }
-}
-
-/// Tint (optional), noise and quantise, in parallel over row bands.
-fn finish(img: &[f32], s: &RenderSettings, view: usize, tint: Option<[f32; 3]>) -> Vec<u8> {
-    let (w, h) = (s.camera.width, s.camera.height);
-    let ch = if tint.is_some() { 3 } else { 1 };
-    let tint = tint.unwrap_or([1.0; 3]);
-    let mut data = vec![0u8; w * h * ch];
-    let table = gauss_table();
-    let sigma = s.noise_sigma as f32;
-    let bg = s.background as f32;
-    let threads = if s.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { s.threads }
-        .clamp(1, 64);
-    let rows_per = h.div_ceil(threads).max(1);
-    std::thread::scope(|sc| {
-        for (ci, chunk) in data.chunks_mut(rows_per * w * ch).enumerate() {
-            sc.spawn(move || {
-                for (k, row) in chunk.chunks_mut(w * ch).enumerate() {
-                    let j = ci * rows_per + k;
-                    let src = &img[j * w..(j + 1) * w];
-                    let mut rng = Rng::new(
-                        s.seed
-                            ^ (view as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-                            ^ (j as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F),
-                    );
-                    let mut bits = 0u64;
-                    for (q, px) in row.iter_mut().enumerate() {
-                        let (i, c) = (q / ch, q % ch);
-                        let v = if ch == 1 { src[i] } else { bg + (src[i] - bg) * tint[c] };
-                        let n = if sigma > 0.0 {
-                            if q % 4 == 0 {
-                                bits = rng.next_u64();
-                            }
-                            let n = table[(bits & 0xFFFF) as usize];
-                            bits >>= 16;
-                            sigma * n
-                        } else {
-                            0.0
-                        };
-                        *px = (v + n).round().clamp(0.0, 255.0) as u8;
-                    }
-                }
-            });
-        }
-    });
-    data
-}
-
 /// Standard normal quantiles at (i + 0.5) / 65536: a 16-bit random index
 /// gives a Gaussian sample (tails cut at 4.3 sigma), much faster than
 /// Box-Muller for 12-megapixel photos.
-fn gauss_table() -> &'static [f32] {
+pub(crate) fn gauss_table() -> &'static [f32] {
     static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| (0..65536).map(|i| inverse_normal_cdf((i as f64 + 0.5) / 65536.0) as f32).collect())
 }

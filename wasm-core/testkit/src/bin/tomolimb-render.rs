@@ -336,7 +336,7 @@ fn run(args: &[String]) -> Result<String, Fail> {
     let workers = if threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { threads }
         .clamp(1, 64)
         .min(s.views);
-    let mut one = s;
+    let mut one = s.clone();
     one.threads = 1;
     let start = std::time::Instant::now();
     let next = std::sync::atomic::AtomicUsize::new(0);
