@@ -42,6 +42,7 @@ pub mod shadow;
 pub mod shapes;
 pub mod solid;
 pub mod truth;
+pub mod truth_file;
 pub mod turn;
 pub mod vignette;
 
@@ -391,7 +392,7 @@ impl RenderSettings {
         if !distortion_is_one_to_one(c) {
             return Err(ReconError::parameter(
                 "lens distortion",
-                "folds the photo over itself before its corners (k1, k2 too strong for this focal length)",
+                "this distortion folds the photo over itself before its corners (too strong for this focal length)",
             ));
         }
         if self.views == 0 || self.views > 3600 {

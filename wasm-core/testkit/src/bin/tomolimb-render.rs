@@ -6,19 +6,40 @@ use recon::error::ReconError;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use testkit::encode::{
-    encode_jpeg, encode_jpeg_photo, encode_png, encode_png_photo, focal_35mm_from_px, ExifInfo, Photo,
-};
+use testkit::encode::{encode_jpeg_photo, encode_png_photo, focal_35mm_from_px, ExifInfo};
 use testkit::solid::{prepare_limb, PrepareOptions};
-use testkit::truth::{truth, Truth};
-use testkit::{render_view, render_view_rgb, tint, Cylinder, Ellipsoid, Frustum, Light, RenderSettings, Solid};
+use testkit::truth::truth;
+use testkit::truth_file::{self, SetInfo};
+use testkit::{
+    disc, render_photo, tint, turn, Backdrop, Cylinder, Disc, Ellipsoid, Exposure, Frustum, Light, RenderSettings,
+    Solid,
+};
 
 const USAGE: &str = "usage: tomolimb-render (--shape cylinder:r=50,h=300[,x=,z=] | frustum:r0=,r1=,h= | ellipsoid:rx=,ry=,rz= | --stl FILE --scale-mm 381 [--margin-mm 5] [--yaw-deg 0])
     [--views 36] [--distance-mm 750 | --orthographic] [--camera-height-mm H (default: half the solid's height)]
     [--focal-px F | --focal-35mm F35 (default 28) | --mm-per-px M (at the axis)] [--width 4000] [--height 3000]
-    [--axis-offset-mm 0] [--tilt-deg 0] [--direction ccw|cw] [--light front|side|left|right] [--ambient 0.15] [--albedo 0.8]
+    [--axis-offset-mm 0] [--tilt-deg 0] [--direction ccw|cw] [--light front|side|left|right|room] [--ambient 0.15] [--albedo 0.8]
     [--background 12] [--noise 0] [--blur 0] [--supersample 4] [--format jpg|png] [--quality 90] [--orientation 1|6|8]
-    [--colour grey|plaster|skin] [--levels-mm 20,40,...] [--seed 1] [--threads 0] --out DIR";
+    [--colour grey|plaster|skin|R,G,B] [--levels-mm 20,40,...] [--seed 1] [--threads 0] --out DIR
+
+clinic photos (each off unless given; the defaults above give the photos of before):
+  camera and lens   --pitch-deg P (looking down, e.g. 2 to 10)  --roll-deg R (e.g. within 2)
+                    --k1 K1 --k2 K2 (radial distortion, barrel when negative, e.g. --k1 -0.03)
+                    --vignette V (the corners lose V of their light, e.g. 0.25)
+  turntable turns   --step-deg S (default 360/views; 16 views at 23.5 turn 376 degrees in all)
+                    --turn-error-deg E (a hand-turned table: each view off by a seeded error within +-E, not cumulative)
+                    --angles-deg A0,A1,... (the exact angle of every view, counter-clockwise from above)
+  background        --background L | R,G,B (grey level or RGB levels 0-255 at the middle of the photo)
+                    --background-gradient G (top G/2 brighter, bottom G/2 darker, e.g. 0.3)  --cloth S (woven cloth with folds, 1 typical)
+  turntable disc    --disc-radius-mm R (draws the disc; its top is the turntable plane)  --disc-thickness-mm 15
+                    --disc-colour white|black|wood|grey|R,G,B (reflectance 0-1)  --disc-marks-deg 10 (ticks on the rim, red at 0)
+  light             --light room --light-azimuth-deg 30 (from the camera's side towards the right) --light-elevation-deg 55
+                    --light-size-deg 8 (angular size: soft shadows)  --shadows on|off (default on with a disc)
+  phone processing  --exposure E (each photo's gain within +-E, e.g. 0.1)  --white-balance W (red and blue gains within +-W, e.g. 0.03)
+
+Photos are RGB when anything has colour (model, backdrop, disc, white balance), grey otherwise. truth.json has the exact truth,
+the calibration (pitch_deg, roll_deg, k1, k2, step_deg, angles_deg, angles_rad, ...), the render settings (backdrop, disc, light,
+vignette, exposure) and per photo its file, angle, turn error and gains. Errors: one line; exit 2 for usage, 3 for unusable input.";
 
 enum Fail {
     Usage(String),
@@ -89,6 +110,26 @@ const FLAGS: &[&str] = &[
     "threads",
     "out",
     "colour",
+    "pitch-deg",
+    "roll-deg",
+    "k1",
+    "k2",
+    "vignette",
+    "step-deg",
+    "turn-error-deg",
+    "angles-deg",
+    "background-gradient",
+    "cloth",
+    "disc-radius-mm",
+    "disc-thickness-mm",
+    "disc-colour",
+    "disc-marks-deg",
+    "light-azimuth-deg",
+    "light-elevation-deg",
+    "light-size-deg",
+    "shadows",
+    "exposure",
+    "white-balance",
 ];
 
 fn parse_args(args: &[String]) -> Result<(HashMap<String, String>, bool), Fail> {
@@ -177,6 +218,66 @@ fn parse_shape(spec: &str) -> Result<Solid, Fail> {
     Ok(solid)
 }
 
+/// A comma list of numbers, or None when the flag is absent.
+fn list(map: &HashMap<String, String>, name: &str) -> Result<Option<Vec<f64>>, Fail> {
+    let Some(v) = map.get(name) else { return Ok(None) };
+    v.split(',')
+        .filter(|t| !t.trim().is_empty())
+        .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect::<Option<Vec<f64>>>()
+        .map(Some)
+        .ok_or_else(|| Fail::Usage(format!("--{name}: '{v}' is not a comma list of numbers")))
+}
+
+/// A number that must lie in [lo, hi], with the flag named when it does not.
+fn within(map: &HashMap<String, String>, name: &str, lo: f64, hi: f64, what: &str) -> Result<Option<f64>, Fail> {
+    match num(map, name)? {
+        Some(v) if !(lo..=hi).contains(&v) => Err(Fail::Usage(format!("--{name} must be between {lo} and {hi}{what}"))),
+        other => Ok(other),
+    }
+}
+
+/// Three numbers in [0, hi] ("R,G,B"); `or` names what else the flag takes.
+fn triple(name: &str, v: &str, hi: f64, or: &str) -> Result<[f64; 3], Fail> {
+    let parts: Option<Vec<f64>> =
+        v.split(',').map(|t| t.trim().parse::<f64>().ok().filter(|x| (0.0..=hi).contains(x))).collect();
+    match parts.as_deref() {
+        Some(&[r, g, b]) => Ok([r, g, b]),
+        _ => Err(Fail::Usage(format!("--{name}: '{v}' is not {or} or three numbers R,G,B between 0 and {hi}"))),
+    }
+}
+
+/// Names of RenderSettings::validate's parameters, as flags.
+fn flag_error(e: ReconError) -> Fail {
+    let ReconError::Parameter { name, problem } = &e else { return Fail::from(e) };
+    let flag = match name.as_str() {
+        "pitch" => "--pitch-deg",
+        "roll" => "--roll-deg",
+        "lens distortion" => "--k1/--k2",
+        "turn angles" => "--angles-deg",
+        "model colour" => "--colour",
+        "light size" => "--light-size-deg",
+        "background colour" => "--background",
+        "background gradient" => "--background-gradient",
+        "cloth" => "--cloth",
+        "disc radius" => "--disc-radius-mm",
+        "disc thickness" => "--disc-thickness-mm",
+        "disc colour" => "--disc-colour",
+        "disc marks" => "--disc-marks-deg",
+        "vignette" => "--vignette",
+        "exposure" => "--exposure",
+        "white balance" => "--white-balance",
+        "views" => "--views",
+        "ambient" => "--ambient",
+        "albedo" => "--albedo",
+        "supersample" => "--supersample",
+        "blur" => "--blur",
+        "noise" => "--noise",
+        _ => return Fail::from(e),
+    };
+    Fail::Usage(format!("{flag}: {problem}"))
+}
+
 fn run(args: &[String]) -> Result<String, Fail> {
     let (m, ortho) = parse_args(args)?;
     let out: PathBuf = m.get("out").map(PathBuf::from).ok_or_else(|| Fail::Usage("--out DIR is required".into()))?;
@@ -220,6 +321,9 @@ fn run(args: &[String]) -> Result<String, Fail> {
         if distance.is_some() {
             return Err(Fail::Usage("--orthographic takes no --distance-mm".into()));
         }
+        if m.contains_key("k1") || m.contains_key("k2") {
+            return Err(Fail::Usage("--k1 and --k2 need a pinhole camera (not --orthographic)".into()));
+        }
         let mpp = num(&m, "mm-per-px")?.ok_or_else(|| Fail::Usage("--orthographic needs --mm-per-px".into()))?;
         Projection::Orthographic { mm_per_px: mpp }
     } else {
@@ -244,10 +348,10 @@ fn run(args: &[String]) -> Result<String, Fail> {
         camera_height_mm: num(&m, "camera-height-mm")?.unwrap_or(bmax[1] / 2.0),
         axis_offset_mm: num(&m, "axis-offset-mm")?.unwrap_or(0.0),
         axis_tilt_rad: tilt_deg.to_radians(),
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
+        pitch_rad: within(&m, "pitch-deg", -30.0, 30.0, " degrees")?.unwrap_or(0.0).to_radians(),
+        roll_rad: within(&m, "roll-deg", -10.0, 10.0, " degrees")?.unwrap_or(0.0).to_radians(),
+        k1: within(&m, "k1", -0.5, 0.5, "")?.unwrap_or(0.0),
+        k2: within(&m, "k2", -0.5, 0.5, "")?.unwrap_or(0.0),
         principal: [width as f64 / 2.0, height as f64 / 2.0],
     };
     let mut s = RenderSettings::new(camera);
@@ -257,31 +361,127 @@ fn run(args: &[String]) -> Result<String, Fail> {
         "cw" => Direction::Cw,
         other => return Err(Fail::Usage(format!("--direction: '{other}' is not ccw or cw"))),
     };
+    s.seed = uint(&m, "seed")?.unwrap_or(1) as u64;
+    // Turn.
+    let step = num(&m, "step-deg")?;
+    let turn_error = within(&m, "turn-error-deg", 0.0, 30.0, " degrees")?;
+    let mut step_deg = None;
+    let mut angles_deg: Option<Vec<f64>> = None;
+    if let Some(angles) = list(&m, "angles-deg")? {
+        if step.is_some() || turn_error.is_some() {
+            return Err(Fail::Usage(
+                "--angles-deg gives every angle: leave out --step-deg and --turn-error-deg".into(),
+            ));
+        }
+        if angles.is_empty() {
+            return Err(Fail::Usage("--angles-deg needs at least one angle".into()));
+        }
+        if m.contains_key("views") && s.views != angles.len() {
+            return Err(Fail::Usage(format!(
+                "--angles-deg has {} angles for --views {}: give one per view",
+                angles.len(),
+                s.views
+            )));
+        }
+        s.views = angles.len();
+        s.turn = Some(turn::from_degrees(&angles));
+        angles_deg = Some(angles);
+    } else if step.is_some() || turn_error.is_some() {
+        if s.views == 0 {
+            return Err(Fail::Usage("--views must be at least 1".into()));
+        }
+        let st = step.unwrap_or(360.0 / s.views as f64);
+        if !(st > 0.0 && st <= 360.0) {
+            return Err(Fail::Usage("--step-deg must be more than 0 and at most 360 degrees".into()));
+        }
+        step_deg = Some(st);
+        let degrees = turn::hand_turned_deg(s.views, st, s.direction, turn_error.unwrap_or(0.0), s.seed);
+        s.turn = Some(turn::from_degrees(&degrees));
+        angles_deg = Some(degrees);
+    }
+    // Light.
     let light_name = m.get("light").cloned().unwrap_or_else(|| "front".into());
     s.light = match light_name.as_str() {
         "front" => Light::front(),
         "side" | "right" => Light::side(1.0),
         "left" => Light::side(-1.0),
-        other => return Err(Fail::Usage(format!("--light: '{other}' is not front, side, left or right"))),
+        "room" => Light::room(
+            num(&m, "light-azimuth-deg")?.unwrap_or(30.0),
+            within(&m, "light-elevation-deg", -90.0, 90.0, " degrees")?.unwrap_or(55.0),
+        ),
+        other => return Err(Fail::Usage(format!("--light: '{other}' is not front, side, left, right or room"))),
     };
+    if light_name != "room" {
+        for f in ["light-azimuth-deg", "light-elevation-deg"] {
+            if m.contains_key(f) {
+                return Err(Fail::Usage(format!("--{f} places a --light room (not {light_name})")));
+            }
+        }
+    }
+    if let Some(size) = within(&m, "light-size-deg", 0.0, 60.0, " degrees")? {
+        s.light.size_rad = size.to_radians();
+    }
     if let Some(v) = num(&m, "ambient")? {
         s.ambient = v;
     }
     if let Some(v) = num(&m, "albedo")? {
         s.albedo = v;
     }
-    if let Some(v) = num(&m, "background")? {
-        if !(0.0..=255.0).contains(&v) {
-            return Err(Fail::Usage("--background must be between 0 and 255".into()));
-        }
+    // Background: a grey level alone is the flat background of before.
+    let gradient = within(&m, "background-gradient", -1.0, 1.0, "")?;
+    let cloth = within(&m, "cloth", 0.0, 3.0, "")?;
+    let background = m.get("background").map(String::as_str).unwrap_or("12");
+    let rgb =
+        if background.contains(',') { Some(triple("background", background, 255.0, "a grey level")?) } else { None };
+    if rgb.is_none() {
+        let v = within(&m, "background", 0.0, 255.0, "")?.unwrap_or(12.0);
         s.background = v;
     }
+    if rgb.is_some() || gradient.is_some() || cloth.is_some() {
+        s.backdrop = Some(Backdrop {
+            colour: rgb.unwrap_or([s.background; 3]),
+            gradient: gradient.unwrap_or(0.0),
+            cloth: cloth.unwrap_or(0.0),
+        });
+    }
+    s.vignette = within(&m, "vignette", 0.0, 0.9, "")?.unwrap_or(0.0);
+    // Disc.
+    if let Some(r) = within(&m, "disc-radius-mm", 1.0, 5000.0, " mm")? {
+        let mut d = Disc::new(r);
+        if let Some(t) = within(&m, "disc-thickness-mm", 0.1, 500.0, " mm")? {
+            d.thickness_mm = t;
+        }
+        if let Some(c) = m.get("disc-colour") {
+            d.colour = match c.as_str() {
+                "white" => disc::colour::WHITE,
+                "black" => disc::colour::BLACK,
+                "wood" => disc::colour::WOOD,
+                "grey" | "gray" => disc::colour::GREY,
+                other => triple("disc-colour", other, 1.0, "white, black, wood, grey")?,
+            };
+        }
+        if let Some(k) = num(&m, "disc-marks-deg")? {
+            d.marks_deg = k;
+        }
+        s.disc = Some(d);
+    } else if let Some(f) =
+        ["disc-thickness-mm", "disc-colour", "disc-marks-deg"].into_iter().find(|f| m.contains_key(*f))
+    {
+        return Err(Fail::Usage(format!("--{f} needs --disc-radius-mm (the disc is drawn only with a radius)")));
+    }
+    s.shadows = match m.get("shadows").map(String::as_str) {
+        None | Some("on") => s.disc.is_some(),
+        Some("off") => false,
+        Some(other) => return Err(Fail::Usage(format!("--shadows: '{other}' is not on or off"))),
+    };
+    s.exposure = Exposure {
+        gain: within(&m, "exposure", 0.0, 0.5, " (a relative gain change)")?.unwrap_or(0.0),
+        white_balance: within(&m, "white-balance", 0.0, 0.3, " (a relative gain change)")?.unwrap_or(0.0),
+    };
     s.noise_sigma = num(&m, "noise")?.unwrap_or(0.0);
     s.blur_sigma_px = num(&m, "blur")?.unwrap_or(0.0);
     s.supersample = uint(&m, "supersample")?.unwrap_or(4);
-    s.seed = uint(&m, "seed")?.unwrap_or(1) as u64;
     let threads = uint(&m, "threads")?.unwrap_or(0);
-    s.validate()?;
     let format = m.get("format").cloned().unwrap_or_else(|| "jpg".into());
     if format != "jpg" && format != "png" {
         return Err(Fail::Usage(format!("--format: '{format}' is not jpg or png")));
@@ -295,28 +495,20 @@ fn run(args: &[String]) -> Result<String, Fail> {
         return Err(Fail::Usage("--orientation must be 1, 6 or 8".into()));
     }
     let colour_name = m.get("colour").cloned().unwrap_or_else(|| "grey".into());
-    let colour = match colour_name.as_str() {
-        "grey" | "gray" => None,
-        "plaster" => Some(tint::PLASTER),
-        "skin" => Some(tint::SKIN),
-        other => return Err(Fail::Usage(format!("--colour: '{other}' is not grey, plaster or skin"))),
+    s.model_colour = match colour_name.as_str() {
+        "grey" | "gray" => [1.0; 3],
+        "plaster" => tint::PLASTER,
+        "skin" => tint::SKIN,
+        other if other.contains(',') => triple("colour", other, 1.0, "grey, plaster, skin")?,
+        other => return Err(Fail::Usage(format!("--colour: '{other}' is not grey, plaster, skin or R,G,B"))),
     };
-    let levels: Vec<f64> = match m.get("levels-mm") {
-        None => {
-            // Every 20 mm up to the top.
-            (1..).map(|k| 20.0 * k as f64).take_while(|&y| y < bmax[1]).collect()
-        }
-        Some(list) => list
-            .split(',')
-            .filter(|t| !t.trim().is_empty())
-            .map(|t| t.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-            .collect::<Option<Vec<f64>>>()
-            .ok_or_else(|| Fail::Usage(format!("--levels-mm: '{list}' is not a comma list of numbers")))?,
+    s.validate().map_err(flag_error)?;
+    let levels: Vec<f64> = match list(&m, "levels-mm")? {
+        // Every 20 mm up to the top.
+        None => (1..).map(|k| 20.0 * k as f64).take_while(|&y| y < bmax[1]).collect(),
+        Some(l) => l,
     };
-    let focal_px = match projection {
-        Projection::Pinhole { focal_px, .. } => Some(focal_px),
-        _ => None,
-    };
+    let focal_px = s.camera.focal_px();
     let focal_35 = focal_px.map(|f| focal_35mm_from_px(f, width, height));
     let exif_35 = focal_35.map(|f| f.round().clamp(1.0, 65535.0) as u16);
     let info = ExifInfo { orientation: orientation as u16, focal_35mm: exif_35 };
@@ -350,23 +542,11 @@ fn run(args: &[String]) -> Result<String, Fail> {
                 if k >= one.views {
                     break;
                 }
-                let bytes = match colour {
-                    None => {
-                        let img = render_view(&solid, &one, k);
-                        if format == "jpg" {
-                            encode_jpeg(&img, quality as u8, &info)
-                        } else {
-                            encode_png(&img, &info)
-                        }
-                    }
-                    Some(t) => {
-                        let img = render_view_rgb(&solid, &one, k, t);
-                        if format == "jpg" {
-                            encode_jpeg_photo(Photo::Rgb(&img), quality as u8, &info)
-                        } else {
-                            encode_png_photo(Photo::Rgb(&img), &info)
-                        }
-                    }
+                let img = render_photo(&solid, &one, k);
+                let bytes = if format == "jpg" {
+                    encode_jpeg_photo(img.as_photo(), quality as u8, &info)
+                } else {
+                    encode_png_photo(img.as_photo(), &info)
                 };
                 let path = out.join(&names[k]);
                 let res = bytes.map_err(Fail::from).and_then(|b| {
@@ -389,21 +569,22 @@ fn run(args: &[String]) -> Result<String, Fail> {
     }
     let secs = start.elapsed().as_secs_f64();
 
-    let json = truth_json(
-        &t,
-        &s,
-        &source,
-        focal_px,
-        focal_35,
-        exif_35,
+    let json = truth_file::json(&SetInfo {
+        truth: &t,
+        settings: &s,
+        source: &source,
         tilt_deg,
-        &light_name,
-        &colour_name,
-        &format,
+        step_deg,
+        angles_deg: angles_deg.as_deref(),
+        turn_error_deg: turn_error.unwrap_or(0.0),
+        exif_focal_35mm: exif_35,
+        light: &light_name,
+        colour: &colour_name,
+        format: &format,
         quality,
         orientation,
-        &names,
-    );
+        files: &names,
+    });
     let tp = out.join("truth.json");
     std::fs::write(&tp, json).map_err(|e| Fail::Input(format!("{}: cannot be written ({e})", tp.display())))?;
     Ok(format!(
@@ -415,108 +596,4 @@ fn run(args: &[String]) -> Result<String, Fail> {
         t.volume_ml,
         t.levels.len()
     ))
-}
-
-fn jnum(x: f64) -> String {
-    if x.is_finite() {
-        let s = format!("{x:.6}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        if s == "-0" {
-            "0".into()
-        } else {
-            s.to_string()
-        }
-    } else {
-        "null".into()
-    }
-}
-
-fn jstr(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            c if (c as u32) < 0x20 => o.push_str(&format!("\\u{:04x}", c as u32)),
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
-
-#[allow(clippy::too_many_arguments)]
-fn truth_json(
-    t: &Truth,
-    s: &RenderSettings,
-    source: &str,
-    focal_px: Option<f64>,
-    focal_35: Option<f64>,
-    exif_35: Option<u16>,
-    tilt_deg: f64,
-    light: &str,
-    colour: &str,
-    format: &str,
-    quality: usize,
-    orientation: usize,
-    names: &[String],
-) -> String {
-    let c = &s.camera;
-    let opt = |v: Option<f64>| v.map_or("null".to_string(), jnum);
-    let levels: Vec<String> = t
-        .levels
-        .iter()
-        .map(|l| {
-            format!(
-                "    {{\"height_mm\": {}, \"circumference_mm\": {}, \"area_mm2\": {}, \"width_a_mm\": {}, \"width_b_mm\": {}}}",
-                jnum(l.height_mm),
-                jnum(l.circumference_mm),
-                jnum(l.area_mm2),
-                jnum(l.width_a_mm),
-                jnum(l.width_b_mm)
-            )
-        })
-        .collect();
-    let files: Vec<String> = names.iter().map(|n| jstr(n)).collect();
-    let focal_exif = exif_35.map(|f| focal_px_from_35mm(f as f64, c.width, c.height));
-    format!(
-        "{{\n  \"source\": {},\n  \"height_mm\": {},\n  \"volume_mm3\": {},\n  \"volume_ml\": {},\n  \"levels\": [\n{}\n  ],\n  \
-\"calibration\": {{\n    \"projection\": {},\n    \"distance_mm\": {},\n    \"camera_height_mm\": {},\n    \"focal_px\": {},\n    \
-\"focal_35mm\": {},\n    \"exif_focal_35mm\": {},\n    \"focal_px_from_exif\": {},\n    \"views\": {},\n    \"direction\": {},\n    \
-\"axis_offset_mm\": {},\n    \"tilt_deg\": {},\n    \"width\": {},\n    \"height\": {},\n    \"mm_per_px\": {}\n  }},\n  \
-\"render\": {{\"light\": {}, \"colour\": {}, \"ambient\": {}, \"albedo\": {}, \"background\": {}, \"noise\": {}, \"blur_px\": {}, \"supersample\": {}, \
-\"seed\": {}, \"format\": {}, \"quality\": {}, \"orientation\": {}}},\n  \"files\": [{}]\n}}\n",
-        jstr(source),
-        jnum(t.height_mm),
-        jnum(t.volume_mm3),
-        jnum(t.volume_ml),
-        levels.join(",\n"),
-        jstr(if focal_px.is_some() { "pinhole" } else { "orthographic" }),
-        opt(c.distance_mm()),
-        jnum(c.camera_height_mm),
-        opt(focal_px),
-        opt(focal_35),
-        exif_35.map_or("null".into(), |v| v.to_string()),
-        opt(focal_exif),
-        s.views,
-        jstr(s.direction.name()),
-        jnum(c.axis_offset_mm),
-        jnum(tilt_deg),
-        c.width,
-        c.height,
-        jnum(c.mm_per_px_at_axis()),
-        jstr(light),
-        jstr(colour),
-        jnum(s.ambient),
-        jnum(s.albedo),
-        jnum(s.background),
-        jnum(s.noise_sigma),
-        jnum(s.blur_sigma_px),
-        s.supersample,
-        s.seed,
-        jstr(format),
-        quality,
-        orientation,
-        files.join(", ")
-    )
 }
