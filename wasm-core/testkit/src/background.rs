@@ -8,9 +8,9 @@
 //! `gradient(v) * (1 + cloth * (folds + weave))`, `gradient(v) = 1 +
 //! gradient * (0.5 - v / H)` (lighter at the top for a positive gradient),
 //! times `colour`. Folds are a few wandering sine ridges, mostly vertical
-//! (cloth hangs), 5-35 % of the photo width apart, about +-12 % at cloth 1;
-//! the weave is a plain over-under pattern of 3.3 px threads with uneven
-//! threads, about +-5 % at cloth 1. Each term is separable in u and v, so a
+//! (cloth hangs), 4-32 % of the photo width apart, about +-15 % at cloth 1;
+//! the weave is a plain over-under pattern of 3.3 px threads, each thread
+//! a little lighter or darker than the next, about +-5 % at cloth 1. Each term is separable in u and v, so a
 //! whole photo costs a few multiply-adds per pixel.
 
 use super::Rng;
@@ -44,12 +44,13 @@ impl Backdrop {
         let mut rng = Rng::new(seed ^ 0x636C_6F74_685F_6261); // "cloth_ba"
         let (w, h) = (width as f64, height as f64);
         // Folds: sin(A(u) + B(v)) with A = kx u + phase, B = ky v + meander(v).
-        let folds: Vec<(f64, f64, f64, f64, f64, f64, f64)> = (0..7)
+        let folds: Vec<(f64, f64, f64, f64, f64, f64, f64)> = (0..9)
             .map(|_| {
-                let lambda = w * (0.05 + 0.30 * rng.uniform());
-                let angle = (rng.uniform() - 0.5) * 0.9; // within ~25 degrees of horizontal
+                let lambda = w * (0.04 + 0.28 * rng.uniform());
+                let angle = (rng.uniform() - 0.5) * 0.5; // within ~15 degrees of horizontal
                 let k = TAU / lambda;
-                let amp = 0.12 * (lambda / (0.35 * w)).sqrt() / 7f64.sqrt() * 1.6;
+                // Longer folds are deeper.
+                let amp = 0.065 * (lambda / (0.3 * w)).sqrt();
                 let meander = 0.6 + 1.2 * rng.uniform();
                 let period = h * (0.6 + 1.2 * rng.uniform());
                 (k * angle.cos(), k * angle.sin(), TAU * rng.uniform(), amp, meander, TAU / period, TAU * rng.uniform())
@@ -82,7 +83,7 @@ impl Backdrop {
                 for k in 0..folds.len() {
                     fold += folds[k].3 * (sa[k] * cb[k] + ca[k] * sb[k]);
                 }
-                let weave = 0.05 * (0.6 * sx * sy + 0.2 * col_thread + 0.2 * row_thread);
+                let weave = 0.07 * (0.4 * sx * sy + 0.3 * col_thread + 0.3 * row_thread);
                 *px = (grad * (1.0 + self.cloth * (fold + weave))).max(0.0) as f32;
             }
         }

@@ -2,10 +2,11 @@
 //! face is the turntable plane y = 0 (the model stands on it, so truth does
 //! not change) and `thickness_mm` deep, centred on the turntable axis and
 //! turning with the table (it lives in the turntable frame, so an offset or
-//! tilted axis carries it along). Optional angle marks: a dark tick on the
-//! top face at the rim and down the side band every `marks_deg`, and a
-//! wider, longer red one at 0 degrees, which faces the camera (+z) in view
-//! 0. Lit like the model (Lambert plus ambient, the same light).
+//! tilted axis carries it along). Optional angle marks: a tick on the top
+//! face at the rim and down the side band every `marks_deg` (black, or
+//! white on a dark disc), and a wider, longer red one at 0 degrees, which
+//! faces the camera (+z) in view 0. Lit like the model (Lambert plus
+//! ambient, the same light).
 
 /// A mark on the disc.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,8 +45,10 @@ pub struct Disc {
 /// Tick width and length on the top face, mm (the 0 mark is twice both).
 pub const TICK_WIDTH_MM: f64 = 2.0;
 pub const TICK_LENGTH_MM: f64 = 10.0;
-/// Reflectance of the ticks (a black marker) and of the 0 mark (red tape).
+/// Reflectance of the ticks (a black marker; white paint on a dark disc)
+/// and of the 0 mark (red tape).
 pub const TICK_COLOUR: [f64; 3] = [0.06, 0.06, 0.06];
+pub const TICK_COLOUR_ON_DARK: [f64; 3] = [0.85, 0.85, 0.85];
 pub const ZERO_COLOUR: [f64; 3] = [0.70, 0.07, 0.05];
 
 /// Common turntable colours (reflectance).
@@ -151,8 +154,19 @@ impl Disc {
     pub fn reflectance(&self, mark: Mark) -> [f64; 3] {
         match mark {
             Mark::None => self.colour,
-            Mark::Tick => TICK_COLOUR,
+            Mark::Tick => self.tick_colour(),
             Mark::Zero => ZERO_COLOUR,
+        }
+    }
+
+    /// The ticks' reflectance: black, or white on a dark disc (BT.601 luma
+    /// under 0.3), so they show.
+    pub fn tick_colour(&self) -> [f64; 3] {
+        let [r, g, b] = self.colour;
+        if 0.299 * r + 0.587 * g + 0.114 * b < 0.3 {
+            TICK_COLOUR_ON_DARK
+        } else {
+            TICK_COLOUR
         }
     }
 

@@ -38,6 +38,8 @@ pub fn visible_triangles(
         let w = frame.table_to_world(pose.rotate([p[0] as f64, p[1] as f64, p[2] as f64]));
         let q = ideal.project_world(w);
         let key = if ortho {
+            // World z falls along every ray of a camera pitched less than
+            // 90 degrees, so it orders depth (and is affine in the image).
             w[2]
         } else {
             if !(q.depth > 1e-6) {

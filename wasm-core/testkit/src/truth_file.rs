@@ -190,7 +190,7 @@ pub fn json(info: &SetInfo<'_>) -> String {
             jexact(d.marks_deg),
             jexact(disc::TICK_WIDTH_MM),
             jexact(disc::TICK_LENGTH_MM),
-            jlist(&disc::TICK_COLOUR, jexact),
+            jlist(&d.tick_colour(), jexact),
             jlist(&disc::ZERO_COLOUR, jexact),
         ),
     };

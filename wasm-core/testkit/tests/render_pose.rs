@@ -173,7 +173,8 @@ fn the_rasteriser_under_pitch_roll_and_distortion_gives_the_photo_of_one_ray_per
     a.positions.extend(b.positions);
     a.triangles.extend(b.triangles.iter().map(|t| [t[0] + off, t[1] + off, t[2] + off]));
     let solid = Solid::Mesh(MeshSolid::new(a));
-    for cam in [camera(220.0, 7.0, 1.5, 0.0), camera(220.0, 7.0, 1.5, -0.1), camera(90.0, 0.0, 0.0, 0.08)] {
+    let ortho = Camera { projection: Projection::Orthographic { mm_per_px: 1.1 }, ..camera(260.0, 12.0, 2.0, 0.0) };
+    for cam in [camera(220.0, 7.0, 1.5, 0.0), camera(220.0, 7.0, 1.5, -0.1), camera(90.0, 0.0, 0.0, 0.08), ortho] {
         let mut s = RenderSettings::new(cam);
         s.light = Light::side(-1.0);
         for view in [0, 3] {

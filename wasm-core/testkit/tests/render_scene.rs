@@ -357,3 +357,25 @@ fn the_backdrop_gradient_cloth_and_colour() {
     // A neutral backdrop keeps a grey scene one plane; a coloured one is RGB.
     assert_eq!(render_scene(&solid, &s, 0).planes.len(), 1);
 }
+
+#[test]
+fn ticks_every_ten_degrees_show_on_light_and_dark_discs() {
+    for colour in [disc::colour::WHITE, disc::colour::BLACK, disc::colour::WOOD] {
+        let d = Disc { marks_deg: 10.0, colour, ..Disc::new(150.0) };
+        let cam = camera(480, 200, 500.0, -d.thickness_mm / 2.0, 0.0);
+        let mut s = RenderSettings::new(cam);
+        s.disc = Some(d);
+        s.ambient = 1.0;
+        let solid = Solid::Cylinder(Cylinder::new(10.0, 30.0));
+        let grey = render_view_f32(&solid, &s, 0);
+        let pose = s.pose(0);
+        let row = cam.project([0.0, -d.thickness_mm / 2.0, d.radius_mm], &pose).v as usize;
+        let plain = 255.0 * (0.299 * colour[0] + 0.587 * colour[1] + 0.114 * colour[2]);
+        // Runs of the band's middle row that stand out from the disc.
+        let line = &grey[row * 480..(row + 1) * 480];
+        let marked: Vec<bool> = line.iter().map(|&v| (v as f64 - plain).abs() > 30.0).collect();
+        let runs = marked.windows(2).filter(|w| !w[0] && w[1]).count();
+        // The ticks within about +-45 degrees of the front are over a pixel wide.
+        assert!(runs >= 9, "{colour:?}: {runs} marks seen");
+    }
+}
