@@ -57,7 +57,10 @@ fn rim_rows(cam: &Camera, d: &Disc, u: f64) -> (f64, f64) {
 
 #[test]
 fn the_discs_outline_is_the_ellipse_the_camera_projects() {
-    let cam = camera(400, 300, 380.0, 330.0, 16.0);
+    // The disc sits on the turntable axis, which is off the optical axis
+    // and leaning: it goes with it.
+    let cam =
+        Camera { axis_offset_mm: 8.0, axis_tilt_rad: 0.7f64.to_radians(), ..camera(400, 300, 380.0, 330.0, 16.0) };
     let d = grey_disc();
     let s = flat(cam, d);
     // A thin model on the axis; columns clear of it show disc and wall only.
