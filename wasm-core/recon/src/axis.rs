@@ -69,24 +69,52 @@ pub(crate) fn median(v: &mut [f64]) -> f64 {
     }
 }
 
-/// Right edge of the (possibly fractional) view index `t` on row `y`,
-/// interpolated linearly between the two neighbouring views.
-fn right_at(ext: &[Vec<Option<(f64, f64)>>], t: f64, y: usize) -> Option<f64> {
-    let n = ext.len();
-    let k0 = t.floor() as usize % n;
-    let k1 = (k0 + 1) % n;
-    let w = t - t.floor();
-    let r0 = ext[k0][y]?.1;
-    if w < 1e-9 {
-        return Some(r0);
-    }
-    let r1 = ext[k1][y]?.1;
-    Some(r0 * (1.0 - w) + r1 * w)
+/// The view half a turn after each view: (k0, k1, w) such that it is view
+/// k0 turned towards view k1 by the fraction w of the way (w = 0: exactly
+/// view k0). From the views' turn angles, so a set that turns more or less
+/// than once, or unevenly, pairs the right views.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Opposite {
+    pub k0: usize,
+    pub k1: usize,
+    pub w: f64,
 }
 
-/// Estimate the axis line from the silhouettes of N views over a full turn,
-/// taken by a level camera whose principal row is `cy`.
-pub fn estimate(sils: &[Silhouette], cy: f64) -> Result<AxisEstimate> {
+/// The opposite of every view from the turn angles (radians, any sign).
+pub fn opposites(angles: &[f64]) -> Vec<Opposite> {
+    let tau = std::f64::consts::TAU;
+    let n = angles.len();
+    let mut sorted: Vec<(f64, usize)> = angles.iter().enumerate().map(|(k, a)| (a.rem_euclid(tau), k)).collect();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    (0..n)
+        .map(|k| {
+            let target = (angles[k] + std::f64::consts::PI).rem_euclid(tau);
+            // The last sorted angle at or below the target (cyclically).
+            let i = sorted.iter().rposition(|s| s.0 <= target + 1e-12).unwrap_or(n - 1);
+            let (a0, k0) = sorted[i];
+            let (a1, k1) = sorted[(i + 1) % n];
+            let span = (a1 - a0).rem_euclid(tau);
+            let into = (target - a0).rem_euclid(tau);
+            let w = if span > 1e-12 { (into / span).clamp(0.0, 1.0) } else { 0.0 };
+            Opposite { k0, k1, w }
+        })
+        .collect()
+}
+
+/// Right edge on row `y` of the view half a turn after, interpolated
+/// linearly between its two neighbouring views.
+fn right_at(ext: &[Vec<Option<(f64, f64)>>], o: Opposite, y: usize) -> Option<f64> {
+    let r0 = ext[o.k0][y]?.1;
+    if o.w < 1e-9 {
+        return Some(r0);
+    }
+    let r1 = ext[o.k1][y]?.1;
+    Some(r0 * (1.0 - o.w) + r1 * o.w)
+}
+
+/// Estimate the axis line from the silhouettes of N views at the turn
+/// `angles` (radians), taken by a level camera whose principal row is `cy`.
+pub fn estimate(sils: &[Silhouette], cy: f64, angles: &[f64]) -> Result<AxisEstimate> {
     let n = sils.len();
     if n < 2 {
         return Err(ReconError::reconstruction("at least two views are needed to find the turntable axis"));
@@ -108,13 +136,16 @@ pub fn estimate(sils: &[Silhouette], cy: f64) -> Result<AxisEstimate> {
     let span = bottom - top;
     let lo = top + span / 10;
     let hi = bottom - span / 10;
-    let half = n as f64 / 2.0;
+    if angles.len() != n {
+        return Err(ReconError::reconstruction("internal error: one turn angle is needed per view"));
+    }
+    let opp = opposites(angles);
     let mut rows = Vec::new(); // (v, median midpoint)
     for y in lo..=hi {
         let mut mids = Vec::with_capacity(n);
         for k in 0..n {
             let Some((l, _)) = ext[k][y] else { continue };
-            let Some(r) = right_at(&ext, k as f64 + half, y) else { continue };
+            let Some(r) = right_at(&ext, opp[k], y) else { continue };
             mids.push(0.5 * (l + r));
         }
         // The mean, not the median: under perspective a single pair's
@@ -156,7 +187,7 @@ pub fn estimate(sils: &[Silhouette], cy: f64) -> Result<AxisEstimate> {
     // current axis estimate, a few times.
     let (mut c, mut s) = (c, s);
     for _ in 0..3 {
-        match refine(sils, c, s, cy, lo, hi) {
+        match refine(sils, &opp, c, s, cy, lo, hi) {
             Some((dc, ds)) => {
                 c += dc;
                 s += ds;
@@ -174,7 +205,7 @@ pub fn estimate(sils: &[Silhouette], cy: f64) -> Result<AxisEstimate> {
         let (mut sum, mut cnt) = (0.0, 0usize);
         for y in (lo..=hi).step_by(2) {
             let Some((l, _)) = ext[k][y] else { continue };
-            let Some(r) = right_at(&ext, k as f64 + half, y) else { continue };
+            let Some(r) = right_at(&ext, opp[k], y) else { continue };
             let a = c + s * (y as f64 + 0.5 - cy);
             sum += (l + r - 2.0 * a).abs();
             cnt += 1;
@@ -212,12 +243,11 @@ fn edge_along(sil: &Silhouette, a: (f64, f64), n: (f64, f64), far: f64) -> Optio
 /// One refinement of the axis line (c, s): the mean over views of the
 /// mirrored edge mismatch, measured perpendicular to the line, fitted
 /// linearly along it. Returns (dc, ds).
-fn refine(sils: &[Silhouette], c: f64, s: f64, cy: f64, lo: usize, hi: usize) -> Option<(f64, f64)> {
+fn refine(sils: &[Silhouette], opp: &[Opposite], c: f64, s: f64, cy: f64, lo: usize, hi: usize) -> Option<(f64, f64)> {
     let n = sils.len();
     let norm = (1.0 + s * s).sqrt();
     let nrm = (1.0 / norm, -s / norm); // towards +u
     let far = sils.iter().map(|x| (x.w + x.h) as f64).fold(0.0, f64::max);
-    let half = n as f64 / 2.0;
     let mut pts = Vec::new();
     for y in (lo..=hi).step_by(2) {
         let v = y as f64 + 0.5;
@@ -231,16 +261,13 @@ fn refine(sils: &[Silhouette], c: f64, s: f64, cy: f64, lo: usize, hi: usize) ->
         let mut sum = 0.0;
         let mut cnt = 0usize;
         for k in 0..n {
-            let t = k as f64 + half;
-            let k0 = t.floor() as usize % n;
-            let k1 = (k0 + 1) % n;
-            let w = t - t.floor();
-            let (Some(l), Some(r0)) = (lefts[k], rights[k0]) else { continue };
-            let r = if w < 1e-9 {
+            let o = opp[k];
+            let (Some(l), Some(r0)) = (lefts[k], rights[o.k0]) else { continue };
+            let r = if o.w < 1e-9 {
                 r0
             } else {
-                match rights[k1] {
-                    Some(r1) => r0 * (1.0 - w) + r1 * w,
+                match rights[o.k1] {
+                    Some(r1) => r0 * (1.0 - o.w) + r1 * o.w,
                     None => continue,
                 }
             };

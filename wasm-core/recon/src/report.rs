@@ -76,6 +76,13 @@ pub struct Report {
     /// from above positive), in photo order, and where they came from.
     pub view_angles_deg: Vec<f64>,
     pub view_angles_source: &'static str,
+    /// One standard error of each view's angle from the silhouettes,
+    /// degrees (-1 where they could not tell); empty when not estimated.
+    pub view_angle_sigma_deg: Vec<f64>,
+    /// The turn between photos, degrees, and where it came from ("one turn"
+    /// over the photos, "given", "from the silhouettes").
+    pub step_deg: f64,
+    pub step_source: &'static str,
     pub axis: AxisReport,
     /// Working millimetres per pixel at the turntable axis.
     pub mm_per_px: f64,

@@ -31,8 +31,15 @@ use crate::silhouette::Silhouette;
 /// Smallest share of the nominal step, per view, that the step search
 /// explores around it (a 376-degree set of 16 is 4.4% off).
 const STEP_RANGE: f64 = 0.08;
+/// How much larger a view's angle error is than its tracks' residuals say
+/// (they share the view's segmentation errors); measured on rendered sets.
+const SHARED_ERROR: f64 = 10.0;
+/// The offsets are used only when they stand out of their errors: a mean
+/// square of offset / error above this (a well-turned table gives about 1).
+const SIGNIFICANT_CHI2: f64 = 3.0;
 /// The angle of a view is left at its nominal value when its standard
-/// error would exceed this, degrees.
+/// error (before the SHARED_ERROR allowance: 3.2 times this after it)
+/// would exceed this, degrees.
 const MAX_SIGMA_DEG: f64 = 0.75;
 
 /// What the silhouettes say about the turn.
@@ -47,6 +54,10 @@ pub struct TurnFit {
     pub sigma_rad: Vec<f64>,
     /// Whether each offset was determined (else kept at zero).
     pub determined: Vec<bool>,
+    /// Whether the offsets as a whole stand out of their errors (a table
+    /// turned evenly gives offsets within their errors: then even steps are
+    /// the better estimate).
+    pub significant: bool,
     /// Relative residual of the trajectory fit at the nominal step and at
     /// the chosen one (root mean square, px).
     pub residual_nominal_px: f64,
@@ -225,7 +236,8 @@ pub fn step_from_hull(
         vols.push(volume(at(i as f64))?);
     }
     let v_nominal = vols[k_max as usize];
-    let (best, _) = vols.iter().enumerate().fold((0usize, f64::NEG_INFINITY), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+    let (best, _) =
+        vols.iter().enumerate().fold((0usize, f64::NEG_INFINITY), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
     // Refine around the best of the coarse grid with a finer one.
     let centre = best as f64 - k_max as f64;
     let mut fine = Vec::new();
@@ -233,7 +245,8 @@ pub fn step_from_hull(
         let i = centre + j as f64 * 0.25;
         fine.push((i, if j == 0 { vols[best] } else { volume(at(i))? }));
     }
-    let (bj, _) = fine.iter().enumerate().fold((0usize, f64::NEG_INFINITY), |b, (i, p)| if p.1 > b.1 { (i, p.1) } else { b });
+    let (bj, _) =
+        fine.iter().enumerate().fold((0usize, f64::NEG_INFINITY), |b, (i, p)| if p.1 > b.1 { (i, p.1) } else { b });
     let mut i_best = fine[bj].0;
     if bj > 0 && bj + 1 < fine.len() {
         let (a, b, c) = (fine[bj - 1].1, fine[bj].1, fine[bj + 1].1);
@@ -301,9 +314,6 @@ pub fn estimate(sils: &[Silhouette], step_given: Option<f64>) -> Option<TurnFit>
         for i in -(k_max as i32)..=(k_max as i32) {
             let s = nominal * (1.0 + STEP_RANGE * i as f64 / k_max as f64);
             if let Some(r) = residual(&t, &at(s, &zero), m) {
-                if std::env::var("TOMOLIMB_DEBUG").is_ok() {
-                    eprintln!("step {:.3}: {r:.4}", s.to_degrees());
-                }
                 res[(i + k_max as i32) as usize] = r;
                 if r < best.0 {
                     best = (r, i);
@@ -361,10 +371,12 @@ pub fn estimate(sils: &[Silhouette], step_given: Option<f64>) -> Option<TurnFit>
             if den <= 1e-12 {
                 continue;
             }
-            // Tracks of neighbouring rows share their errors: count them as
-            // a tenth as many independent ones.
-            sigma[k] = scale / den.sqrt() * 10f64.sqrt();
-            if sigma[k].to_degrees() <= MAX_SIGMA_DEG {
+            // Neighbouring rows, and both sides of one view, share that
+            // view's segmentation errors: on rendered photos the angle
+            // errors are about ten times what independent tracks would
+            // give.
+            sigma[k] = scale / den.sqrt() * SHARED_ERROR;
+            if sigma[k].to_degrees() <= MAX_SIGMA_DEG * SHARED_ERROR / 10f64.sqrt() {
                 let d = (num / den).clamp(-0.05, 0.05);
                 angles[k] += d;
                 moved = moved.max(d.abs());
@@ -376,18 +388,28 @@ pub fn estimate(sils: &[Silhouette], step_given: Option<f64>) -> Option<TurnFit>
     }
     let mut off: Vec<f64> = (0..n).map(|k| angles[k] - k as f64 * step).collect();
     remove_slow_modes(&mut off, step);
-    let determined: Vec<bool> = sigma.iter().map(|s| s.to_degrees() <= MAX_SIGMA_DEG).collect();
+    let determined: Vec<bool> =
+        sigma.iter().map(|s| s.to_degrees() <= MAX_SIGMA_DEG * SHARED_ERROR / 10f64.sqrt()).collect();
     for k in 0..n {
         if !determined[k] {
             off[k] = 0.0;
         }
     }
     let final_res = residual(&t, &at(step, &off), m)?;
+    let (mut chi2, mut cnt) = (0.0, 0usize);
+    for k in 1..n {
+        if determined[k] {
+            chi2 += (off[k] / sigma[k]).powi(2);
+            cnt += 1;
+        }
+    }
+    let significant = cnt > 0 && chi2 / cnt as f64 > SIGNIFICANT_CHI2;
     Some(TurnFit {
         step_rad: step,
         offsets_rad: off,
         sigma_rad: sigma,
         determined,
+        significant,
         residual_nominal_px: residual_nominal,
         residual_px: final_res,
         tracks: t.edges.len(),

@@ -15,7 +15,7 @@ pub mod from_base;
 pub mod initial;
 
 use crate::axis::{self, AxisEstimate};
-use crate::camera::{Camera, Projection, Turn};
+use crate::camera::{Camera, Direction, Projection, Turn};
 use crate::error::Result;
 use crate::method::hull::{self, Bounds, Carver};
 use crate::rectify::rectify;
@@ -37,6 +37,7 @@ pub struct Calibration {
     pub axis: AxisEstimate,
     pub bounds: Bounds,
     pub turn: Turn,
+    pub turn_report: TurnReport,
     pub direction: DirectionCheck,
     /// What the base said, when it could say anything.
     pub base: Option<BasePose>,
@@ -54,6 +55,24 @@ const MAX_SPREAD_MM: f64 = 1.5;
 const MAX_PITCH_DEG: f64 = 20.0;
 /// A fitted pitch less certain than this is not used, degrees.
 const MAX_PITCH_SIGMA_DEG: f64 = 0.5;
+
+/// A step found from the hull replaces an even turn only when it differs
+/// by more than this fraction and its hull is larger by more than
+/// STEP_MIN_GAIN.
+const STEP_MIN_CHANGE: f64 = 0.004;
+const STEP_MIN_GAIN: f64 = 0.002;
+/// Views further than this from an even step are named, degrees.
+const FAR_OFF_DEG: f64 = 3.0;
+
+/// What calibration says about the turn, for the report.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TurnReport {
+    pub source: &'static str,
+    pub step_source: &'static str,
+    pub step_deg: f64,
+    /// Standard error of each view's angle, degrees (-1 where undetermined).
+    pub sigma_deg: Vec<f64>,
+}
 
 /// Pitches the base cannot tell from zero, degrees, are taken as zero.
 const PITCH_ZERO_DEG: f64 = 0.1;
@@ -83,10 +102,10 @@ enum Outcome {
 impl View {
     /// Rectify every photo's silhouette into the level equivalent of
     /// `camera` and find the turntable axis there.
-    fn new(photos: &[Silhouette], mut camera: Camera) -> Result<View> {
+    fn new(photos: &[Silhouette], mut camera: Camera, turn: &Turn) -> Result<View> {
         let mut level = camera.level_equivalent();
         let rect: Vec<Silhouette> = photos.iter().map(|s| rectify(s, &camera, &level)).collect();
-        let est = axis::estimate(&rect, level.cy())?;
+        let est = axis::estimate(&rect, level.cy(), &turn.angles_rad)?;
         est.apply(&mut level);
         // The axis is a property of the turntable, not of the camera's pose.
         camera.axis_offset_mm = level.axis_offset_mm;
@@ -120,7 +139,7 @@ impl View {
             let mut c = self.camera;
             c.camera_height_mm = fit.camera_height_mm;
             c.pitch_rad = fit.pitch_rad;
-            *self = View::new(photos, c)?;
+            *self = View::new(photos, c, turn)?;
             last = Outcome::Fitted(fit);
             if pass > first && !moved {
                 break;
@@ -140,6 +159,12 @@ pub fn calibrate(
     warnings: &mut Vec<String>,
 ) -> Result<Calibration> {
     let n = photos.len();
+    let mut report_turn = TurnReport {
+        source: "even steps",
+        step_source: if settings.step_deg.is_some() { "given" } else { "one turn" },
+        sigma_deg: Vec::new(),
+        step_deg: 0.0,
+    };
     let pinhole = matches!(camera.projection, Projection::Pinhole { .. });
     let typed_height = camera.camera_height_mm;
     let height_typed = settings.camera_height_mm.is_some();
@@ -153,12 +178,56 @@ pub fn calibrate(
             }
         }
     }
-    let step = settings.step_deg.map(f64::to_radians).unwrap_or(std::f64::consts::TAU / n.max(1) as f64);
-
-    let mut view = View::new(photos, camera)?;
+    let nominal = std::f64::consts::TAU / n.max(1) as f64;
+    let mut step = settings.step_deg.map(f64::to_radians).unwrap_or(nominal);
+    let mut view = View::new(photos, camera, &Turn::with_step(n, step, Direction::Ccw))?;
     let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&view.level, &view.bounds));
-    let check = direction::choose_direction(&view.rect, &view.level, settings, step, vox, warnings)?;
-    let turn = Turn::with_step(n, step, check.direction);
+    let coarse = (vox * 3.0).max(3.0);
+    let mut said = Vec::new();
+    let mut check = direction::choose_direction(&view.rect, &view.level, settings, step, vox, &mut said)?;
+    // A set that turns more or less than once: the step whose hull is
+    // largest, when it clearly beats an even turn.
+    if settings.step_deg.is_none() {
+        let (s, v, v0) = angles::step_from_hull(&view.rect, &view.level, check.direction, nominal, coarse)?;
+        if (s / nominal - 1.0).abs() > STEP_MIN_CHANGE && v > v0 * (1.0 + STEP_MIN_GAIN) {
+            step = s;
+            said.clear();
+            check = direction::choose_direction(&view.rect, &view.level, settings, step, vox, &mut said)?;
+            warnings.push(format!(
+                "the photos turn about {:.0} degrees in all, not 360: {:.2} degrees between photos is used instead of {:.2} (give the step if you know it)",
+                step.to_degrees() * n as f64,
+                step.to_degrees(),
+                nominal.to_degrees()
+            ));
+            report_turn.step_source = "from the silhouettes";
+        }
+    }
+    warnings.append(&mut said);
+    report_turn.step_deg = step.to_degrees();
+    // Each view's own angle (a hand-turned table is off by a degree or two).
+    let sign = check.direction.sign();
+    let mut turn = Turn::with_step(n, step, check.direction);
+    if let Some(fit) = angles::estimate(&view.rect, Some(step)) {
+        report_turn.sigma_deg =
+            fit.sigma_rad.iter().map(|s| if s.is_finite() { s.to_degrees() } else { -1.0 }).collect();
+        if fit.significant {
+            for (k, a) in turn.angles_rad.iter_mut().enumerate() {
+                *a = sign * (k as f64 * step + fit.offsets_rad[k]);
+            }
+            report_turn.source = "from the silhouettes";
+            let far: Vec<String> = (0..n)
+                .filter(|&k| fit.offsets_rad[k].to_degrees().abs() > FAR_OFF_DEG)
+                .map(|k| format!("{} ({:+.1})", photos[k].name, fit.offsets_rad[k].to_degrees()))
+                .collect();
+            if !far.is_empty() {
+                warnings.push(format!(
+                    "some photos are far off their turn (degrees from an even step): {}; check the turntable marks, or retake those photos",
+                    far.join(", ")
+                ));
+            }
+        }
+    }
+    view = View::new(photos, view.camera, &turn)?;
 
     let mut base = None;
     if pinhole {
@@ -172,7 +241,7 @@ pub fn calibrate(
         if let Outcome::Fitted(fit) = outcome.clone() {
             if fit.pitch_fitted && fit.pitch_rad.abs() < (3.0 * fit.pitch_noise_rad).max(PITCH_ZERO_DEG.to_radians()) {
                 view.camera.pitch_rad = 0.0;
-                view = View::new(photos, view.camera)?;
+                view = View::new(photos, view.camera, &turn)?;
                 outcome = view.refine(photos, &turn, false, false)?;
                 if let Outcome::Fitted(f) = &mut outcome {
                     f.pitch_sigma_rad = fit.pitch_sigma_rad;
@@ -191,7 +260,7 @@ pub fn calibrate(
                 if fit_pitch {
                     c.pitch_rad = 0.0;
                 }
-                view = View::new(photos, c)?;
+                view = View::new(photos, c, &turn)?;
                 explain_unfitted(&other, typed_height, height_typed, fit_pitch, warnings);
             }
         }
@@ -209,6 +278,7 @@ pub fn calibrate(
         axis: est,
         bounds,
         turn,
+        turn_report: report_turn,
         direction: check,
         base,
     })

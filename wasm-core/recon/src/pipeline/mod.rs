@@ -88,7 +88,10 @@ pub fn reconstruct(
         volume_ml: volume / 1000.0,
         levels: measured.levels,
         view_angles_deg: turn.degrees(),
-        view_angles_source: if settings.step_deg.is_some() { "given step" } else { "even steps over one turn" },
+        view_angles_source: cal.turn_report.source,
+        view_angle_sigma_deg: cal.turn_report.sigma_deg.clone(),
+        step_deg: cal.turn_report.step_deg,
+        step_source: cal.turn_report.step_source,
         axis: AxisReport {
             column: crate::rectify::to_photo(&camera, &cal.photo_camera, est.column, camera.cy())
                 .map_or(est.column, |p| p.0)
