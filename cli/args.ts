@@ -1,7 +1,10 @@
 // Command-line arguments: flags to settings, with one-line usage errors.
-import type { Settings } from '../web/core/types.js';
+// Every setting of the core (recon's RawSettings, by the generated
+// SETTING_KINDS) is a flag: `distance_mm` is `--distance-mm`. A setting
+// added in Rust is a flag here without editing this file.
+import { SETTING_KINDS, type Settings, type SettingKey } from '../web/core/types.js';
 
-export const USAGE = `usage: tomolimb reconstruct <photo files or one folder> --out <dir>
+const HAND_WRITTEN_USAGE = `usage: tomolimb reconstruct <photo files or one folder> --out <dir>
     [--distance-mm D] [--camera-height-mm H] [--focal-px F]
     [--reference-height-mm R] [--views N] [--direction ccw|cw|auto]
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
@@ -19,28 +22,41 @@ export interface Parsed {
   stats: boolean;
 }
 
-const NUMBER_FLAGS: Record<string, keyof Settings> = {
-  '--distance-mm': 'distance_mm',
-  '--camera-height-mm': 'camera_height_mm',
-  '--focal-px': 'focal_px',
-  '--reference-height-mm': 'reference_height_mm',
-  '--views': 'views',
-  '--voxel-mm': 'voxel_mm',
-  '--working-width': 'working_width',
-  '--working-mm-per-px': 'working_mm_per_px',
-  '--smoothing': 'smoothing',
-};
-const STRING_FLAGS: Record<string, keyof Settings> = {
-  '--direction': 'direction',
-  '--method': 'method',
-  '--threshold': 'threshold',
-  '--filter': 'filter',
-};
+const KEYS = Object.keys(SETTING_KINDS) as SettingKey[];
+
+/** The one table from the core's setting keys to the command line's flags. */
+export const SETTING_FLAGS: Record<SettingKey, string> = Object.fromEntries(KEYS.map((k) => [k, `--${k.replaceAll('_', '-')}`])) as Record<SettingKey, string>;
+const FLAG_KEYS = new Map(KEYS.map((k) => [SETTING_FLAGS[k], k]));
+
+/** A setting's key in the command line's words; other names (library arguments) as they are. */
+export function flagFor(key: string): string {
+  return SETTING_FLAGS[key as SettingKey] ?? key;
+}
+
+/** The help text: the hand-written lines, and any setting they do not mention yet. */
+export const USAGE = (() => {
+  const missing = KEYS.filter((k) => !HAND_WRITTEN_USAGE.includes(`${SETTING_FLAGS[k]} `)).map((k) => `[${SETTING_FLAGS[k]} ${SETTING_KINDS[k] === 'text' ? 'TEXT' : 'N'}]`);
+  return missing.length ? `${HAND_WRITTEN_USAGE}\n    ${missing.join(' ')}` : HAND_WRITTEN_USAGE;
+})();
 
 function parseNumber(flag: string, v: string): number {
   const n = Number(v);
   if (v.trim() === '' || !Number.isFinite(n)) throw new UsageError(`${flag}: '${v}' is not a number`);
   return n;
+}
+
+function settingValue(flag: string, key: SettingKey, value: string): number | number[] | string {
+  switch (SETTING_KINDS[key]) {
+    case 'number':
+      return parseNumber(flag, value);
+    case 'numbers': {
+      const list = value.split(',').filter((s) => s.trim() !== '').map((s) => parseNumber(flag, s));
+      if (list.length === 0) throw new UsageError(`${flag}: give numbers separated by commas`);
+      return list;
+    }
+    case 'text':
+      return value;
+  }
 }
 
 export function parseArgs(argv: string[]): Parsed {
@@ -75,18 +91,14 @@ export function parseArgs(argv: string[]): Parsed {
       continue;
     }
     if (flag === '--help') throw new UsageError('help');
+    const key = FLAG_KEYS.get(flag);
+    if (flag !== '--out' && !key) throw new UsageError(`unknown option ${flag}`);
     const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
     if (value === undefined) throw new UsageError(`${flag}: needs a value`);
-    if (flag === '--out') out = value;
-    else if (flag in NUMBER_FLAGS) settings[NUMBER_FLAGS[flag]] = parseNumber(flag, value);
-    else if (flag in STRING_FLAGS) settings[STRING_FLAGS[flag]] = value;
-    else if (flag === '--levels-mm') {
-      settings.levels_mm = value.split(',').filter((s) => s.trim() !== '').map((s) => parseNumber(flag, s));
-      if ((settings.levels_mm as number[]).length === 0) throw new UsageError(`${flag}: give heights in mm separated by commas`);
-    } else throw new UsageError(`unknown option ${flag}`);
+    if (key) settings[key] = settingValue(flag, key, value);
+    else out = value;
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
   if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
   return { inputs, out, settings: settings as Settings, quiet, progressLines, stats };
 }
-

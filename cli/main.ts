@@ -6,13 +6,15 @@
 // Exit codes: 0 done, 2 usage error, 3 unusable input, 1 internal error.
 import { readdir, readFile, stat, mkdir, writeFile, rename, rm } from 'node:fs/promises';
 import { basename, join, resolve } from 'node:path';
-import { reconstruct, type PhotoProcessor } from '../web/core/pipeline.js';
+import { availableParallelism } from 'node:os';
+import { reconstruct } from '../web/core/pipeline.js';
 import { summaryLine } from '../web/core/report.js';
 import { naturalSort, looksLikePhoto } from '../web/core/order.js';
 import { TomolimbError } from '../web/core/errors.js';
+import { WorkerPool } from '../web/core/pool.js';
 import type { PhotoInput } from '../web/core/types.js';
-import { PhotoPool } from './pool.js';
-import { parseArgs, UsageError, USAGE, type Parsed } from './args.js';
+import { nodeWorker } from './node-worker.js';
+import { flagFor, parseArgs, UsageError, USAGE, type Parsed } from './args.js';
 
 /** The photos named on the command line: files, or every photo in one folder. */
 async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
@@ -32,7 +34,8 @@ async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
       paths.push(input);
     }
   }
-  return paths.map((p) => ({ name: basename(p), path: resolve(p), load: async () => new Uint8Array(await readFile(p)) }));
+  // The workers read each photo from its path themselves.
+  return paths.map((p) => ({ name: basename(p), source: { path: resolve(p) }, load: async () => new Uint8Array(await readFile(p)) }));
 }
 
 async function writeAtomically(dir: string, files: Record<string, Uint8Array | string>) {
@@ -70,22 +73,20 @@ export async function main(argv: string[]): Promise<number> {
   const progress = (msg: string) => {
     if (!quiet) process.stderr.write(msg);
   };
-  let pool: PhotoPool | undefined;
+  let pool: WorkerPool | undefined;
   try {
     const photos = await listPhotos(inputs);
-    pool = new PhotoPool(new URL('./photo-worker.js', import.meta.url));
-    const p = pool;
-    const processor: PhotoProcessor = {
-      concurrency: p.size,
-      prepare: (photo, plan, threshold) => p.prepareFile(photo.path!, photo.name, plan, threshold),
-    };
+    const workerUrl = new URL('./core-worker.js', import.meta.url);
+    // The init message makes each worker load its core now, while the headers are read.
+    pool = new WorkerPool(Math.max(1, Math.min(availableParallelism(), 4)), () => nodeWorker(workerUrl), { init: async () => ({ op: 'init' }) });
+    pool.warm();
     // On a terminal, one line updated in place; with --progress (for logs), a
     // line per stage. Otherwise stderr stays for warnings and errors.
     const tty = process.stderr.isTTY;
     let lastStage = '';
     const t0 = performance.now();
     const result = await reconstruct(photos, settings, {
-      processor,
+      photos: pool,
       onProgress: ({ stage, done, total }) => {
         const label = { read: 'reading headers', prepare: 'decoding and segmenting', reconstruct: 'reconstructing' }[stage];
         if (tty) {
@@ -114,13 +115,14 @@ export async function main(argv: string[]): Promise<number> {
   } catch (e) {
     if (process.stderr.isTTY) progress('\n');
     if (e instanceof TomolimbError) {
-      process.stderr.write(`tomolimb: ${e.message}\n`);
+      // The core names a setting by its key; here it is the flag.
+      process.stderr.write(`tomolimb: ${e.describe(flagFor)}\n`);
       return e.kind === 'usage' ? 2 : e.kind === 'internal' ? 1 : 3;
     }
     process.stderr.write(`tomolimb: internal error: ${(e as Error).message ?? e}\n`);
     return 1;
   } finally {
-    await pool?.close();
+    pool?.close();
   }
 }
 

@@ -13,7 +13,7 @@ const common = { bundle: true, format: 'esm', target: 'es2022', sourcemap: true,
 
 await build({ ...common, entryPoints: [join(root, 'web/core/index.ts')], outfile: join(root, 'build/lib/index.js'), platform: 'neutral', external: ['node:*'] });
 await build({ ...common, entryPoints: [join(root, 'cli/main.ts')], outfile: join(root, 'build/cli/main.js'), platform: 'node' });
-await build({ ...common, entryPoints: [join(root, 'cli/photo-worker.ts')], outfile: join(root, 'build/cli/photo-worker.js'), platform: 'node' });
+await build({ ...common, entryPoints: [join(root, 'cli/core-worker.ts')], outfile: join(root, 'build/cli/core-worker.js'), platform: 'node' });
 for (const dir of ['build/lib', 'build/cli']) {
   mkdirSync(join(root, dir), { recursive: true });
   copyFileSync(wasm, join(root, dir, 'tomolimb_bindings_bg.wasm'));

@@ -5,9 +5,12 @@ import { loadWasm } from './wasm.js';
 import { fromCore } from './errors.js';
 
 export { setWasmSource, loadWasm } from './wasm.js';
-export { TomolimbError } from './errors.js';
-export { reconstruct, localProcessor, finishLocal } from './pipeline.js';
-export type { PhotoProcessor, Progress, ReconstructOptions, Result, FinishJob, FinishResult, Stage } from './pipeline.js';
+export { TomolimbError, type ErrorKind } from './errors.js';
+export { reconstruct } from './pipeline.js';
+export type { Progress, ReconstructOptions, Result, Stage } from './pipeline.js';
+export { createCore, localCore } from './core.js';
+export { OPERATIONS, localRunner } from './operations.js';
+export type { CoreOps, OpName, OpArgs, OpResult, Runner } from './operations.js';
 export { reportCsv, summaryLine } from './report.js';
 export { naturalSort, naturalCompare, looksLikePhoto } from './order.js';
 export type * from './types.js';
@@ -46,6 +49,10 @@ export async function iradon(sinogram: NumArray, nDetectors: number, thetasDeg: 
 export async function otsuThreshold(grey: ArrayLike<number>): Promise<number> {
   const core = await loadWasm();
   const g = grey instanceof Uint8Array ? grey : Uint8Array.from(grey);
-  return core.otsuThreshold(g);
+  try {
+    return core.otsuThreshold(g);
+  } catch (e) {
+    throw fromCore(e);
+  }
 }
 

@@ -1,19 +1,28 @@
-//! wasm-bindgen layer over `recon`: typed arrays and JSON strings in, typed
-//! arrays and JSON strings out, errors as `JsError` carrying recon's
-//! one-sentence messages. No algorithm lives here.
+//! wasm-bindgen layer over `recon`: typed arrays and plain JavaScript
+//! objects in and out, errors as `CoreError` objects (kind, the setting or
+//! photo, one sentence). No algorithm lives here.
 //!
-//! The error message starts with "usage: " when the cause is a parameter
-//! (the command line exits 2), so JavaScript can tell the two apart.
+//! The objects' TypeScript types are generated from the Rust definitions
+//! into web/core/generated/ (tests/generated_types.rs checks them), and the
+//! `unchecked_*_type` attributes name them in the .d.ts wasm-bindgen writes,
+//! so every call across the boundary is typed end to end.
 
 use recon::decode::{self, DecodePlan, PhotoInfo};
+use recon::error::CoreError;
 use recon::grid::Grey;
 use recon::pipeline;
 use recon::radon::{self, Filter, Interpolation, IradonOptions};
 use recon::segment::{self, ThresholdMode};
-use recon::settings::Settings;
+use recon::settings::{RawSettings, Settings};
 use recon::silhouette::{self, Silhouette, SilhouetteMeta};
 use recon::ReconError;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use ts_rs::TS;
 use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"import type { DecodePlan, Outlines, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
 
 #[wasm_bindgen]
 extern "C" {
@@ -21,32 +30,94 @@ extern "C" {
     fn now() -> f64;
 }
 
-fn js_err(e: ReconError) -> JsError {
-    if e.is_usage() {
-        JsError::new(&format!("usage: {e}"))
-    } else {
-        JsError::new(&e.to_string())
-    }
+/// Null for None and plain objects for maps, as JSON would give.
+const JSON_LIKE: serde_wasm_bindgen::Serializer = serde_wasm_bindgen::Serializer::json_compatible();
+
+/// The error value JavaScript receives (thrown by the generated glue).
+fn thrown(e: &CoreError) -> JsValue {
+    e.serialize(&JSON_LIKE).unwrap_or_else(|_| JsValue::from_str(&e.message))
 }
 
-fn json_err(what: &str, e: serde_json::Error) -> JsError {
-    JsError::new(&format!("internal error: {what} is not valid JSON ({e})"))
+fn fail(e: ReconError) -> JsValue {
+    thrown(&CoreError::from(&e))
+}
+
+fn to_js<T: Serialize>(v: &T, what: &str) -> Result<JsValue, JsValue> {
+    v.serialize(&JSON_LIKE)
+        .map_err(|e| thrown(&CoreError::internal(format!("the {what} could not be passed to JavaScript ({e})"))))
+}
+
+/// Values the TypeScript side made itself: a bad one is a bug, not user input.
+fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| thrown(&CoreError::internal(format!("the {what} is not valid ({e})"))))
+}
+
+/// Settings come from the user (or a library caller): a bad one is a usage error.
+/// Through serde_json's value, since serde-wasm-bindgen reads only a struct's
+/// own fields and would let a misspelt setting pass unnoticed.
+fn settings_from_js(v: JsValue) -> Result<Settings, JsValue> {
+    let invalid = |e: &dyn std::fmt::Display| {
+        thrown(&CoreError {
+            kind: recon::error::ErrorKind::Usage,
+            setting: None,
+            photo: None,
+            message: format!("the settings are not valid ({e})"),
+        })
+    };
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| invalid(&e))?;
+    let raw: RawSettings = serde_json::from_value(value).map_err(|e| invalid(&e))?;
+    Settings::from_raw(raw).map_err(fail)
+}
+
+/// The settings alone, before any photo is read.
+#[wasm_bindgen(js_name = checkSettings)]
+pub fn check_settings(#[wasm_bindgen(unchecked_param_type = "RawSettings")] settings: JsValue) -> Result<(), JsValue> {
+    settings_from_js(settings).map(|_| ())
+}
+
+/// Enough photos for a reconstruction (the core's own minimum).
+#[wasm_bindgen(js_name = checkPhotoCount)]
+pub fn check_photo_count(n: usize) -> Result<(), JsValue> {
+    pipeline::check_photo_count(n).map_err(fail)
+}
+
+/// A photo has the size of the set's first photo (from their headers).
+#[wasm_bindgen(js_name = checkSameSize)]
+pub fn check_same_size(
+    first_name: &str,
+    #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] first: JsValue,
+    name: &str,
+    #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
+) -> Result<(), JsValue> {
+    let first: PhotoInfo = from_js(first, "photo info")?;
+    let info: PhotoInfo = from_js(info, "photo info")?;
+    pipeline::check_same_size(first_name, &first, name, &info).map_err(fail)
 }
 
 /// Headers only: size after orientation, orientation, 35 mm focal length.
-#[wasm_bindgen(js_name = probePhoto)]
-pub fn probe_photo(bytes: &[u8], name: &str) -> Result<String, JsError> {
-    let info = decode::probe(bytes, name).map_err(js_err)?;
-    serde_json::to_string(&info).map_err(|e| json_err("photo info", e))
+#[wasm_bindgen(js_name = probePhoto, unchecked_return_type = "PhotoInfo")]
+pub fn probe_photo(bytes: &[u8], name: &str) -> Result<JsValue, JsValue> {
+    let info = decode::probe(bytes, name).map_err(fail)?;
+    to_js(&info, "photo info")
 }
 
-/// The working resolution for a set whose first photo has `info_json`.
-#[wasm_bindgen(js_name = planDecode)]
-pub fn plan_decode(info_json: &str, settings_json: &str) -> Result<String, JsError> {
-    let info: PhotoInfo = serde_json::from_str(info_json).map_err(|e| json_err("photo info", e))?;
-    let settings = Settings::from_json(settings_json).map_err(js_err)?;
-    let plan = decode::plan_decode(&info, &settings).map_err(js_err)?;
-    serde_json::to_string(&plan).map_err(|e| json_err("decode plan", e))
+/// Focal length in the photo's pixels from its EXIF 35 mm equivalent, if any.
+#[wasm_bindgen(js_name = exifFocalPx)]
+pub fn exif_focal_px(#[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue) -> Result<Option<f64>, JsValue> {
+    let info: PhotoInfo = from_js(info, "photo info")?;
+    Ok(info.focal_35mm.map(|f| recon::camera::focal_px_from_35mm(f, info.width, info.height)))
+}
+
+/// The working resolution for a set whose first photo has `info`.
+#[wasm_bindgen(js_name = planDecode, unchecked_return_type = "DecodePlan")]
+pub fn plan_decode(
+    #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "RawSettings")] settings: JsValue,
+) -> Result<JsValue, JsValue> {
+    let info: PhotoInfo = from_js(info, "photo info")?;
+    let settings = settings_from_js(settings)?;
+    let plan = decode::plan_decode(&info, &settings).map_err(fail)?;
+    to_js(&plan, "decode plan")
 }
 
 /// One photo, decoded, reduced, segmented: its silhouette (and optionally
@@ -60,15 +131,14 @@ pub struct PreparedPhoto {
 
 #[wasm_bindgen]
 impl PreparedPhoto {
-    /// JSON: { info, silhouette } (silhouette without its pixels).
-    #[wasm_bindgen(js_name = metaJson)]
-    pub fn meta_json(&self) -> Result<String, JsError> {
-        #[derive(serde::Serialize)]
-        struct Meta<'a> {
-            info: &'a PhotoInfo,
-            silhouette: SilhouetteMeta,
-        }
-        serde_json::to_string(&Meta { info: &self.info, silhouette: self.sil.meta() }).map_err(|e| json_err("meta", e))
+    #[wasm_bindgen(unchecked_return_type = "PhotoInfo")]
+    pub fn info(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.info, "photo info")
+    }
+    /// The silhouette without its pixels.
+    #[wasm_bindgen(unchecked_return_type = "SilhouetteMeta")]
+    pub fn silhouette(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.sil.meta(), "silhouette")
     }
     /// Cropped mask, w x h, 0/1.
     pub fn mask(&self) -> Vec<u8> {
@@ -88,14 +158,14 @@ impl PreparedPhoto {
 pub fn prepare_photo(
     bytes: &[u8],
     name: &str,
-    plan_json: &str,
+    #[wasm_bindgen(unchecked_param_type = "DecodePlan")] plan: JsValue,
     threshold: &str,
     keep_grey: bool,
-) -> Result<PreparedPhoto, JsError> {
-    let plan: DecodePlan = serde_json::from_str(plan_json).map_err(|e| json_err("decode plan", e))?;
-    let mode = ThresholdMode::parse(threshold).map_err(js_err)?;
-    let (info, grey) = decode::decode_planned(bytes, name, &plan).map_err(js_err)?;
-    let sil = silhouette::from_grey(&grey, mode, name).map_err(js_err)?;
+) -> Result<PreparedPhoto, JsValue> {
+    let plan: DecodePlan = from_js(plan, "decode plan")?;
+    let mode = ThresholdMode::parse(threshold).map_err(fail)?;
+    let (info, grey) = decode::decode_planned(bytes, name, &plan).map_err(fail)?;
+    let sil = silhouette::from_grey(&grey, mode, name).map_err(fail)?;
     Ok(PreparedPhoto { info, sil, grey: keep_grey.then_some(grey) })
 }
 
@@ -107,13 +177,13 @@ pub fn segment_grey(
     height: usize,
     name: &str,
     threshold: &str,
-) -> Result<PreparedPhotoSilhouette, JsError> {
+) -> Result<PreparedPhotoSilhouette, JsValue> {
     if width.checked_mul(height) != Some(grey.len()) {
-        return Err(JsError::new(&format!("{name}: grey image size does not match {width} x {height}")));
+        return Err(fail(ReconError::input(name, format!("grey image size does not match {width} x {height}"))));
     }
     let g = Grey { width, height, data: grey.to_vec() };
-    let mode = ThresholdMode::parse(threshold).map_err(js_err)?;
-    let sil = silhouette::from_grey(&g, mode, name).map_err(js_err)?;
+    let mode = ThresholdMode::parse(threshold).map_err(fail)?;
+    let sil = silhouette::from_grey(&g, mode, name).map_err(fail)?;
     Ok(PreparedPhotoSilhouette { sil })
 }
 
@@ -124,9 +194,9 @@ pub struct PreparedPhotoSilhouette {
 
 #[wasm_bindgen]
 impl PreparedPhotoSilhouette {
-    #[wasm_bindgen(js_name = metaJson)]
-    pub fn meta_json(&self) -> Result<String, JsError> {
-        serde_json::to_string(&self.sil.meta()).map_err(|e| json_err("meta", e))
+    #[wasm_bindgen(unchecked_return_type = "SilhouetteMeta")]
+    pub fn silhouette(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.sil.meta(), "silhouette")
     }
     pub fn mask(&self) -> Vec<u8> {
         self.sil.mask.clone()
@@ -152,22 +222,27 @@ impl Job {
 
     /// Add the silhouette of the next photo (in photo order).
     #[wasm_bindgen(js_name = addSilhouette)]
-    pub fn add_silhouette(&mut self, meta_json: &str, mask: Vec<u8>, sdf: Vec<f32>) -> Result<(), JsError> {
-        let meta: SilhouetteMeta = serde_json::from_str(meta_json).map_err(|e| json_err("silhouette", e))?;
-        self.sils.push(Silhouette::from_parts(meta, mask, sdf).map_err(js_err)?);
+    pub fn add_silhouette(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "SilhouetteMeta")] meta: JsValue,
+        mask: Vec<u8>,
+        sdf: Vec<f32>,
+    ) -> Result<(), JsValue> {
+        let meta: SilhouetteMeta = from_js(meta, "silhouette")?;
+        self.sils.push(Silhouette::from_parts(meta, mask, sdf).map_err(fail)?);
         Ok(())
     }
 
     pub fn reconstruct(
         &self,
-        info_json: &str,
-        plan_json: &str,
-        settings_json: &str,
-    ) -> Result<Reconstruction, JsError> {
-        let info: PhotoInfo = serde_json::from_str(info_json).map_err(|e| json_err("photo info", e))?;
-        let plan: DecodePlan = serde_json::from_str(plan_json).map_err(|e| json_err("decode plan", e))?;
-        let settings = Settings::from_json(settings_json).map_err(js_err)?;
-        let out = pipeline::reconstruct(&self.sils, &info, &plan, &settings, &now).map_err(js_err)?;
+        #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "DecodePlan")] plan: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "RawSettings")] settings: JsValue,
+    ) -> Result<Reconstruction, JsValue> {
+        let info: PhotoInfo = from_js(info, "photo info")?;
+        let plan: DecodePlan = from_js(plan, "decode plan")?;
+        let settings = settings_from_js(settings)?;
+        let out = pipeline::reconstruct(&self.sils, &info, &plan, &settings, &now).map_err(fail)?;
         Ok(Reconstruction { out })
     }
 }
@@ -176,6 +251,23 @@ impl Default for Job {
     fn default() -> Self {
         Job::new()
     }
+}
+
+/// Section outlines at the report's levels: per level, (x, z) points in mm.
+/// Declared for TypeScript only; the value is `pipeline::Output::outlines`.
+#[derive(TS)]
+pub struct Outlines(pub Vec<Vec<[f64; 2]>>);
+
+/// The reconstructed field's grid, for drawing its horizontal slices.
+#[derive(Serialize, TS)]
+pub struct SliceGrid {
+    pub nx: usize,
+    pub ny: usize,
+    pub nz: usize,
+    /// Node spacing, mm.
+    pub spacing: f64,
+    /// Position of node (0, 0, 0), mm.
+    pub origin: [f64; 3],
 }
 
 /// A finished reconstruction: mesh, report, outlines, slices.
@@ -194,32 +286,22 @@ impl Reconstruction {
     pub fn indices(&self) -> Vec<u32> {
         self.out.mesh.triangles.iter().flatten().copied().collect()
     }
-    #[wasm_bindgen(js_name = reportJson)]
-    pub fn report_json(&self) -> Result<String, JsError> {
-        serde_json::to_string(&self.out.report).map_err(|e| json_err("report", e))
+    #[wasm_bindgen(unchecked_return_type = "Report")]
+    pub fn report(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.out.report, "report")
     }
     /// Binary STL in millimetres.
     pub fn stl(&self) -> Vec<u8> {
         recon::stl::write_binary(&self.out.mesh, "tomolimb model, millimetres")
     }
-    /// Section outlines at the report's levels: JSON [[[x, z], ...], ...].
-    #[wasm_bindgen(js_name = outlinesJson)]
-    pub fn outlines_json(&self) -> Result<String, JsError> {
-        serde_json::to_string(&self.out.outlines).map_err(|e| json_err("outlines", e))
+    #[wasm_bindgen(unchecked_return_type = "Outlines")]
+    pub fn outlines(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.out.outlines, "outlines")
     }
-    /// Number of horizontal slices of the reconstructed field.
-    #[wasm_bindgen(js_name = sliceCount)]
-    pub fn slice_count(&self) -> usize {
-        self.out.field.ny
-    }
-    /// JSON { nx, nz, spacing, origin } of the slice grid.
-    #[wasm_bindgen(js_name = sliceGridJson)]
-    pub fn slice_grid_json(&self) -> String {
+    #[wasm_bindgen(js_name = sliceGrid, unchecked_return_type = "SliceGrid")]
+    pub fn slice_grid(&self) -> Result<JsValue, JsValue> {
         let f = &self.out.field;
-        format!(
-            "{{\"nx\":{},\"ny\":{},\"nz\":{},\"spacing\":{},\"origin\":[{},{},{}]}}",
-            f.nx, f.ny, f.nz, f.spacing, f.origin[0], f.origin[1], f.origin[2]
-        )
+        to_js(&SliceGrid { nx: f.nx, ny: f.ny, nz: f.nz, spacing: f.spacing, origin: f.origin }, "slice grid")
     }
     /// Slice iy of the field (nx x nz, row = z index), mm, positive inside.
     pub fn slice(&self, iy: usize) -> Vec<f32> {
@@ -236,9 +318,9 @@ impl Reconstruction {
     }
 }
 
-fn thetas_ok(thetas: &[f64]) -> Result<(), JsError> {
+fn thetas_ok(thetas: &[f64]) -> Result<(), JsValue> {
     if thetas.iter().any(|t| !t.is_finite()) {
-        return Err(JsError::new("usage: thetas: every angle must be a finite number of degrees"));
+        return Err(fail(ReconError::parameter("thetas", "every angle must be a finite number of degrees")));
     }
     Ok(())
 }
@@ -246,9 +328,9 @@ fn thetas_ok(thetas: &[f64]) -> Result<(), JsError> {
 /// scikit-image's radon: image size x size (row-major) to a sinogram of
 /// n_det x n_angles (one row per detector).
 #[wasm_bindgen]
-pub fn radon(image: &[f64], size: usize, thetas_deg: &[f64], circle: bool) -> Result<Vec<f64>, JsError> {
+pub fn radon(image: &[f64], size: usize, thetas_deg: &[f64], circle: bool) -> Result<Vec<f64>, JsValue> {
     thetas_ok(thetas_deg)?;
-    radon::radon(image, size, thetas_deg, circle).map(|(s, _)| s).map_err(js_err)
+    radon::radon(image, size, thetas_deg, circle).map(|(s, _)| s).map_err(fail)
 }
 
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
@@ -261,15 +343,15 @@ pub fn iradon(
     interpolation: &str,
     circle: bool,
     output_size: usize,
-) -> Result<Vec<f64>, JsError> {
+) -> Result<Vec<f64>, JsValue> {
     thetas_ok(thetas_deg)?;
     let opts = IradonOptions {
-        filter: Filter::parse(filter).map_err(js_err)?,
-        interpolation: Interpolation::parse(interpolation).map_err(js_err)?,
+        filter: Filter::parse(filter).map_err(fail)?,
+        interpolation: Interpolation::parse(interpolation).map_err(fail)?,
         circle,
         output_size: (output_size > 0).then_some(output_size),
     };
-    radon::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(js_err)
+    radon::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(fail)
 }
 
 /// A stack of slices with one geometry (the thesis's 232 rows): sinograms
@@ -282,22 +364,21 @@ pub fn iradon_stack(
     n_det: usize,
     thetas_deg: &[f64],
     filter: &str,
-) -> Result<Vec<f32>, JsError> {
+) -> Result<Vec<f32>, JsValue> {
     thetas_ok(thetas_deg)?;
     let per = n_det.saturating_mul(thetas_deg.len());
     if n_slices.checked_mul(per) != Some(sinograms.len()) {
-        return Err(JsError::new(&format!(
-            "usage: sinograms: {} values do not make {n_slices} sinograms of {n_det} x {}",
-            sinograms.len(),
-            thetas_deg.len()
+        return Err(fail(ReconError::parameter(
+            "sinograms",
+            format!("{} values do not make {n_slices} sinograms of {n_det} x {}", sinograms.len(), thetas_deg.len()),
         )));
     }
-    let opts = IradonOptions { filter: Filter::parse(filter).map_err(js_err)?, ..IradonOptions::default() };
-    let mut plan = radon::FbpPlan::new(n_det, thetas_deg, &opts).map_err(js_err)?;
+    let opts = IradonOptions { filter: Filter::parse(filter).map_err(fail)?, ..IradonOptions::default() };
+    let mut plan = radon::FbpPlan::new(n_det, thetas_deg, &opts).map_err(fail)?;
     let o = plan.output_size();
     let mut out = vec![0f32; n_slices * o * o];
     for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
-        plan.reconstruct(sino, slice).map_err(js_err)?;
+        plan.reconstruct(sino, slice).map_err(fail)?;
     }
     Ok(out)
 }
@@ -311,8 +392,8 @@ pub fn otsu_threshold(grey: &[u8]) -> f64 {
 /// Read an STL (binary or ASCII) into positions + indices, for the app's
 /// viewer of the bundled sample's truth and for tests.
 #[wasm_bindgen(js_name = readStl)]
-pub fn read_stl(bytes: &[u8], name: &str) -> Result<StlMesh, JsError> {
-    let mesh = recon::stl::read(bytes, name).map_err(js_err)?;
+pub fn read_stl(bytes: &[u8], name: &str) -> Result<StlMesh, JsValue> {
+    let mesh = recon::stl::read(bytes, name).map_err(fail)?;
     let closed = recon::mesh::check_closed(&mesh).is_ok();
     let volume_ml = recon::measure::volume_mm3(&mesh) / 1000.0;
     Ok(StlMesh { mesh, closed, volume_ml })

@@ -1,10 +1,27 @@
 //! The WebAssembly boundary, run in Node by wasm-bindgen-test-runner
-//! (scripts/test.mjs): typed arrays in and out, errors as values, and one
-//! whole reconstruction through the exported API.
+//! (scripts/test.mjs): typed arrays and plain objects in and out, errors as
+//! structured values, and one whole reconstruction through the exported API.
 #![cfg(target_arch = "wasm32")]
 
+use serde::Serialize;
+use serde_json::{json, Value};
 use tomolimb_bindings::*;
+use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
+
+/// A JavaScript object, as the TypeScript side would pass it.
+fn js(v: Value) -> JsValue {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible()).expect("to js")
+}
+
+/// A value the core returned or threw, back as JSON for asserting.
+fn back(v: JsValue) -> Value {
+    serde_wasm_bindgen::from_value(v).expect("from js")
+}
+
+fn plan() -> JsValue {
+    js(json!({ "factor": 1, "exact_width": null }))
+}
 
 fn disk(size: usize, r: f64) -> Vec<f64> {
     let c = (size / 2) as f64;
@@ -52,10 +69,41 @@ fn png_of(width: u32, height: u32, f: impl Fn(u32, u32) -> u8) -> Vec<u8> {
 
 #[wasm_bindgen_test]
 fn bad_photos_are_plain_errors() {
-    assert!(probe_photo(b"not a photo", "notes.txt").is_err());
+    let e = back(probe_photo(b"not a photo", "notes.txt").expect_err("not a photo"));
+    assert_eq!(e, json!({ "kind": "input", "setting": null, "photo": "notes.txt", "message": "is not a JPEG or PNG image" }));
     let dark = png_of(64, 64, |_, _| 12);
-    let plan = r#"{"factor":1,"exact_width":null}"#;
-    assert!(prepare_photo(&dark, "dark.png", plan, "auto", false).is_err());
+    let e = back(prepare_photo(&dark, "dark.png", plan(), "auto", false).err().expect("no object"));
+    assert_eq!(e["kind"], "input");
+    assert_eq!(e["photo"], "dark.png");
+}
+
+#[wasm_bindgen_test]
+fn errors_name_the_setting_by_its_key() {
+    let e = back(check_settings(js(json!({ "distance_mm": -700 }))).expect_err("negative distance"));
+    assert_eq!(e["kind"], "usage");
+    assert_eq!(e["setting"], "distance_mm");
+    assert_eq!(e["photo"], Value::Null);
+    assert!(e["message"].as_str().expect("message").starts_with("must be a positive distance"), "{e}");
+    let e = back(check_settings(js(json!({ "colour": "red" }))).expect_err("unknown setting"));
+    assert_eq!(e["kind"], "usage");
+    assert!(e["message"].as_str().expect("message").contains("colour"), "{e}");
+    assert!(check_settings(js(json!({ "distance_mm": 700, "levels_mm": [20, 40] }))).is_ok());
+    // The photo set: too few is an input error about no single photo.
+    let e = back(check_photo_count(3).expect_err("too few"));
+    assert_eq!((e["kind"].as_str(), e["photo"].is_null(), e["setting"].is_null()), (Some("input"), true, true));
+    assert!(e["message"].as_str().expect("message").starts_with("only 3 photos were given"), "{e}");
+    assert!(check_photo_count(8).is_ok());
+    let a = js(json!({ "format": "jpeg", "width": 640, "height": 480, "orientation": 1, "focal_35mm": 28 }));
+    let b = js(json!({ "format": "jpeg", "width": 480, "height": 640, "orientation": 6, "focal_35mm": 28 }));
+    let e = back(check_same_size("a.jpg", a.clone(), "b.jpg", b).expect_err("rotated"));
+    assert_eq!(e["photo"], "b.jpg");
+    assert!(check_same_size("a.jpg", a.clone(), "c.jpg", a.clone()).is_ok());
+    // The CIPA 43.27 mm diagonal, from the core.
+    let f = exif_focal_px(a).expect("focal").expect("has EXIF");
+    assert!((f - 28.0 / 43.266_615_305_567_87 * 800.0).abs() < 1e-9, "{f}");
+    // A value the TypeScript side built wrongly is an internal error.
+    let e = back(plan_decode(js(json!({ "width": "wide" })), js(json!({}))).expect_err("bad info"));
+    assert_eq!(e["kind"], "internal");
 }
 
 #[wasm_bindgen_test]
@@ -73,17 +121,15 @@ fn a_whole_reconstruction_through_the_boundary() {
         }
     });
     let info = probe_photo(&png, "view.png").expect("probe");
-    let plan = r#"{"factor":1,"exact_width":null}"#;
     let mut job = Job::new();
     for k in 0..12 {
-        let p = prepare_photo(&png, &format!("view_{k:02}.png"), plan, "auto", false).expect("prepare");
-        let meta: serde_json::Value = serde_json::from_str(&p.meta_json().expect("meta")).expect("json");
-        job.add_silhouette(&meta["silhouette"].to_string(), p.mask(), p.sdf()).expect("add");
+        let p = prepare_photo(&png, &format!("view_{k:02}.png"), plan(), "auto", false).expect("prepare");
+        job.add_silhouette(p.silhouette().expect("meta"), p.mask(), p.sdf()).expect("add");
     }
     // 140 px tall = 140 mm: 1 mm per pixel.
-    let settings = r#"{"reference_height_mm":140,"views":12,"levels_mm":[70],"voxel_mm":1}"#;
-    let rec = job.reconstruct(&info, plan, settings).expect("reconstruct");
-    let report: serde_json::Value = serde_json::from_str(&rec.report_json().expect("report")).expect("json");
+    let settings = js(json!({ "reference_height_mm": 140, "views": 12, "levels_mm": [70], "voxel_mm": 1 }));
+    let rec = job.reconstruct(info.clone(), plan(), settings).expect("reconstruct");
+    let report = back(rec.report().expect("report"));
     let volume = report["volume_ml"].as_f64().expect("volume") * 1000.0;
     let want = 12.0 * r_px * r_px * 15f64.to_radians().tan() * 140.0;
     assert!(((volume - want) / want).abs() < 0.03, "volume {volume} vs {want}");
@@ -91,7 +137,11 @@ fn a_whole_reconstruction_through_the_boundary() {
     assert_eq!(rec.indices().len() % 3, 0);
     let stl = rec.stl();
     assert_eq!(stl.len(), 84 + 50 * (rec.indices().len() / 3));
-    // Parameter errors are marked as usage errors for the command line.
-    let bad = job.reconstruct(&info, plan, r#"{"reference_height_mm":-1}"#);
-    assert!(bad.is_err());
+    // None crosses as null, as in report.json.
+    assert_eq!(report["camera"]["distance_mm"], Value::Null);
+    let grid = back(rec.slice_grid().expect("grid"));
+    assert_eq!(rec.slice(0).len() as u64, grid["nx"].as_u64().expect("nx") * grid["nz"].as_u64().expect("nz"));
+    // Parameter errors are marked as usage errors, by the setting's key.
+    let bad = back(job.reconstruct(info, plan(), js(json!({ "reference_height_mm": -1 }))).err().expect("bad height"));
+    assert_eq!((bad["kind"].as_str(), bad["setting"].as_str()), (Some("usage"), Some("reference_height_mm")));
 }

@@ -2,9 +2,10 @@
 //! Field names are part of tomolimb's stable interface (DESIGN.md).
 
 use serde::Serialize;
+use ts_rs::TS;
 use std::collections::BTreeMap;
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct Level {
     pub height_mm: f64,
     pub circumference_mm: f64,
@@ -13,7 +14,7 @@ pub struct Level {
     pub width_b_mm: f64,
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, TS)]
 pub struct AxisReport {
     /// Axis column in the original photo's pixels, at the principal row.
     pub column: f64,
@@ -23,7 +24,7 @@ pub struct AxisReport {
     pub residual_px: f64,
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, TS)]
 pub struct CameraReport {
     pub model: &'static str,
     pub distance_mm: Option<f64>,
@@ -40,14 +41,14 @@ pub struct CameraReport {
     pub working_height: usize,
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, TS)]
 pub struct MeshReport {
     pub vertices: usize,
     pub triangles: usize,
     pub closed: bool,
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, TS)]
 pub struct Report {
     pub tomolimb: &'static str,
     pub method: &'static str,

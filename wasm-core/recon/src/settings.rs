@@ -1,10 +1,12 @@
 //! What the user asks for (command-line flags, the app's form), validated
-//! into plain values with one-sentence errors naming the flag.
+//! into plain values with one-sentence errors naming the setting by its key
+//! (the `RawSettings` field name).
 
 use crate::camera::Direction;
 use crate::error::{ReconError, Result};
 use crate::segment::ThresholdMode;
 use serde::Deserialize;
+use ts_rs::TS;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
@@ -29,8 +31,9 @@ pub enum DirectionChoice {
 
 /// Raw settings as they come from JSON (the command line and the app send
 /// the same object). Every field is optional.
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
+#[ts(optional_fields)]
 pub struct RawSettings {
     pub distance_mm: Option<f64>,
     pub camera_height_mm: Option<f64>,
@@ -100,13 +103,13 @@ impl Settings {
             "cw" => DirectionChoice::Fixed(Direction::Cw),
             "auto" => DirectionChoice::Auto,
             other => {
-                return Err(ReconError::parameter("--direction", format!("must be ccw, cw or auto, not '{other}'")))
+                return Err(ReconError::parameter("direction", format!("must be ccw, cw or auto, not '{other}'")))
             }
         };
         let method = match raw.method.as_deref().unwrap_or("hull") {
             "hull" => Method::Hull,
             "fbp" => Method::Fbp,
-            other => return Err(ReconError::parameter("--method", format!("must be hull or fbp, not '{other}'"))),
+            other => return Err(ReconError::parameter("method", format!("must be hull or fbp, not '{other}'"))),
         };
         let threshold = ThresholdMode::parse(raw.threshold.as_deref().unwrap_or("auto"))?;
         let levels = match raw.levels_mm {
@@ -114,7 +117,7 @@ impl Settings {
             Some(v) => {
                 if let Some(bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
                     return Err(ReconError::parameter(
-                        "--levels-mm",
+                        "levels_mm",
                         format!("heights must be positive millimetres, not {bad}"),
                     ));
                 }
@@ -124,18 +127,18 @@ impl Settings {
         let filter = raw.filter.unwrap_or_else(|| "ramp".to_string());
         crate::radon::Filter::parse(&filter)?;
         Ok(Settings {
-            distance_mm: positive("--distance-mm", raw.distance_mm, "distance in millimetres")?,
-            camera_height_mm: positive("--camera-height-mm", raw.camera_height_mm, "height in millimetres")?,
-            focal_px: positive("--focal-px", raw.focal_px, "focal length in pixels")?,
-            reference_height_mm: positive("--reference-height-mm", raw.reference_height_mm, "height in millimetres")?,
-            views: count("--views", raw.views, 1)?,
+            distance_mm: positive("distance_mm", raw.distance_mm, "distance in millimetres")?,
+            camera_height_mm: positive("camera_height_mm", raw.camera_height_mm, "height in millimetres")?,
+            focal_px: positive("focal_px", raw.focal_px, "focal length in pixels")?,
+            reference_height_mm: positive("reference_height_mm", raw.reference_height_mm, "height in millimetres")?,
+            views: count("views", raw.views, 1)?,
             direction,
             method,
-            voxel_mm: positive("--voxel-mm", raw.voxel_mm, "size in millimetres")?,
+            voxel_mm: positive("voxel_mm", raw.voxel_mm, "size in millimetres")?,
             levels_mm: levels,
             threshold,
-            working_width: count("working width", raw.working_width, 16)?,
-            working_mm_per_px: positive("working mm per px", raw.working_mm_per_px, "size in millimetres")?
+            working_width: count("working_width", raw.working_width, 16)?,
+            working_mm_per_px: positive("working_mm_per_px", raw.working_mm_per_px, "size in millimetres")?
                 .unwrap_or(0.5),
             filter,
             smoothing: count("smoothing", raw.smoothing, 0)?.unwrap_or(2),

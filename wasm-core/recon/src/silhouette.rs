@@ -12,8 +12,8 @@ use crate::segment::{self, Segmentation, ThresholdMode};
 pub const CROP_MARGIN: usize = 12;
 
 /// Everything about a silhouette but its pixels, for crossing to
-/// JavaScript as JSON beside the typed arrays.
-#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+/// JavaScript as a plain object beside the typed arrays.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize, ts_rs::TS)]
 pub struct SilhouetteMeta {
     pub name: String,
     pub width: usize,

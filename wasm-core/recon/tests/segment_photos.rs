@@ -212,7 +212,7 @@ fn parse_threshold_mode() {
     for bad in ["256", "-1", "", "otsux", "12.5"] {
         let e = ThresholdMode::parse(bad).unwrap_err();
         assert!(e.is_usage());
-        assert!(e.to_string().starts_with("--threshold: "), "{e}");
+        assert!(e.to_string().starts_with("threshold: "), "{e}");
     }
 }
 

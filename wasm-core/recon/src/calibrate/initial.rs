@@ -46,7 +46,7 @@ pub fn initial_camera(
         Some(d) => {
             let f_full = focal_full.ok_or_else(|| {
                 ReconError::parameter(
-                    "--focal-px",
+                    "focal_px",
                     "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
                 )
             })?;
@@ -82,7 +82,7 @@ pub fn initial_camera(
         None => {
             let r = settings.reference_height_mm.ok_or_else(|| {
                 ReconError::parameter(
-                    "--distance-mm",
+                    "distance_mm",
                     "is needed (with the camera height and a focal length), or give --reference-height-mm, the measured height of the object, for the orthographic model",
                 )
             })?;

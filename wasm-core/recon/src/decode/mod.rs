@@ -22,7 +22,7 @@ use zune_jpeg::JpegDecoder;
 /// what a clinic needs; anything larger is almost certainly a mistake).
 pub const MAX_PIXELS: usize = 100_000_000;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize, ts_rs::TS)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
     Jpeg,
@@ -30,7 +30,7 @@ pub enum Format {
 }
 
 /// What the headers say about a photo, after EXIF orientation.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize, ts_rs::TS)]
 pub struct PhotoInfo {
     pub format: Format,
     /// Size after orientation, full resolution.
@@ -281,7 +281,7 @@ pub fn resize_area(src: &Grey, ow: usize, oh: usize) -> Grey {
 }
 
 /// How photos are reduced to the working resolution.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize, ts_rs::TS)]
 pub struct DecodePlan {
     /// Integer box-reduction factor applied while decoding.
     pub factor: usize,

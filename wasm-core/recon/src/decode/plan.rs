@@ -25,7 +25,7 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
     if let Some(w) = settings.working_width {
         if w > info.width {
             return Err(ReconError::parameter(
-                "working width",
+                "working_width",
                 format!("{w} px is wider than the photos ({} px)", info.width),
             ));
         }
@@ -35,13 +35,13 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
     // Calibration errors now, before any photo is decoded.
     if settings.distance_mm.is_some() && focal.is_none() {
         return Err(ReconError::parameter(
-            "--focal-px",
+            "focal_px",
             "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
         ));
     }
     if settings.distance_mm.is_none() && settings.reference_height_mm.is_none() {
         return Err(ReconError::parameter(
-            "--distance-mm",
+            "distance_mm",
             "is needed (with the camera height and a focal length), or give --reference-height-mm, the measured height of the object, for the orthographic model",
         ));
     }

@@ -270,7 +270,7 @@ pub fn bounds(sils: &[Silhouette], camera: &Camera) -> Result<Bounds> {
 pub fn carve(sils: &[Silhouette], camera: &Camera, direction: Direction, opts: &HullOptions) -> Result<Field> {
     let vox = opts.voxel_mm;
     if !(vox > 0.0) {
-        return Err(ReconError::parameter("--voxel-mm", "must be a positive number of millimetres"));
+        return Err(ReconError::parameter("voxel_mm", "must be a positive number of millimetres"));
     }
     let b = bounds(sils, camera)?;
     let r = b.radius_mm + 2.0 * vox;
@@ -279,7 +279,7 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, direction: Direction, opts: &
     let nodes = n_xz.saturating_mul(n_xz).saturating_mul(ny);
     if nodes > 120_000_000 {
         return Err(ReconError::parameter(
-            "--voxel-mm",
+            "voxel_mm",
             format!("{vox} mm makes a grid of {nodes} nodes, too many for this device; use a larger voxel"),
         ));
     }

@@ -1,6 +1,7 @@
 //! Checks on the set of silhouettes before any geometry: enough photos, the
 //! count the user said, one size, nothing cut off by the frame.
 
+use crate::decode::PhotoInfo;
 use crate::error::{ReconError, Result};
 use crate::settings::Settings;
 use crate::silhouette::Silhouette;
@@ -22,20 +23,41 @@ fn touching(s: &Silhouette) -> (bool, bool, bool, bool) {
     )
 }
 
-pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec<String>) -> Result<()> {
-    if sils.is_empty() {
-        return Err(ReconError::reconstruction("no photos were given"));
+/// Enough photos for a hull: checked again here, and first by the app and
+/// the command line before any photo is read.
+pub fn check_photo_count(n: usize) -> Result<()> {
+    if n == 0 {
+        return Err(ReconError::photos("no photos were given"));
     }
-    if sils.len() < MIN_VIEWS {
-        return Err(ReconError::reconstruction(format!(
-            "only {} photos were given; tomolimb needs at least {MIN_VIEWS} views of a full turn (36 at 10 degree steps is best)",
-            sils.len()
+    if n < MIN_VIEWS {
+        return Err(ReconError::photos(format!(
+            "only {n} photos were given; tomolimb needs at least {MIN_VIEWS} views of a full turn (36 at 10 degree steps is best)"
         )));
     }
+    Ok(())
+}
+
+/// Every photo of a set has the first one's size (from the headers, before
+/// anything is decoded).
+pub fn check_same_size(first_name: &str, first: &PhotoInfo, name: &str, info: &PhotoInfo) -> Result<()> {
+    if (info.width, info.height) != (first.width, first.height) {
+        return Err(ReconError::input(
+            name,
+            format!(
+                "is {} x {} pixels, unlike the first photo {first_name} ({} x {}); all photos must be the same size and orientation",
+                info.width, info.height, first.width, first.height
+            ),
+        ));
+    }
+    Ok(())
+}
+
+pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec<String>) -> Result<()> {
+    check_photo_count(sils.len())?;
     if let Some(v) = settings.views {
         if v != sils.len() {
             return Err(ReconError::parameter(
-                "--views",
+                "views",
                 format!("says {v} views but {} photos were given", sils.len()),
             ));
         }

@@ -9,7 +9,7 @@
 
 mod inputs;
 
-pub use inputs::{ACCURATE_VIEWS, MIN_VIEWS};
+pub use inputs::{check_photo_count, check_same_size, ACCURATE_VIEWS, MIN_VIEWS};
 
 use crate::axis;
 use crate::calibrate::{camera_height, direction, initial};

@@ -63,7 +63,7 @@ impl ThresholdMode {
             "auto" => Ok(ThresholdMode::Auto),
             _ => t.parse::<u8>().map(ThresholdMode::Fixed).map_err(|_| {
                 ReconError::parameter(
-                    "--threshold",
+                    "threshold",
                     format!("expected otsu, auto or a grey level from 0 to 255, got \"{s}\""),
                 )
             }),

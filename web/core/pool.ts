@@ -1,11 +1,14 @@
-// The page's side of the core workers: request/reply with ids and
-// transferred buffers, a worker replaced when it crashes, and a small pool
-// whose Cancel terminates the workers (the only way to stop a WebAssembly
-// call that is running).
-import { TomolimbError } from '../core/errors.js';
+// The caller's side of the core workers, for the browser's Web Workers and
+// Node's worker_threads alike (each behind a WorkerLike adapter):
+// request/reply with ids and transferred buffers, a worker replaced when it
+// crashes (only the work it was doing fails, with a plain message), and a
+// pool whose cancelAll terminates the workers (the only way to stop a
+// WebAssembly call that is running).
+import { TomolimbError } from './errors.js';
+import { OPERATIONS, type OpArgs, type OpName, type OpResult, type Runner } from './operations.js';
 import type { Reply, Request } from './protocol.js';
 
-/** What the bridge needs of a Worker (tests give a fake). */
+/** What the bridge needs of a worker (Worker, a worker_threads adapter, or a test fake). */
 export interface WorkerLike {
   postMessage(message: unknown, transfer?: Transferable[]): void;
   terminate(): void;
@@ -15,32 +18,36 @@ export interface WorkerLike {
 }
 
 interface Pending {
-  resolve: (v: Record<string, unknown>) => void;
+  resolve: (v: unknown) => void;
   reject: (e: Error) => void;
   what: string;
 }
 
 export interface BridgeOptions {
-  /** Sent first to every new worker (the compiled core). */
-  init?: () => Promise<Request>;
+  /** Sent first to every new worker (the page's compiled core). */
+  init?: () => Promise<Request & { op: 'init' }>;
   /** Told when a worker crashed and was replaced. */
   onCrash?: (message: string) => void;
 }
 
-export class WorkerBridge {
+/** One worker, started on first use and started again after a crash. */
+export class WorkerBridge implements Runner {
   private worker: WorkerLike | null = null;
+  private starting: Promise<WorkerLike> | null = null;
   private pending = new Map<number, Pending>();
   private nextId = 1;
   /** How many workers this bridge has started (tests). */
   started = 0;
+  readonly concurrency = 1;
 
-  constructor(private factory: () => WorkerLike, private opts: BridgeOptions = {}) {}
+  constructor(
+    private factory: () => WorkerLike,
+    private opts: BridgeOptions = {},
+  ) {}
 
   get busy(): boolean {
     return this.pending.size > 0;
   }
-
-  private starting: Promise<WorkerLike> | null = null;
 
   /** Warm up: start the worker (and its core) before the first request. */
   warm() {
@@ -73,16 +80,16 @@ export class WorkerBridge {
   private onReply(w: WorkerLike, r: Reply) {
     if (w !== this.worker) return;
     if (r.id === 0) {
-      if (!r.ok) this.crashed(w, r.message);
+      if (!r.ok) this.crashed(w, r.error.problem);
       return;
     }
     const p = this.pending.get(r.id);
     if (!p) return;
     this.pending.delete(r.id);
-    if (r.ok) p.resolve(r);
+    if (r.ok) p.resolve(r.value);
     else {
-      p.reject(new TomolimbError(r.kind, r.message));
-      if (r.fatal) this.replace(w);
+      p.reject(TomolimbError.fromWire(r.error));
+      if (r.error.fatal) this.replace(w);
     }
   }
 
@@ -104,13 +111,13 @@ export class WorkerBridge {
     this.opts.onCrash?.(text);
   }
 
-  /** Send one request; resolves with the reply's fields. */
-  async request<T = Record<string, unknown>>(msg: Request, transfer: Transferable[] = [], what = ''): Promise<T> {
+  /** Send one message; resolves with the reply's value. */
+  async send(msg: Request, transfer: Transferable[] = [], what = ''): Promise<unknown> {
     const w = await this.ensure();
     if (w !== this.worker) throw new TomolimbError('cancelled', 'cancelled');
     const id = this.nextId++;
-    return new Promise<T>((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (v: Record<string, unknown>) => void, reject, what });
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject, what });
       try {
         w.postMessage({ ...msg, id }, transfer);
       } catch (e) {
@@ -118,6 +125,12 @@ export class WorkerBridge {
         reject(new TomolimbError('internal', `could not pass the work to a processing thread (${(e as Error).message})`));
       }
     });
+  }
+
+  /** Run one operation in the worker; `what` names it in a crash message. */
+  call<K extends OpName>(op: K, args: OpArgs<K>, what = ''): Promise<OpResult<K>> {
+    const transfer = OPERATIONS[op].args?.(args) ?? [];
+    return this.send({ op, args }, transfer, what) as Promise<OpResult<K>>;
   }
 
   /** Stop the worker now; pending requests fail as cancelled. */
@@ -130,8 +143,8 @@ export class WorkerBridge {
   }
 }
 
-/** A few bridges; each request goes to the next free one. */
-export class WorkerPool {
+/** A few bridges; each operation goes to the next free one. */
+export class WorkerPool implements Runner {
   readonly bridges: WorkerBridge[];
   private idle: WorkerBridge[];
   private waiting: { resolve: (b: WorkerBridge) => void; reject: (e: Error) => void }[] = [];
@@ -142,6 +155,10 @@ export class WorkerPool {
   }
 
   get size() {
+    return this.bridges.length;
+  }
+
+  get concurrency() {
     return this.bridges.length;
   }
 
@@ -157,13 +174,22 @@ export class WorkerPool {
     else this.idle.push(b);
   }
 
-  async run<T = Record<string, unknown>>(msg: Request, transfer: Transferable[] = [], what = ''): Promise<T> {
+  private async on<T>(f: (b: WorkerBridge) => Promise<T>): Promise<T> {
     const b = await this.acquire();
     try {
-      return await b.request<T>(msg, transfer, what);
+      return await f(b);
     } finally {
       this.release(b);
     }
+  }
+
+  call<K extends OpName>(op: K, args: OpArgs<K>, what = ''): Promise<OpResult<K>> {
+    return this.on((b) => b.call(op, args, what));
+  }
+
+  /** For tests: crash the next free worker. */
+  crash(): Promise<unknown> {
+    return this.on((b) => b.send({ op: 'crash' }));
   }
 
   warm() {
@@ -174,5 +200,10 @@ export class WorkerPool {
   cancelAll() {
     for (const w of this.waiting.splice(0)) w.reject(new TomolimbError('cancelled', 'cancelled'));
     for (const b of this.bridges) b.terminate();
+  }
+
+  /** Stop every worker for good (the command line, when done). */
+  close() {
+    this.cancelAll();
   }
 }

@@ -1,0 +1,151 @@
+// The core's operations (operations.ts), implemented once against the
+// WebAssembly bindings. Every thread that runs the core runs this: the
+// app's workers, the command line's workers, and the library in-process.
+import { loadWasm, type Bindings } from './wasm.js';
+import { fromCore, TomolimbError } from './errors.js';
+import type { CoreOps } from './operations.js';
+import type { PhotoSource } from './types.js';
+import type { Reconstruction } from '../../wasm-core/pkg/tomolimb_bindings.js';
+
+/** Run a call into the core, turning what it throws into a TomolimbError. */
+function guard<T>(f: () => T): T {
+  try {
+    return f();
+  } catch (e) {
+    throw fromCore(e);
+  }
+}
+
+/** A photo's bytes from wherever it is. */
+export async function readPhoto(photo: PhotoSource, name: string): Promise<Uint8Array> {
+  if (photo instanceof Uint8Array) return photo;
+  try {
+    if ('path' in photo) {
+      const { readFile } = await import('node:fs/promises');
+      return new Uint8Array(await readFile(photo.path));
+    }
+    return new Uint8Array(await photo.arrayBuffer());
+  } catch (e) {
+    throw new TomolimbError('input', `cannot be read (${(e as Error).message})`, { photo: name });
+  }
+}
+
+/** Per-vertex normals (area-weighted), for the 3D view. */
+export function vertexNormals(pos: Float32Array, idx: Uint32Array): Float32Array {
+  const n = new Float32Array(pos.length);
+  for (let t = 0; t < idx.length; t += 3) {
+    const a = idx[t] * 3, b = idx[t + 1] * 3, c = idx[t + 2] * 3;
+    const ux = pos[b] - pos[a], uy = pos[b + 1] - pos[a + 1], uz = pos[b + 2] - pos[a + 2];
+    const vx = pos[c] - pos[a], vy = pos[c + 1] - pos[a + 1], vz = pos[c + 2] - pos[a + 2];
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    for (const k of [a, b, c]) {
+      n[k] += nx;
+      n[k + 1] += ny;
+      n[k + 2] += nz;
+    }
+  }
+  for (let i = 0; i < n.length; i += 3) {
+    const l = Math.hypot(n[i], n[i + 1], n[i + 2]) || 1;
+    n[i] /= l;
+    n[i + 1] /= l;
+    n[i + 2] /= l;
+  }
+  return n;
+}
+
+export function createCore(b: Bindings): CoreOps {
+  // The last reconstruction, when kept for its slices.
+  let kept: Reconstruction | null = null;
+  return {
+    check: ({ settings, photoCount }) =>
+      guard(() => {
+        b.checkPhotoCount(photoCount);
+        b.checkSettings(settings);
+      }),
+
+    async probe({ photo, name, first }) {
+      const bytes = await readPhoto(photo, name);
+      return guard(() => {
+        const info = b.probePhoto(bytes, name);
+        if (first) b.checkSameSize(first.name, first.info, name, info);
+        return info;
+      });
+    },
+
+    plan: ({ info, settings }) => guard(() => b.planDecode(info, settings)),
+
+    exifFocalPx: ({ info }) => guard(() => b.exifFocalPx(info) ?? null),
+
+    async prepare({ photo, name, plan, threshold, keepGrey }) {
+      const bytes = await readPhoto(photo, name);
+      const t0 = performance.now();
+      const p = guard(() => b.preparePhoto(bytes, name, plan, threshold, keepGrey));
+      try {
+        return guard(() => ({
+          info: p.info(),
+          silhouette: p.silhouette(),
+          mask: p.mask(),
+          sdf: p.sdf(),
+          grey: keepGrey ? (p.grey() ?? undefined) : undefined,
+          ms: { decode_segment: performance.now() - t0 },
+        }));
+      } finally {
+        p.free();
+      }
+    },
+
+    segment: ({ grey, width, height, name, threshold }) =>
+      guard(() => {
+        const s = b.segmentGrey(grey, width, height, name, threshold);
+        try {
+          return { silhouette: s.silhouette(), mask: s.mask() };
+        } finally {
+          s.free();
+        }
+      }),
+
+    reconstruct: ({ silhouettes, info, plan, settings, keep }) =>
+      guard(() => {
+        kept?.free();
+        kept = null;
+        const job = new b.Job();
+        try {
+          for (const s of silhouettes) job.addSilhouette(s.silhouette, s.mask, s.sdf);
+          const rec = job.reconstruct(info, plan, settings);
+          try {
+            const positions = rec.positions();
+            const indices = rec.indices();
+            return {
+              report: rec.report(),
+              stl: rec.stl(),
+              positions,
+              indices,
+              normals: vertexNormals(positions, indices),
+              outlines: rec.outlines(),
+              sliceGrid: rec.sliceGrid(),
+            };
+          } finally {
+            if (keep) kept = rec;
+            else rec.free();
+          }
+        } finally {
+          job.free();
+        }
+      }),
+
+    slice({ iy }) {
+      if (!kept) throw new TomolimbError('internal', 'no model has been built yet');
+      const rec = kept;
+      return guard(() => rec.slice(iy));
+    },
+  };
+}
+
+let here: { from: Promise<Bindings>; core: Promise<CoreOps> } | null = null;
+
+/** The operations in this realm, on its one instance of the core (a new one after `setWasmSource`). */
+export function localCore(): Promise<CoreOps> {
+  const from = loadWasm();
+  if (here?.from !== from) here = { from, core: from.then(createCore) };
+  return here.core;
+}

@@ -1,0 +1,104 @@
+// The core's operations, listed once: what each takes, what it gives, and
+// which buffers move (are transferred, not copied) between threads. One
+// implementation (core.ts) runs behind this list in the app's workers, the
+// command line's workers and in-process in the library, so the sequence of
+// core calls is written once (after Squoosh's worker bridge).
+import type { DecodePlan, Model, PhotoInfo, PhotoSource, Prepared, Settings, SilhouetteMeta } from './types.js';
+
+export interface PrepareArgs {
+  photo: PhotoSource;
+  name: string;
+  plan: DecodePlan;
+  threshold: string;
+  /** Keep the working grey image (the inspector's picture). */
+  keepGrey: boolean;
+}
+
+export interface SegmentArgs {
+  grey: Uint8Array;
+  width: number;
+  height: number;
+  name: string;
+  threshold: string;
+}
+
+export interface SilhouetteData {
+  silhouette: SilhouetteMeta;
+  mask: Uint8Array;
+  sdf: Float32Array;
+}
+
+export interface ReconstructArgs {
+  silhouettes: SilhouetteData[];
+  info: PhotoInfo;
+  plan: DecodePlan;
+  settings: Settings;
+  /** Keep the reconstruction for `slice` (the app's model worker). */
+  keep?: boolean;
+}
+
+export interface CoreOps {
+  /** The photo count and the settings, before any photo is read. */
+  check(a: { settings: Settings; photoCount: number }): void;
+  /** A photo's headers; with `first`, also that it has the first photo's size. */
+  probe(a: { photo: PhotoSource; name: string; first?: { name: string; info: PhotoInfo } }): Promise<PhotoInfo>;
+  /** The working resolution for a set whose first photo is `info`. */
+  plan(a: { info: PhotoInfo; settings: Settings }): DecodePlan;
+  /** Focal length in pixels from the photo's EXIF 35 mm equivalent, if it has one. */
+  exifFocalPx(a: { info: PhotoInfo }): number | null;
+  /** Decode, reduce and segment one photo. */
+  prepare(a: PrepareArgs): Promise<Prepared>;
+  /** Segment a working grey image again (the live threshold preview). */
+  segment(a: SegmentArgs): { silhouette: SilhouetteMeta; mask: Uint8Array };
+  /** Silhouettes to a measured model. */
+  reconstruct(a: ReconstructArgs): Model;
+  /** Horizontal slice `iy` of the kept reconstruction's field (nx x nz). */
+  slice(a: { iy: number }): Float32Array;
+}
+
+export type OpName = keyof CoreOps;
+export type OpArgs<K extends OpName> = Parameters<CoreOps[K]>[0];
+export type OpResult<K extends OpName> = Awaited<ReturnType<CoreOps[K]>>;
+
+interface Moves<K extends OpName> {
+  /** Buffers of the arguments handed over to the worker. */
+  args?: (a: OpArgs<K>) => Transferable[];
+  /** Buffers of the result handed back. */
+  result?: (r: OpResult<K>) => Transferable[];
+}
+
+const buffer = (a: ArrayBufferView) => a.buffer as ArrayBuffer;
+
+export const OPERATIONS: { [K in OpName]: Moves<K> } = {
+  check: {},
+  probe: {},
+  plan: {},
+  exifFocalPx: {},
+  prepare: {
+    args: (a) => (a.photo instanceof Uint8Array ? [buffer(a.photo)] : []),
+    result: (r) => [buffer(r.mask), buffer(r.sdf), ...(r.grey ? [buffer(r.grey)] : [])],
+  },
+  // The grey image stays with the caller: the inspector keeps it for the next cut.
+  segment: { result: (r) => [buffer(r.mask)] },
+  // The masks stay (the inspector draws them); the distance maps move.
+  reconstruct: {
+    args: (a) => a.silhouettes.map((s) => buffer(s.sdf)),
+    result: (r) => [buffer(r.stl), buffer(r.positions), buffer(r.indices), buffer(r.normals)],
+  },
+  slice: { result: (r) => [buffer(r)] },
+};
+
+/** Runs operations somewhere: in this realm, or in a worker or a pool of them. */
+export interface Runner {
+  call<K extends OpName>(op: K, args: OpArgs<K>, what?: string): Promise<OpResult<K>>;
+  /** How many operations it runs at once. */
+  readonly concurrency: number;
+}
+
+/** Operations in this realm, one at a time. */
+export function localRunner(core: CoreOps): Runner {
+  return {
+    concurrency: 1,
+    call: async (op, args) => (core[op] as (a: typeof args) => unknown)(args) as never,
+  };
+}
