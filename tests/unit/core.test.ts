@@ -2,7 +2,9 @@
 import { describe, it, expect } from 'vitest';
 import { naturalSort, looksLikePhoto } from '../../web/core/order.js';
 import { reportCsv, summaryLine } from '../../web/core/report.js';
-import { parseArgs, UsageError } from '../../cli/args.js';
+import { SETTING_FLAGS, USAGE, flagFor, parseArgs, UsageError } from '../../cli/args.js';
+import { SETTING_KINDS } from '../../web/core/types.js';
+import { TomolimbError } from '../../web/core/errors.js';
 import type { Report } from '../../web/core/types.js';
 
 describe('natural order', () => {
@@ -51,5 +53,22 @@ describe('arguments', () => {
     expect(() => parseArgs(['rebuild', 'p'])).toThrow(UsageError);
     expect(() => parseArgs(['reconstruct', '--out', 'o'])).toThrow(/no photos given/);
     expect(() => parseArgs(['reconstruct', 'p', '--distance-mm'])).toThrow(/--distance-mm: needs a value/);
+  });
+});
+
+describe('flags from the core\'s settings', () => {
+  it('every setting is a flag, named by one rule, and in the help', () => {
+    for (const key of Object.keys(SETTING_KINDS)) {
+      expect(SETTING_FLAGS[key as keyof typeof SETTING_FLAGS]).toBe(`--${key.replaceAll('_', '-')}`);
+      expect(USAGE).toContain(`${SETTING_FLAGS[key as keyof typeof SETTING_FLAGS]} `);
+    }
+    expect(parseArgs(['reconstruct', 'p', '--out', 'o', '--working-mm-per-px', '0.4', '--filter', 'hann']).settings).toEqual({ working_mm_per_px: 0.4, filter: 'hann' });
+  });
+  it('a core error about a setting reads as its flag', () => {
+    const e = new TomolimbError('usage', 'must be a positive distance in millimetres, not -700', { setting: 'distance_mm' });
+    expect(e.message).toBe('distance_mm: must be a positive distance in millimetres, not -700');
+    expect(e.describe(flagFor)).toBe('--distance-mm: must be a positive distance in millimetres, not -700');
+    expect(new TomolimbError('usage', 'x', { setting: 'thetas' }).describe(flagFor)).toBe('thetas: x');
+    expect(new TomolimbError('input', 'is empty', { photo: 'a.jpg' }).describe(flagFor)).toBe('a.jpg: is empty');
   });
 });

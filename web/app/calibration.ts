@@ -1,47 +1,43 @@
-// The calibration form as values: parsing into the core's Settings with a
-// message per field, and keeping the values on this device between visits.
-import type { Settings } from '../core/types.js';
+// The calibration form as values. Each setting field in index.html names
+// the core setting it holds (`data-setting="distance_mm"`), so the form is
+// read, checked and given its errors by key: adding a setting is one Rust
+// field and one form field. The text is turned into a number or a list by
+// the setting's kind (generated from Rust); the ranges are the core's own
+// checks, asked one setting at a time so every field gets its message.
+import { SETTING_KINDS, type Settings, type SettingKey } from '../core/types.js';
+import type { TomolimbError } from '../core/errors.js';
 
-export interface FormValues {
-  distance: string;
-  cameraHeight: string;
-  focal: string;
-  /** Where the focal length came from: the photos' EXIF or the user. */
-  focalSource: 'exif' | 'user' | '';
-  referenceHeight: string;
-  views: string;
-  direction: 'auto' | 'ccw' | 'cw';
-  method: 'hull' | 'fbp';
-  voxel: string;
-  levels: string;
-  threshold: 'auto' | 'otsu' | 'fixed';
-  thresholdValue: string;
+/** The form's text, by field id (the same ids the page and its tests use). */
+export type FormValues = Record<string, string>;
+
+export interface FieldSpec {
+  /** The element's id. */
+  id: string;
+  /** The core setting it holds; none for a field that only helps another. */
+  key?: SettingKey;
+  /** Its label, for messages ("Camera distance: must be ..."). */
+  label: string;
+  /** A select's values. */
+  choices?: string[];
 }
 
-export type Field = keyof FormValues | 'photos';
-
-export const DEFAULTS: FormValues = {
-  distance: '',
-  cameraHeight: '',
-  focal: '',
-  focalSource: '',
-  referenceHeight: '',
-  views: '',
-  direction: 'auto',
-  method: 'hull',
-  voxel: '',
-  levels: '',
-  threshold: 'auto',
-  thresholdValue: '40',
-};
-
+/** The threshold select's "fixed" choice takes the grey level typed here. */
+export const FIXED_THRESHOLD = { select: 'threshold', choice: 'fixed', field: 'thresholdValue' } as const;
+/** Where the focal length came from: the photos' EXIF or the user (stored with the form). */
+export const FOCAL_SOURCE = 'focalSource';
 export const STORAGE_KEY = 'tomolimb.calibration.v1';
+/** Focal lengths closer than this (px) count as the EXIF value unchanged. */
+export const SAME_FOCAL = 0.06;
+
+export type Field = string;
 
 export interface Parsed {
   settings: Settings;
-  errors: Partial<Record<Field, string>>;
+  /** By field id; `photos` for the photo set. */
+  errors: Record<string, string>;
 }
 
+/** A number as people type it: a decimal comma works too. */
 function num(v: string): number | undefined | null {
   const t = v.trim().replace(',', '.');
   if (t === '') return undefined;
@@ -49,64 +45,97 @@ function num(v: string): number | undefined | null {
   return Number.isFinite(n) ? n : null;
 }
 
-/** Heights in mm separated by commas (spaces and semicolons also work). */
-export function parseLevels(text: string): { levels?: number[]; error?: string } {
+/** Numbers separated by commas (spaces and semicolons also work). */
+export function parseList(text: string): { values?: number[]; bad?: string } {
   const parts = text.split(/[,;\s]+/).filter((s) => s !== '');
   if (parts.length === 0) return {};
-  const levels: number[] = [];
+  const values: number[] = [];
   for (const p of parts) {
     const n = Number(p);
-    if (!Number.isFinite(n) || n <= 0) return { error: `"${p}" is not a height in millimetres: give heights above the turntable separated by commas, e.g. 20, 40, 60` };
-    levels.push(n);
+    if (!Number.isFinite(n)) return { bad: p };
+    values.push(n);
   }
-  return { levels };
+  return { values };
 }
 
-/** Focal lengths closer than this (px) count as the EXIF value unchanged. */
-const SAME_FOCAL = 0.06;
+const byKey = (fields: FieldSpec[], key: SettingKey) => fields.find((f) => f.key === key);
 
-export function parseForm(v: FormValues, exifFocalPx?: number | null): Parsed {
-  const errors: Parsed['errors'] = {};
-  const s: Settings = {};
-  const positive = (field: keyof FormValues, key: keyof Settings, label: string, example: string) => {
-    const n = num(String(v[field]));
-    if (n === undefined) return;
-    if (n === null || n <= 0) errors[field] = `${label} must be a positive number of ${example}`;
-    else (s as Record<string, unknown>)[key] = n;
-  };
-  positive('distance', 'distance_mm', 'The camera distance', 'millimetres, e.g. 750');
-  positive('cameraHeight', 'camera_height_mm', 'The camera height', 'millimetres above the turntable, e.g. 120');
-  positive('referenceHeight', 'reference_height_mm', 'The measured height', 'millimetres');
-  positive('voxel', 'voxel_mm', 'The detail size', 'millimetres, e.g. 1');
-  const f = num(v.focal);
-  if (f === null || (f !== undefined && f <= 0)) errors.focal = 'The focal length must be a positive number of pixels';
-  else if (f !== undefined) {
-    // The photos' own value (as shown, rounded) is left to the core, as the
-    // command line does without --focal-px, so both give the same report.
-    const fromExif = exifFocalPx != null && Math.abs(f - exifFocalPx) < SAME_FOCAL;
-    if (!fromExif) s.focal_px = f;
+/**
+ * The form's text as the core's settings, with a message per field that
+ * cannot be read. `exifFocalPx` is the photos' own focal length: shown in
+ * the form, it is left to the core (as the command line does without
+ * --focal-px), so both give the same report.
+ */
+export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: number | null): Parsed {
+  const errors: Record<string, string> = {};
+  const s: Record<string, unknown> = {};
+  for (const f of fields) {
+    if (!f.key) continue;
+    let text = (v[f.id] ?? '').trim();
+    if (f.key === 'threshold' && text === FIXED_THRESHOLD.choice) text = (v[FIXED_THRESHOLD.field] ?? '').trim();
+    if (text === '') continue;
+    switch (SETTING_KINDS[f.key]) {
+      case 'number': {
+        const n = num(text);
+        if (n == null) errors[f.id] = `${f.label}: "${text}" is not a number`;
+        else if (!(f.key === 'focal_px' && exifFocalPx != null && Math.abs(n - exifFocalPx) < SAME_FOCAL)) s[f.key] = n;
+        break;
+      }
+      case 'numbers': {
+        const l = parseList(text);
+        if (l.bad !== undefined) errors[f.id] = `${f.label}: "${l.bad}" is not a number; separate them with commas, e.g. 20, 40, 60`;
+        else if (l.values) s[f.key] = l.values;
+        break;
+      }
+      case 'text':
+        s[f.key] = text;
+        break;
+    }
   }
-  const views = num(v.views);
-  if (views === null || (views !== undefined && (!Number.isInteger(views) || views < 1))) errors.views = 'The number of views must be a whole number, e.g. 36';
-  else if (views !== undefined) s.views = views;
-  if (v.direction !== 'auto' && v.direction !== 'ccw' && v.direction !== 'cw') errors.direction = 'Choose a turning direction';
-  else s.direction = v.direction;
-  if (v.method !== 'hull' && v.method !== 'fbp') errors.method = 'Choose a method';
-  else s.method = v.method;
-  const lv = parseLevels(v.levels);
-  if (lv.error) errors.levels = lv.error;
-  else if (lv.levels) s.levels_mm = lv.levels;
-  if (v.threshold === 'fixed') {
-    const t = num(v.thresholdValue);
-    if (t === undefined || t === null || !Number.isInteger(t) || t < 0 || t > 255) errors.thresholdValue = 'The threshold must be a whole number from 0 to 255';
-    else s.threshold = String(t);
-  } else {
-    s.threshold = v.threshold === 'otsu' ? 'otsu' : 'auto';
+  const distance = byKey(fields, 'distance_mm');
+  const reference = byKey(fields, 'reference_height_mm');
+  if (distance && s.distance_mm === undefined && !errors[distance.id] && s.reference_height_mm === undefined && !(reference && errors[reference.id])) {
+    errors[distance.id] = 'Enter the camera distance (tape-measured from the lens to the turntable axis), or the measured height of the model under More settings';
   }
-  if (s.distance_mm === undefined && !errors.distance && s.reference_height_mm === undefined && !errors.referenceHeight) {
-    errors.distance = 'Enter the camera distance (tape-measured from the lens to the turntable axis), or the measured height of the model under More settings';
+  return { settings: s as Settings, errors };
+}
+
+/** The form field that shows a setting's error. */
+export function fieldForSetting(key: string, fields: FieldSpec[], v: FormValues): FieldSpec | undefined {
+  if (key === 'threshold' && v[FIXED_THRESHOLD.select] === FIXED_THRESHOLD.choice) return fields.find((f) => f.id === FIXED_THRESHOLD.field);
+  return fields.find((f) => f.key === key);
+}
+
+/**
+ * The core's own range checks, one setting at a time, so that each field
+ * gets its message at once. `check` is the core's checkSettings.
+ */
+export function checkEach(settings: Settings, fields: FieldSpec[], v: FormValues, check: (s: Settings) => void): Record<string, string> {
+  const errors: Record<string, string> = {};
+  for (const [key, value] of Object.entries(settings)) {
+    try {
+      check({ [key]: value } as Settings);
+    } catch (e) {
+      const f = fieldForSetting(key, fields, v);
+      const err = e as TomolimbError;
+      if (f) errors[f.id] = `${f.label}: ${err.problem ?? err.message}`;
+    }
   }
-  return { settings: s, errors };
+  return errors;
+}
+
+/**
+ * Where an error belongs: the field of the setting it names, the photo it
+ * names, the photo set (an input error naming no photo), or only the status.
+ */
+export function placeError(err: TomolimbError, fields: FieldSpec[], v: FormValues): { field?: Field; photo?: string; text: string } {
+  if (err.setting) {
+    const f = fieldForSetting(err.setting, fields, v);
+    if (f) return { field: f.id, text: `${f.label}: ${err.problem}` };
+  }
+  if (err.photo) return { photo: err.photo, text: err.message };
+  if (err.kind === 'input') return { field: 'photos', text: err.message };
+  return { text: err.message };
 }
 
 interface StorageLike {
@@ -114,32 +143,27 @@ interface StorageLike {
   setItem(k: string, v: string): void;
 }
 
-export function loadSaved(storage: StorageLike | undefined): FormValues {
+/** The saved form (this device), over the page's defaults; unknown choices fall back. */
+export function loadSaved(storage: StorageLike | undefined, fields: FieldSpec[], defaults: FormValues): FormValues {
+  const out = { ...defaults };
   try {
     const raw = storage?.getItem(STORAGE_KEY);
-    if (!raw) return { ...DEFAULTS };
-    const saved = JSON.parse(raw) as Partial<FormValues>;
-    const out = { ...DEFAULTS };
-    for (const k of Object.keys(DEFAULTS) as (keyof FormValues)[]) {
-      if (typeof saved[k] === 'string') (out as Record<string, string>)[k] = saved[k] as string;
+    if (!raw) return out;
+    const saved = JSON.parse(raw) as Record<string, unknown>;
+    for (const f of fields) {
+      const val = saved[f.id];
+      if (typeof val === 'string' && (!f.choices || f.choices.includes(val))) out[f.id] = val;
     }
     // A focal length read from the last photos' EXIF belongs to those photos.
-    if (out.focalSource === 'exif') {
-      out.focal = '';
-      out.focalSource = '';
+    if (saved[FOCAL_SOURCE] === 'user') out[FOCAL_SOURCE] = 'user';
+    else if (saved[FOCAL_SOURCE] === 'exif') {
+      const focal = byKey(fields, 'focal_px');
+      if (focal) out[focal.id] = defaults[focal.id] ?? '';
     }
-    return parseChoices(out);
+    return out;
   } catch {
-    return { ...DEFAULTS };
+    return { ...defaults };
   }
-}
-
-function parseChoices(v: FormValues): FormValues {
-  if (!['auto', 'ccw', 'cw'].includes(v.direction)) v.direction = 'auto';
-  if (!['hull', 'fbp'].includes(v.method)) v.method = 'hull';
-  if (!['auto', 'otsu', 'fixed'].includes(v.threshold)) v.threshold = 'auto';
-  if (!['exif', 'user', ''].includes(v.focalSource)) v.focalSource = '';
-  return v;
 }
 
 export function save(storage: StorageLike | undefined, v: FormValues) {
@@ -148,52 +172,4 @@ export function save(storage: StorageLike | undefined, v: FormValues) {
   } catch {
     // Private windows may refuse storage: the form still works.
   }
-}
-
-/** Focal length in pixels from EXIF's 35 mm equivalent (CIPA: 43.27 mm diagonal). */
-export function focalFromExif(focal35mm: number | null | undefined, width: number, height: number): number | null {
-  if (!focal35mm || !(focal35mm > 0)) return null;
-  return (focal35mm / 43.26661530556787) * Math.hypot(width, height);
-}
-
-const FLAG_FIELDS: Record<string, Field> = {
-  '--distance-mm': 'distance',
-  '--camera-height-mm': 'cameraHeight',
-  '--focal-px': 'focal',
-  '--reference-height-mm': 'referenceHeight',
-  '--views': 'views',
-  '--direction': 'direction',
-  '--method': 'method',
-  '--voxel-mm': 'voxel',
-  '--levels-mm': 'levels',
-  '--threshold': 'thresholdValue',
-};
-
-const FIELD_LABELS: Partial<Record<Field, string>> = {
-  distance: 'Camera distance',
-  cameraHeight: 'Camera height',
-  focal: 'Focal length',
-  referenceHeight: 'Measured height',
-  views: 'Number of views',
-  direction: 'Turning direction',
-  method: 'Method',
-  voxel: 'Detail size',
-  levels: 'Measurement levels',
-  thresholdValue: 'Threshold',
-};
-
-/**
- * Where a core error belongs: a form field (the core names the command
- * line's flag), a photo (it names the file), or the photo set.
- */
-export function placeError(message: string, photoNames: string[]): { field?: Field; photo?: string; text: string } {
-  const m = message.match(/^(--[a-z-]+):\s*(.*)$/s);
-  if (m && FLAG_FIELDS[m[1]]) {
-    const field = FLAG_FIELDS[m[1]];
-    return { field, text: `${FIELD_LABELS[field]}: ${m[2]}` };
-  }
-  const name = photoNames.find((n) => message.startsWith(`${n}:`) || message.startsWith(`${n} `));
-  if (name) return { photo: name, text: message };
-  if (/photos? (were|was) given|needs at least|views/.test(message) && /photo/.test(message)) return { field: 'photos', text: message };
-  return { text: message };
 }

@@ -111,3 +111,34 @@ export class PhotoList {
     return this.items.length;
   }
 }
+
+/** What the page says after photos were taken from `source` ("the drop", "the folder"...). */
+export function loadMessage(r: AddResult, source: string): string {
+  const bits: string[] = [];
+  if (r.added) bits.push(`${r.added} photo${r.added > 1 ? 's' : ''} loaded from ${source}, in filename order.`);
+  else bits.push(`No photos found in ${source}.`);
+  if (r.ignored) bits.push(`${r.ignored} other file${r.ignored > 1 ? 's were' : ' was'} skipped.`);
+  return bits.join(' ');
+}
+
+/** One message for the files that cannot be read, or null when all can. */
+export function rejectedMessage(rejected: Rejected[]): string | null {
+  const n = rejected.length;
+  if (n === 0) return null;
+  const first = rejected[0];
+  if (n === 1) return first.message;
+  const names = rejected.slice(0, 3).map((x) => x.name).join(', ');
+  const why = first.message.startsWith(`${first.name} `) ? `The first ${first.message.slice(first.name.length + 1)}` : first.message;
+  return `${n} files cannot be read: ${names}${n > 3 ? ', …' : ''}. ${why}`;
+}
+
+/** "36 photos", noting an order changed by hand. */
+export function countText(list: PhotoList): string {
+  const n = list.length;
+  return `${n} photo${n === 1 ? '' : 's'}${n && !list.isNaturalOrder() ? ' (order changed by hand)' : ''}`;
+}
+
+/** The turntable angle of view i of n, as the list shows it. */
+export function angleText(i: number, n: number): string {
+  return `${Math.round((i * 360) / n)}°`;
+}

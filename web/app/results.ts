@@ -86,3 +86,26 @@ export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
     yTicks: niceTicks(0, hHi, 5).map((v) => ({ v, y: ys(v) })),
   };
 }
+
+/** The camera height used, and where it came from (typed, or corrected from the base). */
+export function cameraHeightText(c: Report['camera']): string {
+  const h = `${c.camera_height_mm.toFixed(1)} mm`;
+  if (c.camera_height_source === 'refined from the base' && c.camera_height_given_mm != null) {
+    return `${h} (typed ${c.camera_height_given_mm} mm, corrected from the base in the photos)`;
+  }
+  if (c.camera_height_source === 'estimated from the base') return `${h} (found from the base in the photos)`;
+  return c.model === 'orthographic' ? 'not used (orthographic)' : h;
+}
+
+/** The summary beside the table: label and value, in order. */
+export function summaryItems(rep: Report): [string, string][] {
+  return [
+    ['Length (height)', `${rep.height_mm.toFixed(1)} mm`],
+    ['Volume', `${rep.volume_ml.toFixed(0)} ml`],
+    ['Views', `${rep.views}, turning ${rep.direction === 'ccw' ? 'anticlockwise' : 'clockwise'}${rep.direction_source === 'auto' ? ' (found from the photos)' : ''}`],
+    ['Camera height', cameraHeightText(rep.camera)],
+    ['Method', rep.method === 'hull' ? 'outline carving' : 'Radon transform (thesis)'],
+    ['Photo scale', `${rep.mm_per_px.toFixed(3)} mm per pixel at the axis`],
+    ['Model', `${rep.mesh.triangles.toLocaleString('en')} triangles, ${rep.mesh.closed ? 'closed' : 'NOT closed'}`],
+  ];
+}

@@ -59,7 +59,7 @@ export function createCore(b: Bindings): CoreOps {
   return {
     check: ({ settings, photoCount }) =>
       guard(() => {
-        b.checkPhotoCount(photoCount);
+        if (photoCount !== undefined) b.checkPhotoCount(photoCount);
         b.checkSettings(settings);
       }),
 

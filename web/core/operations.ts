@@ -38,8 +38,8 @@ export interface ReconstructArgs {
 }
 
 export interface CoreOps {
-  /** The photo count and the settings, before any photo is read. */
-  check(a: { settings: Settings; photoCount: number }): void;
+  /** The settings and (when given) the photo count, before any photo is read. */
+  check(a: { settings: Settings; photoCount?: number }): void;
   /** A photo's headers; with `first`, also that it has the first photo's size. */
   probe(a: { photo: PhotoSource; name: string; first?: { name: string; info: PhotoInfo } }): Promise<PhotoInfo>;
   /** The working resolution for a set whose first photo is `info`. */

@@ -2,8 +2,7 @@
 // core kept and the turntable axis it estimated, a live threshold preview
 // (re-segmented in a worker), the sinogram of a chosen row, and the
 // cross-sections of the reconstructed field.
-import type { Prepared, Report, SilhouetteMeta } from '../core/types.js';
-import type { SliceGrid } from '../workers/protocol.js';
+import type { Prepared, Report, SilhouetteMeta, SliceGrid } from '../core/types.js';
 
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;

@@ -1,0 +1,170 @@
+// Step 3 on the page: Build and Cancel. Reads the form, runs the pipeline
+// with the photos decoded in the worker pool and the model built in the
+// model worker, shows progress per stage, and puts each error where it
+// belongs (a field, a photo, the photo set) as well as in the status line.
+import { reconstruct, type Result, type Stage } from '../core/pipeline.js';
+import { TomolimbError } from '../core/errors.js';
+import type { PhotoInput, Settings } from '../core/types.js';
+import { CANCELLED, NO_PHOTOS, STAGES, doneStatus, stageStatus, stageText } from '../app/progress.js';
+import type { Cores } from './cores.js';
+import type { CalibrationForm } from './calibration-form.js';
+import type { PhotoListView } from './photo-list.js';
+import type { ResultsView } from './results-view.js';
+import type { Inspector } from './inspector.js';
+import { $ } from './dom.js';
+
+export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
+
+/** The status line, its state for the tests, and a mark for the timing tests. */
+export function setStatus(state: Status, text: string) {
+  const s = $('status');
+  s.dataset.state = state;
+  s.textContent = text;
+  s.className = `status-${state}`;
+  performance.mark(`tomolimb:${state}`);
+}
+
+/** What the last build was made from (the inspector decodes its photos again). */
+export interface Built {
+  result: Result;
+  names: string[];
+  files: Blob[];
+  threshold: string;
+}
+
+export interface BuildParts {
+  cores: Cores;
+  photos: PhotoListView;
+  form: CalibrationForm;
+  results: ResultsView;
+  inspector: Inspector;
+}
+
+export class BuildController {
+  private abort: AbortController | null = null;
+  last: Built | null = null;
+
+  constructor(private p: BuildParts) {
+    $('build').addEventListener('click', () => void this.build());
+    $('calibration').addEventListener('submit', (e) => {
+      e.preventDefault();
+      void this.build();
+    });
+    $('cancel').addEventListener('click', () => this.cancel());
+  }
+
+  get running() {
+    return this.abort !== null;
+  }
+
+  private setBusy(busy: boolean) {
+    $<HTMLButtonElement>('build').disabled = busy;
+    $('cancel').hidden = !busy;
+    $<HTMLButtonElement>('load-sample').disabled = busy;
+    this.p.photos.setBusy(busy);
+  }
+
+  private clearErrors() {
+    this.p.form.clearErrors();
+    this.p.photos.clearErrors();
+  }
+
+  /** The form's settings, or null after showing its errors. */
+  private async settings(): Promise<Settings | null> {
+    const page = await this.p.cores.page;
+    const parsed = this.p.form.parse((settings) => page.check({ settings }));
+    const bad = Object.entries(parsed.errors);
+    if (!bad.length) return parsed.settings;
+    for (const [id, msg] of bad) this.p.form.showError(id, msg);
+    setStatus('error', `Please check the camera set-up: ${bad[0][1]}.`);
+    this.p.form.focus(bad[0][0]);
+    return null;
+  }
+
+  async build() {
+    if (this.running) return;
+    this.clearErrors();
+    const list = this.p.photos.list;
+    if (list.length === 0) {
+      this.p.photos.showError(NO_PHOTOS);
+      setStatus('error', NO_PHOTOS);
+      return;
+    }
+    const abort = new AbortController();
+    this.abort = abort;
+    const settings = await this.settings().catch((e) => {
+      setStatus('error', (e as Error).message);
+      return null;
+    });
+    if (!settings) {
+      this.abort = null;
+      return;
+    }
+    this.setBusy(true);
+    $('progress').hidden = false;
+    const started: Partial<Record<Stage, number>> = {};
+    for (const s of STAGES) {
+      $<HTMLProgressElement>(`p-${s}`).value = 0;
+      $(`t-${s}`).textContent = '';
+    }
+    setStatus('running', 'Working…');
+    const t0 = performance.now();
+    const names = list.items.map((p) => p.name);
+    const inputs: PhotoInput[] = list.items.map((p) => ({ name: p.name, source: p.file, load: async () => new Uint8Array(await p.file.arrayBuffer()) }));
+    const { photos, model } = this.p.cores;
+    try {
+      const result = await reconstruct(inputs, settings, {
+        photos,
+        model,
+        keepModel: true,
+        // No grey images kept: 36 of them are ~100 MB at 12 megapixels; the
+        // inspector decodes the one it shows again.
+        keepGrey: false,
+        signal: abort.signal,
+        onProgress: (pr) => {
+          const now = performance.now();
+          started[pr.stage] ??= now;
+          const bar = $<HTMLProgressElement>(`p-${pr.stage}`);
+          bar.max = pr.total;
+          bar.value = pr.done;
+          $(`t-${pr.stage}`).textContent = stageText(pr, (now - started[pr.stage]!) / 1000);
+          setStatus('running', stageStatus(pr));
+        },
+      });
+      result.report.timings_ms.total = performance.now() - t0;
+      this.last = { result, names, files: list.items.map((p) => p.file), threshold: settings.threshold ?? 'auto' };
+      this.p.results.show(result);
+      setStatus('done', doneStatus(result.report, (performance.now() - t0) / 1000));
+      // The 3D view and inspector after the status, each in its own task.
+      const step = (name: string, fn: () => void) =>
+        setTimeout(() => {
+          const t = performance.now();
+          fn();
+          performance.measure(`tomolimb:${name}`, { start: t, end: performance.now() });
+        }, 0);
+      step('model', () => this.p.results.showModel(result));
+      step('inspector', () => this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid));
+    } catch (e) {
+      const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
+      if (err.kind === 'cancelled') setStatus('cancelled', CANCELLED);
+      else {
+        const place = this.p.form.place(err);
+        if (place.field === 'photos') this.p.photos.showError(place.text);
+        else if (place.field) this.p.form.showError(place.field, place.text);
+        if (place.photo) this.p.photos.setPhotoError(place.photo, place.text);
+        setStatus('error', place.field && place.field !== 'photos' ? place.text : err.message);
+      }
+    } finally {
+      this.abort = null;
+      this.setBusy(false);
+    }
+  }
+
+  /** Stop at once: terminating the workers is the only way to stop a running WebAssembly call. */
+  cancel() {
+    if (!this.abort) return;
+    this.abort.abort();
+    this.p.cores.photos.cancelAll();
+    this.p.cores.model.terminate();
+  }
+}

@@ -1,0 +1,192 @@
+// Step 1 on the page: photos chosen, dropped (folders walked) or loaded as
+// the sample; the list with thumbnails, turntable angles, reordering by
+// keyboard, and each photo's error next to it.
+import { PhotoList, angleText, countText, loadMessage, rejectedMessage, type PhotoEntry } from '../app/photos.js';
+import { filesFromDrop, type Picked } from '../app/drop.js';
+import { $ } from './dom.js';
+
+export interface PhotoListDeps {
+  /** A build is running: the list is frozen. */
+  busy(): boolean;
+  /** A new set was taken (read its EXIF, start the workers). */
+  onTaken(): Promise<void>;
+  /** The user asked what the app saw in this photo. */
+  onInspect(name: string): void;
+}
+
+const THUMB_WIDTH = 96;
+
+export class PhotoListView {
+  readonly list = new PhotoList();
+  private thumbs = new Map<number, HTMLCanvasElement>();
+  private photoErrors = new Map<string, string>();
+  private thumbQueue: PhotoEntry[] = [];
+  private thumbBusy = false;
+
+  constructor(private deps: PhotoListDeps) {
+    const picked = (input: HTMLInputElement, path: (f: File) => string, source: string) =>
+      input.addEventListener('change', () => {
+        const files = [...(input.files ?? [])].map((f) => ({ name: f.name, path: path(f), file: f }));
+        void this.take(files, source);
+        input.value = '';
+      });
+    picked($<HTMLInputElement>('photos-input'), (f) => f.name, 'the files chosen');
+    picked($<HTMLInputElement>('folder-input'), (f) => f.webkitRelativePath || f.name, 'the folder');
+    const drop = $('drop');
+    for (const ev of ['dragenter', 'dragover']) {
+      document.addEventListener(ev, (e) => {
+        e.preventDefault();
+        drop.classList.add('over');
+      });
+    }
+    document.addEventListener('dragleave', (e) => {
+      if (!(e as DragEvent).relatedTarget) drop.classList.remove('over');
+    });
+    document.addEventListener('drop', async (e) => {
+      e.preventDefault();
+      drop.classList.remove('over');
+      const dt = (e as DragEvent).dataTransfer;
+      if (dt) void this.take(await filesFromDrop(dt), 'the drop');
+    });
+    $('sort-name').addEventListener('click', () => (this.list.sortByName(), this.render()));
+    $('reverse').addEventListener('click', () => (this.list.reverse(), this.render()));
+    $('clear-photos').addEventListener('click', () => {
+      this.list.clear();
+      this.thumbs.clear();
+      $('photos-msg').textContent = '';
+      this.render();
+    });
+  }
+
+  /** Replace the set with these files. */
+  async take(files: Picked[], source: string) {
+    if (this.deps.busy()) return;
+    const r = this.list.set(files);
+    this.clearErrors();
+    this.thumbs.clear();
+    $('photos-msg').textContent = loadMessage(r, source);
+    this.showError(rejectedMessage(r.rejected));
+    this.render();
+    this.queueThumbnails();
+    await this.deps.onTaken();
+  }
+
+  /** The error about the photo set, under the drop zone. */
+  showError(text: string | null) {
+    const el = $('photos-error');
+    el.textContent = text ?? '';
+    el.hidden = !text;
+  }
+
+  /** An error next to one photo. */
+  setPhotoError(name: string, text: string) {
+    this.photoErrors.set(name, text);
+    this.render();
+  }
+
+  clearErrors() {
+    this.showError(null);
+    this.photoErrors.clear();
+    this.render();
+  }
+
+  setBusy(busy: boolean) {
+    for (const id of ['photos-input', 'folder-input', 'sort-name', 'reverse', 'clear-photos']) $<HTMLInputElement>(id).disabled = busy;
+    this.render();
+    if (!busy) void this.pumpThumbnails();
+  }
+
+  render() {
+    const n = this.list.length;
+    $('photo-tools').hidden = n === 0;
+    $('photo-count').textContent = countText(this.list);
+    $('photo-list').replaceChildren(...this.list.items.map((p, i) => this.item(p, i, n)));
+  }
+
+  private item(p: PhotoEntry, i: number, n: number): HTMLLIElement {
+    const li = document.createElement('li');
+    li.dataset.id = String(p.id);
+    let c = this.thumbs.get(p.id);
+    if (!c) {
+      c = document.createElement('canvas');
+      c.width = THUMB_WIDTH;
+      c.height = 72;
+      c.className = 'thumb';
+      c.setAttribute('aria-hidden', 'true');
+      this.thumbs.set(p.id, c);
+    }
+    const label = document.createElement('button');
+    label.type = 'button';
+    label.className = 'pname linkish';
+    label.textContent = `${i + 1}. ${p.name}`;
+    label.title = `${p.path}: show what the app saw in this photo`;
+    label.addEventListener('click', () => this.deps.onInspect(p.name));
+    const angle = document.createElement('span');
+    angle.className = 'angle';
+    angle.textContent = angleText(i, n);
+    const tools = document.createElement('span');
+    tools.className = 'ptools';
+    const btn = (text: string, aria: string, fn: () => void, disabled = false) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = text;
+      b.setAttribute('aria-label', aria);
+      b.title = aria;
+      b.disabled = disabled || this.deps.busy();
+      b.addEventListener('click', fn);
+      return b;
+    };
+    // Focus stays on the moved photo's button (or its first one at an end).
+    const refocus = (id: number, which: number) => {
+      this.render();
+      const el = $('photo-list').querySelector(`li[data-id="${id}"] .ptools button:nth-child(${which})`) as HTMLButtonElement | null;
+      (el && !el.disabled ? el : ($('photo-list').querySelector(`li[data-id="${id}"] button`) as HTMLButtonElement | null))?.focus();
+    };
+    tools.append(
+      btn('↑', `Move ${p.name} earlier`, () => (this.list.move(i, -1), refocus(p.id, 1)), i === 0),
+      btn('↓', `Move ${p.name} later`, () => (this.list.move(i, 1), refocus(p.id, 2)), i === n - 1),
+      btn('✕', `Remove ${p.name}`, () => {
+        this.list.remove(i);
+        this.render();
+        const next = $('photo-list').querySelectorAll('li')[Math.min(i, this.list.length - 1)]?.querySelector('button') as HTMLButtonElement | undefined;
+        (next ?? ($('photos-input').previousElementSibling as HTMLElement))?.focus();
+      }),
+    );
+    li.append(c, label, angle, tools);
+    const err = this.photoErrors.get(p.name);
+    if (err) {
+      li.classList.add('has-error');
+      const e = document.createElement('p');
+      e.className = 'field-error';
+      e.textContent = err;
+      li.append(e);
+    }
+    return li;
+  }
+
+  private queueThumbnails() {
+    this.thumbQueue = [...this.list.items];
+    if (!this.thumbBusy) void this.pumpThumbnails();
+  }
+
+  /** Thumbnails one at a time, paused while a build runs. */
+  private async pumpThumbnails() {
+    if (this.thumbBusy) return;
+    this.thumbBusy = true;
+    while (this.thumbQueue.length && !this.deps.busy()) {
+      const p = this.thumbQueue.shift()!;
+      const c = this.thumbs.get(p.id);
+      if (!c || !('createImageBitmap' in window)) continue;
+      try {
+        const bmp = await createImageBitmap(p.file, { resizeWidth: THUMB_WIDTH, resizeQuality: 'low' });
+        c.height = Math.max(1, Math.round((bmp.height * THUMB_WIDTH) / bmp.width));
+        c.getContext('2d')!.drawImage(bmp, 0, 0, c.width, c.height);
+        c.dataset.done = '1';
+        bmp.close();
+      } catch {
+        // Unreadable here too: the build will say why.
+      }
+    }
+    this.thumbBusy = false;
+  }
+}

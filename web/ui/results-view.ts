@@ -1,0 +1,158 @@
+// The results on the page: the summary, the table of levels (hover and
+// focus light the ring in the 3D view, and back), the circumference plot,
+// the warnings, the 3D model, and the downloads (the command line's bytes).
+import { circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems } from '../app/results.js';
+import type { Model, Report } from '../core/types.js';
+import { ModelView } from '../viewer/scene.js';
+import { $ } from './dom.js';
+
+const SVG = 'http://www.w3.org/2000/svg';
+
+function save(name: string, data: BlobPart, type: string) {
+  const url = URL.createObjectURL(new Blob([data], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+export class ResultsView {
+  private view: ModelView | null = null;
+  private viewFailed = false;
+  private last: Model | null = null;
+
+  constructor() {
+    $('dl-stl').addEventListener('click', () => this.last && save('model.stl', this.last.stl as Uint8Array<ArrayBuffer>, 'model/stl'));
+    $('dl-report').addEventListener('click', () => this.last && save('report.json', reportJson(this.last.report), 'application/json'));
+    $('dl-csv').addEventListener('click', () => this.last && save('report.csv', reportCsvText(this.last.report), 'text/csv'));
+  }
+
+  /** Set up the 3D view (WebGL) before any model exists, while the page is idle. */
+  prepareView() {
+    const t = performance.now();
+    this.ensureView();
+    performance.measure('tomolimb:view-setup', { start: t, end: performance.now() });
+  }
+
+  get hasView() {
+    return !!this.view;
+  }
+
+  private ensureView() {
+    if (this.view || this.viewFailed) return;
+    try {
+      this.view = new ModelView($('viewer'), (level, clicked) => this.highlightRow(level, clicked));
+    } catch {
+      this.viewFailed = true;
+      $('viewer').innerHTML = '<p class="empty">The 3D view needs WebGL, which this browser has turned off. The measurements and files are not affected.</p>';
+    }
+  }
+
+  /** The numbers, the table, the plot and the downloads. */
+  show(m: Model) {
+    this.last = m;
+    const rep = m.report;
+    const list = document.createElement('dl');
+    for (const [k, v] of summaryItems(rep)) {
+      const d = document.createElement('div');
+      const dt = document.createElement('dt');
+      dt.textContent = k;
+      const dd = document.createElement('dd');
+      dd.textContent = v;
+      d.append(dt, dd);
+      list.append(d);
+    }
+    $('summary').replaceChildren(list);
+    this.showTable(rep);
+    this.drawPlot(rep);
+    const warn = $('warnings');
+    warn.replaceChildren(...rep.warnings.map((w) => Object.assign(document.createElement('li'), { textContent: w })));
+    warn.hidden = rep.warnings.length === 0;
+    for (const id of ['dl-stl', 'dl-report', 'dl-csv']) $<HTMLButtonElement>(id).disabled = false;
+  }
+
+  /** The 3D model, with a ring per level. */
+  showModel(m: Model) {
+    this.ensureView();
+    this.view?.setModel({
+      positions: m.positions,
+      indices: m.indices,
+      normals: m.normals,
+      heightMm: m.report.height_mm,
+      levels: m.report.levels.map((l) => l.height_mm),
+      outlines: m.outlines,
+    });
+  }
+
+  private showTable(rep: Report) {
+    const tbody = $('levels-table').querySelector('tbody')!;
+    tbody.replaceChildren(
+      ...levelRows(rep).map((row, i) => {
+        const tr = document.createElement('tr');
+        tr.tabIndex = 0;
+        for (const v of [row.height, row.circumference, row.area, row.widthA, row.widthB]) {
+          const td = document.createElement(tr.children.length ? 'td' : 'th');
+          if (!tr.children.length) td.setAttribute('scope', 'row');
+          td.textContent = v;
+          tr.append(td);
+        }
+        const on = () => {
+          this.view?.highlight(i);
+          this.highlightRow(i, false);
+        };
+        tr.addEventListener('mouseenter', on);
+        tr.addEventListener('focus', on);
+        tr.addEventListener('mouseleave', () => this.view?.highlight(null));
+        tr.addEventListener('blur', () => this.view?.highlight(null));
+        return tr;
+      }),
+    );
+    $('levels-table').hidden = rep.levels.length === 0;
+  }
+
+  private highlightRow(level: number | null, clicked: boolean) {
+    const rows = $('levels-table').querySelectorAll('tbody tr');
+    rows.forEach((tr, i) => tr.classList.toggle('hi', i === level));
+    if (clicked && level !== null) {
+      const tr = rows[level] as HTMLElement | undefined;
+      tr?.scrollIntoView({ block: 'nearest' });
+      tr?.focus();
+    }
+  }
+
+  private drawPlot(rep: Report) {
+    const fig = $('plot');
+    fig.hidden = rep.levels.length === 0;
+    if (fig.hidden) return;
+    const p = circumferencePlot(rep);
+    const svg = $('plot-svg') as unknown as SVGSVGElement;
+    svg.setAttribute('viewBox', `0 0 ${p.width} ${p.height}`);
+    const el = (tag: string, attrs: Record<string, string | number>, text?: string) => {
+      const e = document.createElementNS(SVG, tag);
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
+      if (text != null) e.textContent = text;
+      return e;
+    };
+    const kids: Element[] = [];
+    for (const t of p.xTicks) {
+      kids.push(el('line', { x1: t.x, x2: t.x, y1: p.top, y2: p.bottom, class: 'gridline' }));
+      kids.push(el('text', { x: t.x, y: p.bottom + 14, 'text-anchor': 'middle', class: 'tick' }, String(t.v)));
+    }
+    for (const t of p.yTicks) {
+      kids.push(el('line', { x1: p.left, x2: p.right, y1: t.y, y2: t.y, class: 'gridline' }));
+      kids.push(el('text', { x: p.left - 6, y: t.y + 4, 'text-anchor': 'end', class: 'tick' }, String(t.v)));
+    }
+    kids.push(el('path', { d: p.path, class: 'curve' }));
+    for (const pt of p.points) {
+      const c = el('circle', { cx: pt.x, cy: pt.y, r: 4, class: 'pt' });
+      c.appendChild(el('title', {}, `${rep.levels[pt.level].height_mm} mm: ${rep.levels[pt.level].circumference_mm.toFixed(1)} mm`));
+      kids.push(c);
+    }
+    kids.push(el('text', { x: (p.left + p.right) / 2, y: p.height - 6, 'text-anchor': 'middle', class: 'axis-label' }, 'circumference (mm)'));
+    kids.push(el('text', { x: 12, y: (p.top + p.bottom) / 2, transform: `rotate(-90 12 ${(p.top + p.bottom) / 2})`, 'text-anchor': 'middle', class: 'axis-label' }, 'height (mm)'));
+    svg.replaceChildren(...kids);
+  }
+}
