@@ -1,9 +1,9 @@
 #!/usr/bin/env node
 // Every suite, in order: Rust natively, the same core's tests in WebAssembly
-// under Node, Vitest (TypeScript units and the command line end to end), and
-// the browser tests in headless Chromium when they exist.
+// under Node, the TypeScript typecheck and lint, Vitest (TypeScript units
+// and the command line end to end), and the browser tests in headless
+// Chromium (which fail, not skip, when Chromium is missing and CI=true).
 import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -27,10 +27,9 @@ step('cargo test bindings (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm
 // The renderer the command-line tests make their photos with.
 step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render'], { cwd: wasmCore });
 step('typecheck (tsc)', process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json')]);
+step('lint (eslint, typescript-eslint)', process.execPath, [join(root, 'node_modules/eslint/bin/eslint.js'), '.']);
 step('vitest', process.execPath, [join(root, 'node_modules/vitest/vitest.mjs'), 'run']);
-if (existsSync(join(root, 'tests/e2e/run.mjs'))) {
-  step('browser tests', process.execPath, [join(root, 'tests/e2e/run.mjs')]);
-}
+step('browser tests', process.execPath, [join(root, 'tests/e2e/run.mjs')]);
 if (failed.length) {
   process.stderr.write(`\nFAILED: ${failed.join(', ')}\n`);
   process.exit(1);

@@ -18,7 +18,14 @@ const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const shots = process.env.E2E_SHOTS; // a folder for screenshots, if set
 
 if (!existsSync(CHROMIUM)) {
-  console.log(`browser tests skipped: ${CHROMIUM} is missing (npm test installs it when run as root)`);
+  // On a developer's machine without root the browser tests may be skipped;
+  // in CI a missing browser must not pass as a green run.
+  if (process.env.CI === 'true') {
+    console.log(`browser tests: ${CHROMIUM} is missing, and CI=true does not skip them (npm test installs Debian's chromium when run as root)`);
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+  console.log(`browser tests skipped: ${CHROMIUM} is missing (npm test installs it when run as root; with CI=true this fails)`);
   process.exit(0);
 }
 for (const f of [join(dist, 'index.html'), join(dist, 'tomolimb.html'), join(sampleDir, 'sample.json')]) {

@@ -76,7 +76,7 @@ describe('WorkerBridge', () => {
   });
 
   it('a crash fails the pending requests with a plain message, is reported, and the next request gets a new worker', async () => {
-    let crashes: string[] = [];
+    const crashes: string[] = [];
     let first = true;
     const f = factory((m, w) => {
       if (m.op === 'init') return;

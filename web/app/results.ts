@@ -64,7 +64,10 @@ export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
   const ls = r.levels.filter((l) => Number.isFinite(l.circumference_mm));
   const cs = ls.map((l) => l.circumference_mm);
   let cLo = Math.min(...cs), cHi = Math.max(...cs);
-  if (!ls.length) (cLo = 0), (cHi = 1);
+  if (!ls.length) {
+    cLo = 0;
+    cHi = 1;
+  }
   const pad = Math.max(5, (cHi - cLo) * 0.1);
   cLo = Math.max(0, cLo - pad);
   cHi += pad;
