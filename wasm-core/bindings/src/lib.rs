@@ -49,7 +49,8 @@ fn to_js<T: Serialize>(v: &T, what: &str) -> Result<JsValue, JsValue> {
 
 /// Values the TypeScript side made itself: a bad one is a bug, not user input.
 fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
-    serde_wasm_bindgen::from_value(v).map_err(|e| thrown(&CoreError::internal(format!("the {what} is not valid ({e})"))))
+    serde_wasm_bindgen::from_value(v)
+        .map_err(|e| thrown(&CoreError::internal(format!("the {what} is not valid ({e})"))))
 }
 
 /// Settings come from the user (or a library caller): a bad one is a usage error.
@@ -103,7 +104,9 @@ pub fn probe_photo(bytes: &[u8], name: &str) -> Result<JsValue, JsValue> {
 
 /// Focal length in the photo's pixels from its EXIF 35 mm equivalent, if any.
 #[wasm_bindgen(js_name = exifFocalPx)]
-pub fn exif_focal_px(#[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue) -> Result<Option<f64>, JsValue> {
+pub fn exif_focal_px(
+    #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
+) -> Result<Option<f64>, JsValue> {
     let info: PhotoInfo = from_js(info, "photo info")?;
     Ok(info.focal_35mm.map(|f| recon::camera::focal_px_from_35mm(f, info.width, info.height)))
 }

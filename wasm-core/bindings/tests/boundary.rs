@@ -70,7 +70,10 @@ fn png_of(width: u32, height: u32, f: impl Fn(u32, u32) -> u8) -> Vec<u8> {
 #[wasm_bindgen_test]
 fn bad_photos_are_plain_errors() {
     let e = back(probe_photo(b"not a photo", "notes.txt").expect_err("not a photo"));
-    assert_eq!(e, json!({ "kind": "input", "setting": null, "photo": "notes.txt", "message": "is not a JPEG or PNG image" }));
+    assert_eq!(
+        e,
+        json!({ "kind": "input", "setting": null, "photo": "notes.txt", "message": "is not a JPEG or PNG image" })
+    );
     let dark = png_of(64, 64, |_, _| 12);
     let e = back(prepare_photo(&dark, "dark.png", plan(), "auto", false).err().expect("no object"));
     assert_eq!(e["kind"], "input");

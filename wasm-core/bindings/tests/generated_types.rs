@@ -88,7 +88,8 @@ fn setting_kinds() -> String {
         "{HEADER}// How each setting (recon's RawSettings) is written: a number, a list of numbers, or text.\nexport const SETTING_KINDS = {{\n"
     );
     for key in setting_keys() {
-        let accepts = |v: serde_json::Value| serde_json::from_value::<RawSettings>(serde_json::json!({ *key: v })).is_ok();
+        let accepts =
+            |v: serde_json::Value| serde_json::from_value::<RawSettings>(serde_json::json!({ *key: v })).is_ok();
         let kinds: Vec<&str> = [
             ("number", accepts(serde_json::json!(1.5))),
             ("numbers", accepts(serde_json::json!([1.5]))),
@@ -97,7 +98,11 @@ fn setting_kinds() -> String {
         .into_iter()
         .filter_map(|(k, ok)| ok.then_some(k))
         .collect();
-        assert_eq!(kinds.len(), 1, "setting {key} must be exactly one of a number, a list of numbers or text: {kinds:?}");
+        assert_eq!(
+            kinds.len(),
+            1,
+            "setting {key} must be exactly one of a number, a list of numbers or text: {kinds:?}"
+        );
         out += &format!("  {key}: '{}',\n", kinds[0]);
     }
     out += "} as const;\n";
@@ -127,7 +132,11 @@ fn committed_typescript_matches_the_rust_types() {
             have.insert(name, fs::read_to_string(entry.path()).unwrap_or_default());
         }
     }
-    let stale: Vec<&String> = want.keys().filter(|n| have.get(*n) != want.get(*n)).chain(have.keys().filter(|n| !want.contains_key(*n))).collect();
+    let stale: Vec<&String> = want
+        .keys()
+        .filter(|n| have.get(*n) != want.get(*n))
+        .chain(have.keys().filter(|n| !want.contains_key(*n)))
+        .collect();
     assert!(
         stale.is_empty(),
         "web/core/generated/ is out of date with the Rust types ({}): run `npm run generate:types` and commit the result",
@@ -140,5 +149,10 @@ fn every_setting_has_a_kind() {
     let keys = setting_keys();
     assert!(keys.contains(&"distance_mm") && keys.contains(&"levels_mm"), "{keys:?}");
     let kinds = setting_kinds();
-    assert!(kinds.contains("levels_mm: 'numbers'") && kinds.contains("threshold: 'text'") && kinds.contains("views: 'number'"), "{kinds}");
+    assert!(
+        kinds.contains("levels_mm: 'numbers'")
+            && kinds.contains("threshold: 'text'")
+            && kinds.contains("views: 'number'"),
+        "{kinds}"
+    );
 }

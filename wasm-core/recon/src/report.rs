@@ -2,8 +2,8 @@
 //! Field names are part of tomolimb's stable interface (DESIGN.md).
 
 use serde::Serialize;
-use ts_rs::TS;
 use std::collections::BTreeMap;
+use ts_rs::TS;
 
 #[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct Level {

@@ -102,9 +102,7 @@ impl Settings {
             "ccw" => DirectionChoice::Fixed(Direction::Ccw),
             "cw" => DirectionChoice::Fixed(Direction::Cw),
             "auto" => DirectionChoice::Auto,
-            other => {
-                return Err(ReconError::parameter("direction", format!("must be ccw, cw or auto, not '{other}'")))
-            }
+            other => return Err(ReconError::parameter("direction", format!("must be ccw, cw or auto, not '{other}'"))),
         };
         let method = match raw.method.as_deref().unwrap_or("hull") {
             "hull" => Method::Hull,

@@ -56,10 +56,7 @@ pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec
     check_photo_count(sils.len())?;
     if let Some(v) = settings.views {
         if v != sils.len() {
-            return Err(ReconError::parameter(
-                "views",
-                format!("says {v} views but {} photos were given", sils.len()),
-            ));
+            return Err(ReconError::parameter("views", format!("says {v} views but {} photos were given", sils.len())));
         }
     }
     let (w, h) = (sils[0].width, sils[0].height);
