@@ -29,8 +29,10 @@ pub enum DirectionChoice {
     Auto,
 }
 
-/// Raw settings as they come from JSON (the command line and the app send
-/// the same object). Every field is optional.
+/// Raw settings as the command line and the app send them (the same
+/// object). Every field is optional. Each field is a flag of the command
+/// line (`--distance-mm`) and a `data-setting` field of the app's form;
+/// errors name it by its key. Run `npm run generate:types` after a change.
 #[derive(Clone, Debug, Default, Deserialize, TS)]
 #[serde(default, deny_unknown_fields)]
 #[ts(optional_fields)]
