@@ -8,7 +8,7 @@ import { join } from 'node:path';
 import { FIXED_THRESHOLD, STORAGE_KEY, checkEach, loadSaved, parseForm, parseList, placeError, save, type FieldSpec, type FormValues } from '../../web/app/calibration.js';
 import { TomolimbError } from '../../web/core/errors.js';
 import type { CoreOps } from '../../web/core/operations.js';
-import type { SettingKey } from '../../web/core/types.js';
+import { SETTING_KINDS, type SettingKey } from '../../web/core/types.js';
 import { coreHere } from './core-here.js';
 
 // The form's fields as index.html declares them (id, data-setting, label).
@@ -36,8 +36,12 @@ class MemoryStorage {
 }
 
 describe('the page declares its setting fields', () => {
-  it('every field names a setting of the core', () => {
-    expect(FIELDS.map((f) => f.key).filter(Boolean).sort()).toEqual(['camera_height_mm', 'direction', 'distance_mm', 'focal_px', 'levels_mm', 'method', 'reference_height_mm', 'threshold', 'views', 'voxel_mm']);
+  it('every field names a setting of the core, each once; the tape-measured ones are there', () => {
+    const keys = FIELDS.map((f) => f.key).filter((k): k is SettingKey => !!k);
+    for (const k of keys) expect(SETTING_KINDS).toHaveProperty(k);
+    expect(new Set(keys).size).toBe(keys.length);
+    expect(keys).toEqual(expect.arrayContaining(['distance_mm', 'camera_height_mm', 'focal_px', 'levels_mm', 'reference_height_mm', 'threshold']));
+    for (const f of FIELDS) expect(html).toContain(`id="${f.id}-error"`);
   });
 });
 
