@@ -8,4 +8,22 @@ camera_height_given_mm: number | null,
 /**
  * Focal length in the original photo's pixels.
  */
-focal_px: number | null, focal_source: string, photo_width: number, photo_height: number, working_width: number, working_height: number, };
+focal_px: number | null, focal_source: string, 
+/**
+ * The camera's downward pitch as used, degrees; where it came from
+ * ("given", "from the base", "from the turntable", "assumed level")
+ * and, when estimated, one standard error.
+ */
+pitch_deg: number, pitch_source: string, pitch_sigma_deg: number | null, 
+/**
+ * Roll about the optical axis as used, degrees, and its source.
+ */
+roll_deg: number, roll_source: string, 
+/**
+ * Radial distortion as used, and its source.
+ */
+k1: number, k2: number, distortion_source: string, 
+/**
+ * One standard error of the camera height fitted from the base, mm.
+ */
+camera_height_sigma_mm: number | null, photo_width: number, photo_height: number, working_width: number, working_height: number, };

@@ -26,4 +26,21 @@ filter?: string,
 /**
  * Taubin smoothing passes over the mesh (0 = off).
  */
-smoothing?: number, };
+smoothing?: number, 
+/**
+ * The camera's downward pitch, degrees, when known (a rig profile, a
+ * level on the phone); estimated from the photos otherwise.
+ */
+pitch_deg?: number, 
+/**
+ * The camera's roll about its optical axis, degrees, when known.
+ */
+roll_deg?: number, 
+/**
+ * Radial lens distortion on normalised coordinates (barrel < 0).
+ */
+k1?: number, k2?: number, 
+/**
+ * The turn between photos, degrees, when it is not 360 / N.
+ */
+step_deg?: number, };

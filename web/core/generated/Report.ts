@@ -4,7 +4,12 @@ import type { CameraReport } from "./CameraReport.js";
 import type { Level } from "./Level.js";
 import type { MeshReport } from "./MeshReport.js";
 
-export type Report = { tomolimb: string, method: string, views: number, direction: string, direction_source: string, height_mm: number, volume_ml: number, levels: Array<Level>, axis: AxisReport, 
+export type Report = { tomolimb: string, method: string, views: number, direction: string, direction_source: string, height_mm: number, volume_ml: number, levels: Array<Level>, 
+/**
+ * The turn angle of each view as used, degrees (counter-clockwise seen
+ * from above positive), in photo order, and where they came from.
+ */
+view_angles_deg: Array<number>, view_angles_source: string, axis: AxisReport, 
 /**
  * Working millimetres per pixel at the turntable axis.
  */

@@ -15,4 +15,9 @@ export const SETTING_KINDS = {
   working_mm_per_px: 'number',
   filter: 'text',
   smoothing: 'number',
+  pitch_deg: 'number',
+  roll_deg: 'number',
+  k1: 'number',
+  k2: 'number',
+  step_deg: 'number',
 } as const;
