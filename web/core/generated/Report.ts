@@ -9,7 +9,17 @@ export type Report = { tomolimb: string, method: string, views: number, directio
  * The turn angle of each view as used, degrees (counter-clockwise seen
  * from above positive), in photo order, and where they came from.
  */
-view_angles_deg: Array<number>, view_angles_source: string, axis: AxisReport, 
+view_angles_deg: Array<number>, view_angles_source: string, 
+/**
+ * One standard error of each view's angle from the silhouettes,
+ * degrees (-1 where they could not tell); empty when not estimated.
+ */
+view_angle_sigma_deg: Array<number>, 
+/**
+ * The turn between photos, degrees, and where it came from ("one turn"
+ * over the photos, "given", "from the silhouettes").
+ */
+step_deg: number, step_source: string, axis: AxisReport, 
 /**
  * Working millimetres per pixel at the turntable axis.
  */

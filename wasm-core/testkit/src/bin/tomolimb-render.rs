@@ -249,7 +249,7 @@ fn triple(name: &str, v: &str, hi: f64, or: &str) -> Result<[f64; 3], Fail> {
 
 /// Names of RenderSettings::validate's parameters, as flags.
 fn flag_error(e: ReconError) -> Fail {
-    let ReconError::Parameter { name, problem } = &e else { return Fail::from(e) };
+    let ReconError::Parameter { key: name, problem } = &e else { return Fail::from(e) };
     let flag = match name.as_str() {
         "pitch" => "--pitch-deg",
         "roll" => "--roll-deg",
