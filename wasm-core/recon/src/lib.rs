@@ -16,6 +16,7 @@ pub mod pipeline;
 pub mod radon;
 pub mod rectify;
 pub mod report;
+pub mod rig;
 pub mod segment;
 pub mod settings;
 pub mod silhouette;

@@ -1,6 +1,7 @@
 //! report.json: the measurements and everything needed to trust them.
 //! Field names are part of tomolimb's stable interface (DESIGN.md).
 
+use crate::rig::Rig;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use ts_rs::TS;
@@ -93,6 +94,9 @@ pub struct Report {
     pub thresholds: Vec<f64>,
     pub photos: Vec<String>,
     pub camera: CameraReport,
+    /// The set-up as the photos calibrated it, to be saved as a rig profile
+    /// (the app's "Save this set-up", the command line's `--save-rig`).
+    pub rig: Rig,
     pub mesh: MeshReport,
     pub warnings: Vec<String>,
     pub timings_ms: BTreeMap<String, f64>,

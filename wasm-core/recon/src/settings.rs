@@ -4,6 +4,7 @@
 
 use crate::camera::Direction;
 use crate::error::{ReconError, Result};
+use crate::rig::Rig;
 use crate::segment::ThresholdMode;
 use serde::Deserialize;
 use ts_rs::TS;
@@ -66,6 +67,11 @@ pub struct RawSettings {
     pub k2: Option<f64>,
     /// The turn between photos, degrees, when it is not 360 / N.
     pub step_deg: Option<f64>,
+    /// Diameter of the turntable's top, mm (measured once, with a ruler):
+    /// the scale when the turntable is in view.
+    pub turntable_diameter_mm: Option<f64>,
+    /// A saved set-up (`--rig <file.json>`); values given here win over it.
+    pub rig: Option<Rig>,
 }
 
 #[derive(Clone, Debug)]
@@ -89,6 +95,11 @@ pub struct Settings {
     pub k1: Option<f64>,
     pub k2: Option<f64>,
     pub step_deg: Option<f64>,
+    pub turntable_diameter_mm: Option<f64>,
+    pub turntable_thickness_mm: Option<f64>,
+    /// The rig's focal length, resolved for the photos' size by
+    /// `decode::focal_full_px` (a focal given here wins over it).
+    pub rig: Option<Rig>,
 }
 
 fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
@@ -122,7 +133,23 @@ impl Settings {
         Settings::from_raw(raw)
     }
 
-    pub fn from_raw(raw: RawSettings) -> Result<Self> {
+    pub fn from_raw(mut raw: RawSettings) -> Result<Self> {
+        // A rig fills in what the run does not say.
+        let rig = raw.rig.take();
+        if let Some(r) = &rig {
+            r.validate()?;
+            raw.distance_mm = raw.distance_mm.or(r.distance_mm);
+            raw.camera_height_mm = raw.camera_height_mm.or(r.camera_height_mm);
+            raw.k1 = raw.k1.or(r.k1);
+            raw.k2 = raw.k2.or(r.k2);
+            raw.pitch_deg = raw.pitch_deg.or(r.pitch_deg);
+            raw.roll_deg = raw.roll_deg.or(r.roll_deg);
+            raw.step_deg = raw.step_deg.or(r.step_deg);
+            raw.turntable_diameter_mm = raw.turntable_diameter_mm.or(r.turntable_diameter_mm);
+            if raw.direction.is_none() {
+                raw.direction = r.direction.clone();
+            }
+        }
         let direction = match raw.direction.as_deref().unwrap_or("auto") {
             "ccw" => DirectionChoice::Fixed(Direction::Ccw),
             "cw" => DirectionChoice::Fixed(Direction::Cw),
@@ -170,6 +197,15 @@ impl Settings {
             k1: within("k1", raw.k1, -1.0, 1.0, "(a distortion coefficient)")?,
             k2: within("k2", raw.k2, -1.0, 1.0, "(a distortion coefficient)")?,
             step_deg: within("step_deg", raw.step_deg, 0.5, 180.0, "degrees")?,
+            turntable_diameter_mm: within(
+                "turntable_diameter_mm",
+                raw.turntable_diameter_mm,
+                50.0,
+                2000.0,
+                "millimetres",
+            )?,
+            turntable_thickness_mm: rig.as_ref().and_then(|r| r.turntable_thickness_mm),
+            rig,
         })
     }
 }

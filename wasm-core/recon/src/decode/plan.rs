@@ -7,10 +7,14 @@ use crate::camera::focal_px_from_35mm;
 use crate::error::{ReconError, Result};
 use crate::settings::{Method, Settings};
 
-/// Focal length in pixels of the original photo, and where it came from.
+/// Focal length in pixels of the original photo, and where it came from:
+/// given, the rig profile's (scaled to the photos' size), or EXIF.
 pub fn focal_full_px(info: &PhotoInfo, settings: &Settings) -> (Option<f64>, &'static str) {
     if let Some(f) = settings.focal_px {
         return (Some(f), "user");
+    }
+    if let Some(Ok(Some(f))) = settings.rig.as_ref().map(|r| r.focal_for(info.width, info.height)) {
+        return (Some(f), "rig");
     }
     match info.focal_35mm {
         Some(f35) => (Some(focal_px_from_35mm(f35, info.width, info.height)), "exif"),
@@ -22,6 +26,10 @@ pub fn focal_full_px(info: &PhotoInfo, settings: &Settings) -> (Option<f64>, &'s
 /// (0.5 mm by default, never coarser than 0.6 mm when calibrated), or the
 /// exact width asked for.
 pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> {
+    // A rig measured on other photos is an error now, not a silent EXIF.
+    if let Some(r) = &settings.rig {
+        r.focal_for(info.width, info.height)?;
+    }
     if let Some(w) = settings.working_width {
         if w > info.width {
             return Err(ReconError::parameter(
