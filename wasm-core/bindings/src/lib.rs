@@ -22,7 +22,7 @@ use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &'static str = r#"import type { DecodePlan, Outlines, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
+const TS_TYPES: &'static str = r#"import type { DecodePlan, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
 
 #[wasm_bindgen]
 extern "C" {
@@ -300,6 +300,12 @@ impl Reconstruction {
     #[wasm_bindgen(unchecked_return_type = "Outlines")]
     pub fn outlines(&self) -> Result<JsValue, JsValue> {
         to_js(&self.out.outlines, "outlines")
+    }
+    /// Lines to draw on the photos: the base line and the turntable's rim,
+    /// in photo pixels.
+    #[wasm_bindgen(unchecked_return_type = "Overlays")]
+    pub fn overlays(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.out.overlays, "overlays")
     }
     #[wasm_bindgen(js_name = sliceGrid, unchecked_return_type = "SliceGrid")]
     pub fn slice_grid(&self) -> Result<JsValue, JsValue> {

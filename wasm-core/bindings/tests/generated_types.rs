@@ -11,7 +11,9 @@
 
 use recon::decode::{DecodePlan, PhotoInfo};
 use recon::error::CoreError;
+use recon::overlay::Overlays;
 use recon::report::Report;
+use recon::rig::Rig;
 use recon::settings::RawSettings;
 use recon::silhouette::SilhouetteMeta;
 use serde::de::{self, Deserialize, Deserializer, Visitor};
@@ -37,6 +39,8 @@ fn generate() -> BTreeMap<String, String> {
     CoreError::export_all(&cfg).expect("export CoreError");
     SliceGrid::export_all(&cfg).expect("export SliceGrid");
     Outlines::export_all(&cfg).expect("export Outlines");
+    Overlays::export_all(&cfg).expect("export Overlays");
+    Rig::export_all(&cfg).expect("export Rig");
     let mut files = BTreeMap::new();
     for entry in fs::read_dir(&dir).expect("read the generated folder") {
         let path = entry.expect("entry").path();

@@ -11,6 +11,7 @@ pub mod error;
 pub mod grid;
 pub mod measure;
 pub mod mesh;
+pub mod overlay;
 pub mod method;
 pub mod pipeline;
 pub mod radon;

@@ -30,6 +30,8 @@ pub struct Output {
     /// Sections at the report's levels, as (x, z) outlines, for display.
     pub outlines: Vec<Vec<[f64; 2]>>,
     pub field: Field,
+    /// Lines to draw on the photos (base line, turntable rim).
+    pub overlays: crate::overlay::Overlays,
 }
 
 /// Run the reconstruction. `now` is a millisecond clock (the WebAssembly
@@ -132,5 +134,6 @@ pub fn reconstruct(
         warnings,
         timings_ms: timings,
     };
-    Ok(Output { mesh, report, outlines: measured.outlines, field })
+    let overlays = crate::overlay::overlays(&cal, scale);
+    Ok(Output { mesh, report, outlines: measured.outlines, field, overlays })
 }
