@@ -7,11 +7,13 @@
 //! `unchecked_*_type` attributes name them in the .d.ts wasm-bindgen writes,
 //! so every call across the boundary is typed end to end.
 
+use recon::calibrate::turntable::DiscEdges;
 use recon::decode::{self, DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::grid::Grey;
 use recon::pipeline;
 use recon::radon::{self, Filter, Interpolation, IradonOptions};
+use recon::segment::background::{BackgroundMeta, BackgroundModel};
 use recon::segment::{self, ThresholdMode};
 use recon::settings::{RawSettings, Settings};
 use recon::silhouette::{self, Silhouette, SilhouetteMeta};
@@ -22,7 +24,7 @@ use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &'static str = r#"import type { DecodePlan, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
+const TS_TYPES: &'static str = r#"import type { BackgroundMeta, CoreError, DecodePlan, DiscEdges, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
 
 #[wasm_bindgen]
 extern "C" {
@@ -123,37 +125,68 @@ pub fn plan_decode(
     to_js(&plan, "decode plan")
 }
 
-/// One photo, decoded, reduced, segmented: its silhouette (and optionally
-/// the working grey image for the app's preview).
+/// One photo, decoded, reduced, segmented: its silhouette (or why the
+/// segmentation failed: on a coloured background the first pass is
+/// expected to fail, and the second, against the learned background, is
+/// what counts), the working grey image if asked for, and in the first pass
+/// a colour thumbnail for learning the background.
 #[wasm_bindgen]
 pub struct PreparedPhoto {
-    info: PhotoInfo,
-    sil: Silhouette,
-    grey: Option<Grey>,
+    p: recon::prepare::Prepared,
+    keep_grey: bool,
 }
 
 #[wasm_bindgen]
 impl PreparedPhoto {
     #[wasm_bindgen(unchecked_return_type = "PhotoInfo")]
     pub fn info(&self) -> Result<JsValue, JsValue> {
-        to_js(&self.info, "photo info")
+        to_js(&self.p.info, "photo info")
     }
-    /// The silhouette without its pixels.
+    /// The segmentation's error, or null when it worked.
+    #[wasm_bindgen(unchecked_return_type = "CoreError | null")]
+    pub fn error(&self) -> JsValue {
+        match &self.p.silhouette {
+            Ok(_) => JsValue::NULL,
+            Err(e) => thrown(&CoreError::from(e)),
+        }
+    }
+    fn sil(&self) -> Result<&Silhouette, JsValue> {
+        self.p.silhouette.as_ref().map_err(|e| fail(e.clone()))
+    }
+    /// The silhouette without its pixels (throws the segmentation's error).
     #[wasm_bindgen(unchecked_return_type = "SilhouetteMeta")]
     pub fn silhouette(&self) -> Result<JsValue, JsValue> {
-        to_js(&self.sil.meta(), "silhouette")
+        to_js(&self.sil()?.meta(), "silhouette")
     }
     /// Cropped mask, w x h, 0/1.
-    pub fn mask(&self) -> Vec<u8> {
-        self.sil.mask.clone()
+    pub fn mask(&self) -> Result<Vec<u8>, JsValue> {
+        Ok(self.sil()?.mask.clone())
     }
     /// Cropped signed distance, w x h, pixels, positive inside.
-    pub fn sdf(&self) -> Vec<f32> {
-        self.sil.sdf.clone()
+    pub fn sdf(&self) -> Result<Vec<f32>, JsValue> {
+        Ok(self.sil()?.sdf.clone())
     }
-    /// Working grey image (width x height of the silhouette), if asked for.
+    /// The image that was segmented (working size), if asked for.
     pub fn grey(&self) -> Option<Vec<u8>> {
-        self.grey.as_ref().map(|g| g.data.clone())
+        self.keep_grey.then(|| self.p.grey.data.clone())
+    }
+    /// Colour thumbnail (RGB, interleaved), first pass only.
+    pub fn thumbnail(&self) -> Option<Vec<u8>> {
+        self.p.thumbnail.as_ref().map(|t| t.data.clone())
+    }
+    #[wasm_bindgen(js_name = thumbnailWidth)]
+    pub fn thumbnail_width(&self) -> usize {
+        self.p.thumbnail.as_ref().map_or(0, |t| t.width)
+    }
+    #[wasm_bindgen(js_name = thumbnailHeight)]
+    pub fn thumbnail_height(&self) -> usize {
+        self.p.thumbnail.as_ref().map_or(0, |t| t.height)
+    }
+    /// The turntable's edge points in this photo (u, v per point, NaN where
+    /// the photo does not show it), second pass only.
+    #[wasm_bindgen(js_name = discPoints)]
+    pub fn disc_points(&self) -> Option<Vec<f64>> {
+        self.p.disc_points.as_ref().map(|v| v.iter().flat_map(|p| p.unwrap_or([f64::NAN, f64::NAN])).collect())
     }
 }
 
@@ -167,9 +200,91 @@ pub fn prepare_photo(
 ) -> Result<PreparedPhoto, JsValue> {
     let plan: DecodePlan = from_js(plan, "decode plan")?;
     let mode = ThresholdMode::parse(threshold).map_err(fail)?;
-    let (info, grey) = decode::decode_planned(bytes, name, &plan).map_err(fail)?;
-    let sil = silhouette::from_grey(&grey, mode, name).map_err(fail)?;
-    Ok(PreparedPhoto { info, sil, grey: keep_grey.then_some(grey) })
+    let p = recon::prepare::prepare(bytes, name, &plan, mode).map_err(fail)?;
+    Ok(PreparedPhoto { p, keep_grey })
+}
+
+/// The background learned from every photo's thumbnail, and the turntable's
+/// edges in it when it is in view.
+#[wasm_bindgen]
+pub struct Background {
+    model: BackgroundModel,
+    edges: Option<DiscEdges>,
+}
+
+#[wasm_bindgen]
+impl Background {
+    /// Rebuild one from its parts (a worker receives them).
+    #[wasm_bindgen(js_name = fromParts)]
+    pub fn from_parts(
+        #[wasm_bindgen(unchecked_param_type = "BackgroundMeta")] meta: JsValue,
+        rgb: Vec<f32>,
+        model: Vec<u8>,
+        #[wasm_bindgen(unchecked_param_type = "DiscEdges | null")] edges: JsValue,
+    ) -> Result<Background, JsValue> {
+        let meta: BackgroundMeta = from_js(meta, "background")?;
+        let edges: Option<DiscEdges> =
+            if edges.is_null() || edges.is_undefined() { None } else { Some(from_js(edges, "turntable edges")?) };
+        if rgb.len() != meta.width * meta.height * 3 || model.len() != meta.width * meta.height {
+            return Err(thrown(&CoreError::internal("the background's parts do not fit together".to_string())));
+        }
+        Ok(Background { model: BackgroundModel { meta, rgb, model }, edges })
+    }
+    #[wasm_bindgen(unchecked_return_type = "BackgroundMeta")]
+    pub fn meta(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.model.meta, "background")
+    }
+    pub fn rgb(&self) -> Vec<f32> {
+        self.model.rgb.clone()
+    }
+    pub fn model(&self) -> Vec<u8> {
+        self.model.model.clone()
+    }
+    #[wasm_bindgen(unchecked_return_type = "DiscEdges | null")]
+    pub fn edges(&self) -> Result<JsValue, JsValue> {
+        match &self.edges {
+            Some(e) => to_js(e, "turntable edges"),
+            None => Ok(JsValue::NULL),
+        }
+    }
+}
+
+/// Learn the background from the first pass's thumbnails (all one size,
+/// concatenated in photo order).
+#[wasm_bindgen(js_name = learnBackground)]
+pub fn learn_background(
+    thumbs: &[u8],
+    width: usize,
+    height: usize,
+    factor: usize,
+    names: Vec<String>,
+) -> Result<Background, JsValue> {
+    let per = width.checked_mul(height).and_then(|n| n.checked_mul(3)).unwrap_or(0);
+    if per == 0 || thumbs.len() != per * names.len() {
+        return Err(thrown(&CoreError::internal("the thumbnails do not fit their size".to_string())));
+    }
+    let images: Vec<recon::grid::Rgb> =
+        thumbs.chunks_exact(per).map(|d| recon::grid::Rgb { width, height, data: d.to_vec() }).collect();
+    let model = recon::segment::background::learn(&images, factor, &names).map_err(fail)?;
+    let edges = if model.meta.dark { None } else { recon::calibrate::turntable::find_edges(&model) };
+    Ok(Background { model, edges })
+}
+
+/// The second pass: a photo segmented against the learned background, and
+/// the turntable's edges located in it.
+#[wasm_bindgen(js_name = preparePhotoOn)]
+pub fn prepare_photo_on(
+    bytes: &[u8],
+    name: &str,
+    #[wasm_bindgen(unchecked_param_type = "DecodePlan")] plan: JsValue,
+    keep_grey: bool,
+    background: &Background,
+    view: usize,
+) -> Result<PreparedPhoto, JsValue> {
+    let plan: DecodePlan = from_js(plan, "decode plan")?;
+    let p = recon::prepare::prepare_on(bytes, name, &plan, &background.model, view, background.edges.as_ref())
+        .map_err(fail)?;
+    Ok(PreparedPhoto { p, keep_grey })
 }
 
 /// Re-segment a working grey image (the app's live threshold preview).
@@ -214,13 +329,14 @@ impl PreparedPhotoSilhouette {
 #[wasm_bindgen]
 pub struct Job {
     sils: Vec<Silhouette>,
+    turntable: Option<(DiscEdges, Vec<Vec<Option<[f64; 2]>>>)>,
 }
 
 #[wasm_bindgen]
 impl Job {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Job {
-        Job { sils: Vec::new() }
+        Job { sils: Vec::new(), turntable: None }
     }
 
     /// Add the silhouette of the next photo (in photo order).
@@ -236,6 +352,30 @@ impl Job {
         Ok(())
     }
 
+    /// The turntable's edges in the learned background, and where each
+    /// photo placed them (per photo, u and v per point, NaN where not).
+    #[wasm_bindgen(js_name = setTurntable)]
+    pub fn set_turntable(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "DiscEdges")] edges: JsValue,
+        per_photo: Vec<f64>,
+        photos: usize,
+    ) -> Result<(), JsValue> {
+        let edges: DiscEdges = from_js(edges, "turntable edges")?;
+        let n = edges.points().count();
+        if photos == 0 || per_photo.len() != photos * n * 2 {
+            return Err(thrown(&CoreError::internal("the turntable's points do not fit their count".to_string())));
+        }
+        let per: Vec<Vec<Option<[f64; 2]>>> = per_photo
+            .chunks_exact(n * 2)
+            .map(|c| {
+                c.chunks_exact(2).map(|q| (q[0].is_finite() && q[1].is_finite()).then_some([q[0], q[1]])).collect()
+            })
+            .collect();
+        self.turntable = Some((edges, per));
+        Ok(())
+    }
+
     pub fn reconstruct(
         &self,
         #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
@@ -245,7 +385,10 @@ impl Job {
         let info: PhotoInfo = from_js(info, "photo info")?;
         let plan: DecodePlan = from_js(plan, "decode plan")?;
         let settings = settings_from_js(settings)?;
-        let out = pipeline::reconstruct(&self.sils, &info, &plan, &settings, &now).map_err(fail)?;
+        let scene = pipeline::Scene {
+            turntable: self.turntable.as_ref().map(|(e, per)| recon::calibrate::turntable::combine(e, per)),
+        };
+        let out = pipeline::reconstruct_with(&self.sils, &info, &plan, &settings, &scene, &now).map_err(fail)?;
         Ok(Reconstruction { out })
     }
 }

@@ -9,11 +9,13 @@
 //! (or `npm run generate:types`) and commit them.
 #![cfg(not(target_arch = "wasm32"))]
 
+use recon::calibrate::turntable::DiscEdges;
 use recon::decode::{DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::overlay::Overlays;
 use recon::report::Report;
 use recon::rig::Rig;
+use recon::segment::background::BackgroundMeta;
 use recon::settings::RawSettings;
 use recon::silhouette::SilhouetteMeta;
 use serde::de::{self, Deserialize, Deserializer, Visitor};
@@ -41,6 +43,8 @@ fn generate() -> BTreeMap<String, String> {
     Outlines::export_all(&cfg).expect("export Outlines");
     Overlays::export_all(&cfg).expect("export Overlays");
     Rig::export_all(&cfg).expect("export Rig");
+    BackgroundMeta::export_all(&cfg).expect("export BackgroundMeta");
+    DiscEdges::export_all(&cfg).expect("export DiscEdges");
     let mut files = BTreeMap::new();
     for entry in fs::read_dir(&dir).expect("read the generated folder") {
         let path = entry.expect("entry").path();

@@ -19,6 +19,44 @@ impl Grey {
     }
 }
 
+/// An 8-bit RGB image, row-major and interleaved (`data[(y * width + x) * 3 + c]`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rgb {
+    pub width: usize,
+    pub height: usize,
+    pub data: Vec<u8>,
+}
+
+impl Rgb {
+    pub fn new(width: usize, height: usize) -> Self {
+        Rgb { width, height, data: vec![0; width * height * 3] }
+    }
+    /// One channel as a grey image.
+    pub fn plane(&self, c: usize) -> Grey {
+        Grey { width: self.width, height: self.height, data: self.data.iter().skip(c).step_by(3).copied().collect() }
+    }
+    /// Interleave three planes of one size.
+    pub fn from_planes(r: &Grey, g: &Grey, b: &Grey) -> Self {
+        let mut data = Vec::with_capacity(r.data.len() * 3);
+        for i in 0..r.data.len() {
+            data.extend_from_slice(&[r.data[i], g.data[i], b.data[i]]);
+        }
+        Rgb { width: r.width, height: r.height, data }
+    }
+    /// BT.601 luma, as JPEG's Y channel and scikit-image's rgb2gray weigh it.
+    pub fn to_grey(&self) -> Grey {
+        Grey {
+            width: self.width,
+            height: self.height,
+            data: self
+                .data
+                .chunks_exact(3)
+                .map(|p| ((299 * p[0] as u32 + 587 * p[1] as u32 + 114 * p[2] as u32 + 500) / 1000) as u8)
+                .collect(),
+        }
+    }
+}
+
 /// A binary mask (0 or 1 per pixel), row-major, same layout as [`Grey`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mask {

@@ -10,14 +10,17 @@
 //! fraction of the one before).
 
 pub mod angles;
+pub mod consistency;
 pub mod direction;
 pub mod from_base;
 pub mod initial;
+pub mod turntable;
 
 use crate::axis::{self, AxisEstimate};
 use crate::camera::{Camera, Direction, Projection, Turn};
 use crate::error::Result;
 use crate::method::hull::{self, Bounds, Carver};
+use crate::pipeline::Scene;
 use crate::rectify::rectify;
 use crate::report::CameraReport;
 use crate::settings::Settings;
@@ -41,6 +44,8 @@ pub struct Calibration {
     pub direction: DirectionCheck,
     /// What the base said, when it could say anything.
     pub base: Option<BasePose>,
+    /// What the turntable said, when it was in view.
+    pub turntable: Option<turntable::DiscFit>,
 }
 
 /// Largest correction of a typed camera height accepted from the base, as
@@ -61,6 +66,9 @@ const MAX_PITCH_SIGMA_DEG: f64 = 0.5;
 /// STEP_MIN_GAIN.
 const STEP_MIN_CHANGE: f64 = 0.004;
 const STEP_MIN_GAIN: f64 = 0.002;
+/// A photo whose outline loses more than this share to the consistency
+/// check is named.
+const HEAVY_CUT: f64 = 0.03;
 /// Views further than this from an even step are named, degrees.
 const FAR_OFF_DEG: f64 = 3.0;
 
@@ -72,6 +80,70 @@ pub struct TurnReport {
     pub step_deg: f64,
     /// Standard error of each view's angle, degrees (-1 where undetermined).
     pub sigma_deg: Vec<f64>,
+}
+
+/// The least error claimed for a pose from the turntable, degrees (what the
+/// rendered sets show, whatever the fit's own error says).
+const TURNTABLE_POSE_FLOOR_DEG: f64 = 0.15;
+/// A focal length from the turntable further than this from EXIF's (or the
+/// one given) means a diameter or distance typed wrong.
+const FOCAL_CHECK: f64 = 0.04;
+
+/// The camera's pose from the turntable's edges: with its diameter known,
+/// the focal length is fitted at the typed distance (or the distance at
+/// the EXIF focal length, then the focal length there), which keeps the
+/// distance over the focal length, the scale, right whatever EXIF's
+/// rounding; without the diameter, the pose alone, and the diameter is
+/// reported for the user to measure.
+fn turntable_pose(
+    edges: &turntable::DiscEdges,
+    camera: &Camera,
+    settings: &Settings,
+    warnings: &mut Vec<String>,
+) -> Option<turntable::DiscFit> {
+    use turntable::Scale;
+    let Projection::Pinhole { focal_px, distance_mm } = camera.projection else { return None };
+    let start = {
+        let mut c = *camera;
+        if settings.pitch_deg.is_none() && c.pitch_rad == 0.0 {
+            // A level start lies on the right side of the fit's valleys
+            // for the pitches a tripod has.
+            c.pitch_rad = 3f64.to_radians();
+        }
+        c
+    };
+    let Some(r) = settings.turntable_diameter_mm.map(|d| 0.5 * d) else {
+        let f = turntable::fit(edges, &start, Scale::Radius)?;
+        warnings.push(format!(
+            "the turntable is in view and measures about {:.0} mm across: measure its diameter once with a ruler and give it (or save it in the set-up), and the photos give the scale without the tape distance",
+            2.0 * f.radius_mm
+        ));
+        return Some(f);
+    };
+    let f = if settings.distance_mm.is_some() {
+        turntable::fit(edges, &start, Scale::Focal { radius_mm: r })?
+    } else {
+        let d = turntable::fit(edges, &start, Scale::Distance { radius_mm: r })?;
+        let mut c = start;
+        c.projection = Projection::Pinhole { focal_px, distance_mm: d.distance_mm };
+        c.pitch_rad = d.pitch_rad;
+        c.roll_rad = d.roll_rad;
+        c.camera_height_mm = d.camera_height_mm;
+        turntable::fit(edges, &c, Scale::Focal { radius_mm: r })?
+    };
+    let change = f.focal_px / focal_px - 1.0;
+    if change.abs() > FOCAL_CHECK {
+        warnings.push(format!(
+            "the turntable's diameter ({:.0} mm) and the {} ({:.0} mm) need a focal length {:.1}% {} than the photos' own: check the diameter and the distance",
+            2.0 * r,
+            if settings.distance_mm.is_some() { "typed distance" } else { "distance it implies" },
+            f.distance_mm,
+            100.0 * change.abs(),
+            if change > 0.0 { "longer" } else { "shorter" }
+        ));
+    }
+    let _ = distance_mm;
+    Some(f)
 }
 
 /// Pitches the base cannot tell from zero, degrees, are taken as zero.
@@ -131,6 +203,13 @@ impl View {
                 return Ok(Outcome::NotFlat);
             }
             let Some(fit) = from_base::fit_base_pose(photos, &self.camera, turn, &outline, fit_pitch) else { break };
+            if std::env::var("TOMOLIMB_DEBUG").is_ok() {
+                eprintln!(
+                    "pass {pass}: from h {:.2} pitch {:.3}: {fit:?}",
+                    self.camera.camera_height_mm,
+                    self.camera.pitch_rad.to_degrees()
+                );
+            }
             if !plausible(&fit, self.camera.camera_height_mm) {
                 return Ok(Outcome::Implausible(fit));
             }
@@ -155,6 +234,7 @@ pub fn calibrate(
     photos: &[Silhouette],
     mut camera: Camera,
     settings: &Settings,
+    scene: &Scene,
     report: &mut CameraReport,
     warnings: &mut Vec<String>,
 ) -> Result<Calibration> {
@@ -168,7 +248,7 @@ pub fn calibrate(
     let pinhole = matches!(camera.projection, Projection::Pinhole { .. });
     let typed_height = camera.camera_height_mm;
     let height_typed = settings.camera_height_mm.is_some();
-    let fit_pitch = pinhole && settings.pitch_deg.is_none();
+    let mut fit_pitch = pinhole && settings.pitch_deg.is_none();
     // Start the pitch from the base row when the height is typed (the
     // height then pins the base's direction below the horizon).
     if fit_pitch && height_typed {
@@ -176,6 +256,19 @@ pub fn calibrate(
             if p.to_degrees().abs() <= MAX_PITCH_DEG {
                 camera.pitch_rad = p;
             }
+        }
+    }
+    // The turntable, when it is in view: the camera's pose, and with its
+    // diameter the scale.
+    let mut disc = None;
+    if let (true, Some(edges)) = (pinhole, &scene.turntable) {
+        if let Some(f) = turntable_pose(edges, &camera, settings, warnings) {
+            camera.pitch_rad = if settings.pitch_deg.is_some() { camera.pitch_rad } else { f.pitch_rad };
+            camera.roll_rad = if settings.roll_deg.is_some() { camera.roll_rad } else { f.roll_rad };
+            camera.camera_height_mm = f.camera_height_mm;
+            camera.projection = Projection::Pinhole { focal_px: f.focal_px, distance_mm: f.distance_mm };
+            fit_pitch = false;
+            disc = Some(f);
         }
     }
     let nominal = std::f64::consts::TAU / n.max(1) as f64;
@@ -229,6 +322,22 @@ pub fn calibrate(
     }
     view = View::new(photos, view.camera, &turn)?;
 
+    // What only one photo takes for the model (its shadow on the
+    // turntable, a glint) goes, before the base is read.
+    let (cleaned, cut) = consistency::clean(photos, &view.camera, &view.level, &view.rect, &turn)?;
+    let photos = &cleaned[..];
+    let heavy: Vec<String> = (0..n)
+        .filter(|&k| cut[k] > HEAVY_CUT)
+        .map(|k| format!("{} ({:.0}%)", photos[k].name, 100.0 * cut[k]))
+        .collect();
+    if !heavy.is_empty() {
+        warnings.push(format!(
+            "parts of the outline in {} agree with no other photo and were left out (a shadow on the turntable, a reflection, or the background taken for the model): check those photos' outlines",
+            heavy.join(", ")
+        ));
+    }
+    view = View::new(photos, view.camera, &turn)?;
+
     let mut base = None;
     if pinhole {
         let start = view.camera;
@@ -271,6 +380,25 @@ pub fn calibrate(
     }
     report.camera_height_mm = camera.camera_height_mm;
     report.pitch_deg = camera.pitch_rad.to_degrees();
+    report.roll_deg = camera.roll_rad.to_degrees();
+    if let Some(f) = &disc {
+        if settings.pitch_deg.is_none() {
+            report.pitch_source = "from the turntable";
+            report.pitch_sigma_deg = Some(f.pitch_sigma_rad.to_degrees().max(TURNTABLE_POSE_FLOOR_DEG));
+        }
+        if settings.roll_deg.is_none() {
+            report.roll_source = "from the turntable";
+        }
+        if base.is_none() {
+            report.camera_height_source = "from the turntable";
+        }
+        if settings.turntable_diameter_mm.is_some() {
+            let full = report.photo_width as f64 / report.working_width.max(1) as f64;
+            report.focal_px = Some(f.focal_px * full);
+            report.focal_source = "from the turntable";
+            report.distance_mm = Some(f.distance_mm);
+        }
+    }
     Ok(Calibration {
         photo_camera: camera,
         camera: level,
@@ -281,6 +409,7 @@ pub fn calibrate(
         turn_report: report_turn,
         direction: check,
         base,
+        turntable: disc,
     })
 }
 

@@ -10,7 +10,7 @@ mod plan;
 pub use plan::{focal_full_px, plan_decode};
 
 use crate::error::{ReconError, Result};
-use crate::grid::Grey;
+use crate::grid::{Grey, Rgb};
 use image::ImageDecoder;
 use std::io::Cursor;
 use zune_core::bytestream::ZCursor;
@@ -153,7 +153,7 @@ pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
 
 /// Box-average an 8-bit single-channel buffer by an integer factor. Partial
 /// blocks at the right and bottom edges average the pixels they have.
-fn box_reduce(src: &[u8], w: usize, h: usize, factor: usize) -> Grey {
+pub(crate) fn box_reduce(src: &[u8], w: usize, h: usize, factor: usize) -> Grey {
     if factor <= 1 {
         return Grey { width: w, height: h, data: src.to_vec() };
     }
@@ -337,6 +337,107 @@ pub fn decode_grey(bytes: &[u8], name: &str, factor: usize) -> Result<(PhotoInfo
     let reduced = box_reduce(&raw, w, h, factor.max(1));
     drop(raw);
     Ok((info.clone(), orient(reduced, info.orientation)))
+}
+
+fn jpeg_ycc_options() -> DecoderOptions {
+    jpeg_options().jpeg_set_out_colorspace(ColorSpace::YCbCr)
+}
+
+/// A working image as JPEG stores it: luma (exactly what `decode_planned`
+/// gives) and the two chroma planes, full range (JFIF).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ycc {
+    pub y: Grey,
+    pub cb: Grey,
+    pub cr: Grey,
+}
+
+impl Ycc {
+    /// Box-averaged by `factor` (partial blocks at the right and bottom
+    /// average what they have).
+    pub fn reduced(&self, factor: usize) -> Ycc {
+        let r = |g: &Grey| box_reduce(&g.data, g.width, g.height, factor.max(1));
+        Ycc { y: r(&self.y), cb: r(&self.cb), cr: r(&self.cr) }
+    }
+    /// JFIF YCbCr to RGB (full range), clamped.
+    pub fn to_rgb(&self) -> Rgb {
+        let n = self.y.data.len();
+        let mut data = Vec::with_capacity(n * 3);
+        for i in 0..n {
+            let y = self.y.data[i] as f32;
+            let cb = self.cb.data[i] as f32 - 128.0;
+            let cr = self.cr.data[i] as f32 - 128.0;
+            let c = |v: f32| v.round().clamp(0.0, 255.0) as u8;
+            data.extend_from_slice(&[c(y + 1.402 * cr), c(y - 0.344_136 * cb - 0.714_136 * cr), c(y + 1.772 * cb)]);
+        }
+        Rgb { width: self.y.width, height: self.y.height, data }
+    }
+}
+
+/// RGB (interleaved) to the three JFIF planes.
+fn rgb_to_ycc_planes(rgb: &[u8]) -> [Vec<u8>; 3] {
+    let n = rgb.len() / 3;
+    let (mut y, mut cb, mut cr) = (Vec::with_capacity(n), Vec::with_capacity(n), Vec::with_capacity(n));
+    for p in rgb.chunks_exact(3) {
+        let (r, g, b) = (p[0] as f32, p[1] as f32, p[2] as f32);
+        y.push(bt601(p[0], p[1], p[2]));
+        cb.push((128.0 - 0.168_736 * r - 0.331_264 * g + 0.5 * b).round().clamp(0.0, 255.0) as u8);
+        cr.push((128.0 + 0.5 * r - 0.418_688 * g - 0.081_312 * b).round().clamp(0.0, 255.0) as u8);
+    }
+    [y, cb, cr]
+}
+
+/// Decode a photo in colour following a plan (box reduction, EXIF
+/// orientation, exact resize if asked), as luma and chroma planes. Its luma
+/// is exactly `decode_planned`'s grey image (JPEG's own Y plane): the grey
+/// segmentation is unchanged, and the chroma costs a third more decoding.
+pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result<(PhotoInfo, Ycc)> {
+    let info = probe(bytes, name)?;
+    let (planes, w, h): ([Vec<u8>; 3], usize, usize) = match info.format {
+        Format::Jpeg => {
+            let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_ycc_options());
+            let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
+            let (w, h) =
+                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            if pixels.len() == w * h {
+                // A grey JPEG: no chroma.
+                let n = w * h;
+                ([pixels, vec![128; n], vec![128; n]], w, h)
+            } else if pixels.len() == w * h * 3 {
+                let planes = [0, 1, 2].map(|c| pixels.iter().skip(c).step_by(3).copied().collect::<Vec<u8>>());
+                (planes, w, h)
+            } else {
+                return Err(ReconError::input(name, "is a JPEG tomolimb cannot read (unexpected colour layout)"));
+            }
+        }
+        Format::Png => {
+            let (rgb, w, h) = png_rgb(bytes, name)?;
+            (rgb_to_ycc_planes(&rgb), w, h)
+        }
+    };
+    let factor = plan.factor.max(1);
+    let [y, cb, cr] = planes.map(|plane| {
+        let g = orient(box_reduce(&plane, w, h, factor), info.orientation);
+        match plan.exact_width {
+            Some(_) => {
+                let (ow, oh) = plan.working_size(info.width, info.height);
+                resize_area(&g, ow, oh)
+            }
+            None => g,
+        }
+    });
+    Ok((info, Ycc { y, cb, cr }))
+}
+
+fn png_rgb(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
+    let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
+        .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+    let (w, h) = dec.dimensions();
+    let (w, h) = (w as usize, h as usize);
+    check_pixels(name, w, h)?;
+    let img = image::DynamicImage::from_decoder(dec)
+        .map_err(|e| ReconError::input(name, format!("is a truncated or damaged PNG ({e})")))?;
+    Ok((img.to_rgb8().into_raw(), w, h))
 }
 
 #[cfg(test)]

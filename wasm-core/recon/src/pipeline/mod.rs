@@ -43,6 +43,26 @@ pub fn reconstruct(
     settings: &Settings,
     now: &dyn Fn() -> f64,
 ) -> Result<Output> {
+    reconstruct_with(sils, info, plan, settings, &Scene::default(), now)
+}
+
+/// What the photos showed besides the silhouettes.
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    /// The turntable disc's edges, combined over the photos (working px of
+    /// the photo camera), when it was in view.
+    pub turntable: Option<crate::calibrate::turntable::DiscEdges>,
+}
+
+/// `reconstruct`, with what else the photos showed (the turntable).
+pub fn reconstruct_with(
+    sils: &[Silhouette],
+    info: &PhotoInfo,
+    plan: &DecodePlan,
+    settings: &Settings,
+    scene: &Scene,
+    now: &dyn Fn() -> f64,
+) -> Result<Output> {
     let mut warnings = Vec::new();
     let mut timings = BTreeMap::new();
     let mut t = now();
@@ -53,7 +73,7 @@ pub fn reconstruct(
     };
     inputs::check_inputs(sils, settings, &mut warnings)?;
     let (photo_camera, mut camera_report) = initial::initial_camera(sils, info, plan, settings, &mut warnings)?;
-    let cal = calibrate::calibrate(sils, photo_camera, settings, &mut camera_report, &mut warnings)?;
+    let cal = calibrate::calibrate(sils, photo_camera, settings, scene, &mut camera_report, &mut warnings)?;
     let (camera, turn, est) = (cal.camera, &cal.turn, &cal.axis);
     let sils = &cal.silhouettes[..];
     diagnostics::axis_warnings(est, sils, &mut warnings);

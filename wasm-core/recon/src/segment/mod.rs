@@ -27,6 +27,7 @@
 //! within max(20, 6 sigma) grey levels of the background), or a kept region
 //! under 0.1 % of the image.
 
+pub mod background;
 mod components;
 mod hysteresis;
 mod otsu;

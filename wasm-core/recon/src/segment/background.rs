@@ -1,0 +1,634 @@
+//! Segmentation against any plain background, learned from the photos.
+//!
+//! A clinic photographs in front of whatever wall it has, with the turntable
+//! disc in view and a phone whose exposure follows the light. Two facts make
+//! the background learnable from the set itself:
+//!
+//! - **The background does not turn; the model does.** At a pixel the model
+//!   covers in some views, the views where it does not all show the same
+//!   colour (the wall, the disc's top, their texture, the vignetting, even a
+//!   shadow that is always there), while the model's own colour there
+//!   changes from view to view (its shading follows its surface as it
+//!   turns). So the background at each pixel is the *densest* cluster of its
+//!   colours over the views, not the median: it is found even where the
+//!   model covers most of the views.
+//! - **What never changes next to the model is the model's if it differs
+//!   from what lies beyond it.** A few parts of the model look the same in
+//!   every view (the top of a rounded end, a round base), so they form a
+//!   dense cluster too. The dynamic region (pixels without one dense
+//!   cluster) is grown outwards over static pixels whose colour differs from
+//!   the background further out along the same direction, a few pixels at a
+//!   time; then the background inside the model is filled in from around it
+//!   (push-pull), keeping the colours seen in the views where a pixel was
+//!   uncovered.
+//!
+//! Exposure and white balance are normalised first: per view and channel, a
+//! gain from the frame's border (the top, left and right bands), which is
+//! background in every photo. All of this runs on thumbnails (at most
+//! THUMB_WIDTH px wide); each photo is then segmented at working resolution
+//! on its difference from the upsampled background: |photo / gain -
+//! background|, a colour distance that is linear in the pixel's coverage of
+//! the model, so the sub-pixel edge of the grey segmentation applies to it
+//! unchanged. A dark, plain background (black cloth, nothing else in view)
+//! is reported as such, and the grey segmentation is used as before.
+
+use crate::axis::median;
+use crate::decode::Ycc;
+use crate::error::{ReconError, Result};
+use crate::grid::{Grey, Rgb};
+use serde::{Deserialize, Serialize};
+use ts_rs::TS;
+
+/// Thumbnails are at most this wide (px).
+pub const THUMB_WIDTH: usize = 320;
+/// Share of the frame (of its smaller side) that the border bands take.
+const BORDER: f64 = 0.06;
+/// A pixel is static when one colour cluster holds this share of the views.
+const STATIC_SUPPORT: f64 = 0.5;
+/// Static pixels next to the model are tested this many times (pixels of
+/// thumbnail: about 4 px, 8-16 mm at the model).
+const GROW_STEPS: usize = 5;
+/// The outward reference is read this far beyond the pixel (thumbnail px).
+const REF_FROM: usize = 3;
+const REF_TO: usize = 6;
+/// Smallest colour difference that makes a static pixel the model's.
+const MIN_MODEL_CONTRAST: f32 = 15.0;
+/// The least tolerance for taking a colour seen inside the model's region as
+/// the background seen between its views (colour distance).
+const ACCEPT_MIN: f32 = 6.0;
+/// Neighbouring background colours further apart than this (colour
+/// distance) make a static edge, where `difference` searches around.
+const STATIC_EDGE: f32 = 12.0;
+/// A background darker than this (luma) everywhere outside the model, with
+/// nothing bright in it, is the black cloth the grey segmentation expects.
+const DARK_LUMA: f32 = 45.0;
+
+/// What was learned about the background, without its pixels.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, TS)]
+pub struct BackgroundMeta {
+    /// Thumbnail size and working pixels per thumbnail pixel.
+    pub width: usize,
+    pub height: usize,
+    pub factor: usize,
+    /// Per view: the per-channel gain of its exposure and white balance
+    /// relative to the set (a photo is divided by it).
+    pub gains: Vec<[f32; 3]>,
+    /// Dark and plain: the grey segmentation is used.
+    pub dark: bool,
+    /// Background noise, colour distance units (thumbnail).
+    pub noise: f32,
+    /// Typical contrast of the model against the background, and of the
+    /// background's own texture (both colour distance units): a busy
+    /// background has texture comparable to the model's contrast.
+    pub model_contrast: f32,
+    pub texture: f32,
+}
+
+/// The learned background: its colour at every thumbnail pixel (RGB,
+/// interleaved, after normalisation) and where the model stands in most
+/// views (for display).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BackgroundModel {
+    pub meta: BackgroundMeta,
+    pub rgb: Vec<f32>,
+    pub model: Vec<u8>,
+}
+
+/// Working pixels per thumbnail pixel for a working image `width` wide.
+pub fn thumb_factor(width: usize) -> usize {
+    width.div_ceil(THUMB_WIDTH).max(1)
+}
+
+/// The thumbnail of a working image (box average by `thumb_factor`).
+pub fn thumbnail(ycc: &Ycc) -> Rgb {
+    ycc.reduced(thumb_factor(ycc.y.width)).to_rgb()
+}
+
+#[inline]
+fn dist(a: &[f32], b: &[f32]) -> f32 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+fn median_f32(v: &mut [f32]) -> f32 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut d: Vec<f64> = v.iter().map(|&x| x as f64).collect();
+    median(&mut d) as f32
+}
+
+/// The border bands (top, left, right) of a w x h image.
+fn border(w: usize, h: usize) -> Vec<usize> {
+    let m = ((BORDER * w.min(h) as f64).round() as usize).max(1);
+    let mut out = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            if y < m || x < m || x + m >= w {
+                out.push(y * w + x);
+            }
+        }
+    }
+    out
+}
+
+/// Per-view gains from the border: each view's colour over the per-pixel
+/// median of the border, twice (the second time against normalised views).
+fn exposure_gains(thumbs: &[Rgb], idx: &[usize]) -> Vec<[f32; 3]> {
+    let n = thumbs.len();
+    let mut gains = vec![[1.0f32; 3]; n];
+    for _ in 0..2 {
+        let mut refs = vec![[0f32; 3]; idx.len()];
+        let mut col = vec![0f32; n];
+        for (r, &p) in refs.iter_mut().zip(idx) {
+            for c in 0..3 {
+                for k in 0..n {
+                    col[k] = thumbs[k].data[p * 3 + c] as f32 / gains[k][c];
+                }
+                r[c] = median_f32(&mut col);
+            }
+        }
+        for k in 0..n {
+            for c in 0..3 {
+                let mut ratios: Vec<f32> = idx
+                    .iter()
+                    .zip(&refs)
+                    .filter(|(_, r)| r[c] > 8.0)
+                    .map(|(&p, r)| thumbs[k].data[p * 3 + c] as f32 / r[c])
+                    .collect();
+                if ratios.len() > 10 {
+                    gains[k][c] = median_f32(&mut ratios).clamp(0.5, 2.0);
+                }
+            }
+        }
+    }
+    gains
+}
+
+/// Push-pull fill: values where `known`, a smooth continuation elsewhere.
+fn push_pull(val: &[f32], known: &[bool], w: usize, h: usize) -> Vec<f32> {
+    // Pyramid of (sum of values, weight).
+    let mut levels: Vec<(Vec<f32>, Vec<f32>, usize, usize)> = Vec::new();
+    let mut v: Vec<f32> = val.iter().enumerate().map(|(i, &x)| if known[i / 3] { x } else { 0.0 }).collect();
+    let mut k: Vec<f32> = known.iter().map(|&b| b as u8 as f32).collect();
+    let (mut lw, mut lh) = (w, h);
+    levels.push((v.clone(), k.clone(), lw, lh));
+    while lw > 2 || lh > 2 {
+        let (nw, nh) = (lw.div_ceil(2), lh.div_ceil(2));
+        let mut nv = vec![0f32; nw * nh * 3];
+        let mut nk = vec![0f32; nw * nh];
+        for y in 0..lh {
+            for x in 0..lw {
+                let (i, j) = (y * lw + x, (y / 2) * nw + x / 2);
+                nk[j] += k[i];
+                for c in 0..3 {
+                    nv[j * 3 + c] += v[i * 3 + c];
+                }
+            }
+        }
+        v = nv;
+        k = nk;
+        lw = nw;
+        lh = nh;
+        levels.push((v.clone(), k.clone(), lw, lh));
+    }
+    let (v, k, lw, lh) = levels.pop().unwrap_or_default();
+    let mut est: Vec<f32> = (0..lw * lh * 3).map(|i| if k[i / 3] > 0.0 { v[i] / k[i / 3] } else { 0.0 }).collect();
+    let (mut ew, mut eh) = (lw, lh);
+    while let Some((v, k, lw, lh)) = levels.pop() {
+        let mut next = vec![0f32; lw * lh * 3];
+        for y in 0..lh {
+            for x in 0..lw {
+                let i = y * lw + x;
+                // Bilinear from the coarser estimate (its pixel centres at
+                // (2x + 1) / 2 in this level's pixels).
+                let fx = ((x as f32 + 0.5) / 2.0 - 0.5).clamp(0.0, (ew - 1) as f32);
+                let fy = ((y as f32 + 0.5) / 2.0 - 0.5).clamp(0.0, (eh - 1) as f32);
+                let (x0, y0) = (fx as usize, fy as usize);
+                let (x1, y1) = ((x0 + 1).min(ew - 1), (y0 + 1).min(eh - 1));
+                let (tx, ty) = (fx - x0 as f32, fy - y0 as f32);
+                let wgt = k[i].min(1.0);
+                for c in 0..3 {
+                    let a = est[(y0 * ew + x0) * 3 + c] * (1.0 - tx) + est[(y0 * ew + x1) * 3 + c] * tx;
+                    let b = est[(y1 * ew + x0) * 3 + c] * (1.0 - tx) + est[(y1 * ew + x1) * 3 + c] * tx;
+                    let up = a * (1.0 - ty) + b * ty;
+                    let own = if k[i] > 0.0 { v[i * 3 + c] / k[i] } else { 0.0 };
+                    next[i * 3 + c] = own * wgt + up * (1.0 - wgt);
+                }
+            }
+        }
+        est = next;
+        ew = lw;
+        eh = lh;
+    }
+    est
+}
+
+/// 8-connected components of `mask` (w x h): the largest one.
+fn largest_component(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
+    let mut label = vec![0u32; w * h];
+    let mut best = (0usize, 0u32);
+    let mut next = 0u32;
+    let mut stack = Vec::new();
+    for start in 0..w * h {
+        if !mask[start] || label[start] != 0 {
+            continue;
+        }
+        next += 1;
+        label[start] = next;
+        stack.push(start);
+        let mut size = 0usize;
+        while let Some(p) = stack.pop() {
+            size += 1;
+            let (x, y) = ((p % w) as isize, (p / w) as isize);
+            for dy in -1..=1isize {
+                for dx in -1..=1isize {
+                    let (nx, ny) = (x + dx, y + dy);
+                    if nx < 0 || ny < 0 || nx >= w as isize || ny >= h as isize {
+                        continue;
+                    }
+                    let q = ny as usize * w + nx as usize;
+                    if mask[q] && label[q] == 0 {
+                        label[q] = next;
+                        stack.push(q);
+                    }
+                }
+            }
+        }
+        if size > best.0 {
+            best = (size, next);
+        }
+    }
+    label.iter().map(|&l| l != 0 && l == best.1).collect()
+}
+
+/// Fill the holes of a mask (background not 4-connected to the border).
+fn fill_holes(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
+    let mut outside = vec![false; w * h];
+    let mut stack: Vec<usize> = Vec::new();
+    for x in 0..w {
+        stack.push(x);
+        stack.push((h - 1) * w + x);
+    }
+    for y in 0..h {
+        stack.push(y * w);
+        stack.push(y * w + w - 1);
+    }
+    while let Some(p) = stack.pop() {
+        if mask[p] || outside[p] {
+            continue;
+        }
+        outside[p] = true;
+        let (x, y) = (p % w, p / w);
+        if x > 0 {
+            stack.push(p - 1);
+        }
+        if x + 1 < w {
+            stack.push(p + 1);
+        }
+        if y > 0 {
+            stack.push(p - w);
+        }
+        if y + 1 < h {
+            stack.push(p + w);
+        }
+    }
+    outside.iter().map(|&o| !o).collect()
+}
+
+/// For every pixel outside `region`, the nearest pixel of `region` (brute
+/// force over the region's boundary within `reach`; the region is compact
+/// and `reach` small). None beyond reach.
+fn nearest_in(region: &[bool], w: usize, h: usize, reach: usize) -> Vec<Option<(usize, usize)>> {
+    let mut boundary = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            if !region[y * w + x] {
+                continue;
+            }
+            let edge = (x == 0 || !region[y * w + x - 1])
+                || (x + 1 == w || !region[y * w + x + 1])
+                || (y == 0 || !region[(y - 1) * w + x])
+                || (y + 1 == h || !region[(y + 1) * w + x]);
+            if edge {
+                boundary.push((x, y));
+            }
+        }
+    }
+    let mut out = vec![None; w * h];
+    let r = reach as isize;
+    let mut best = vec![f32::INFINITY; w * h];
+    for &(bx, by) in &boundary {
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let (x, y) = (bx as isize + dx, by as isize + dy);
+                if x < 0 || y < 0 || x >= w as isize || y >= h as isize {
+                    continue;
+                }
+                let p = y as usize * w + x as usize;
+                if region[p] {
+                    continue;
+                }
+                let d = (dx * dx + dy * dy) as f32;
+                if d < best[p] {
+                    best[p] = d;
+                    out[p] = Some((bx, by));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Learn the background from every photo's thumbnail (one size, in photo
+/// order, `factor` working pixels per thumbnail pixel). `names` name the
+/// photos in errors.
+pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<BackgroundModel> {
+    let n = thumbs.len();
+    if n < 3 {
+        return Err(ReconError::reconstruction("at least three photos are needed to learn the background"));
+    }
+    let (w, h) = (thumbs[0].width, thumbs[0].height);
+    for (k, t) in thumbs.iter().enumerate() {
+        if (t.width, t.height) != (w, h) || t.data.len() != w * h * 3 {
+            let name = names.get(k).map_or("a photo", |s| s.as_str());
+            return Err(ReconError::input(name, "is not the same size as the other photos"));
+        }
+    }
+    if w < 16 || h < 16 {
+        return Err(ReconError::reconstruction("the photos are too small to learn the background from"));
+    }
+    let np = w * h;
+    let bidx = border(w, h);
+    let gains = exposure_gains(thumbs, &bidx);
+    // Normalised samples, per pixel: n views x 3 channels.
+    let mut samples = vec![0f32; np * n * 3];
+    for (k, t) in thumbs.iter().enumerate() {
+        for p in 0..np {
+            for c in 0..3 {
+                samples[(p * n + k) * 3 + c] = t.data[p * 3 + c] as f32 / gains[k][c];
+            }
+        }
+    }
+    // Noise: distances of border samples to their per-pixel median.
+    let mut d = Vec::with_capacity(bidx.len() * n);
+    let mut col = vec![0f32; n];
+    for &p in bidx.iter().step_by(3) {
+        let mut med = [0f32; 3];
+        for (c, m) in med.iter_mut().enumerate() {
+            for k in 0..n {
+                col[k] = samples[(p * n + k) * 3 + c];
+            }
+            *m = median_f32(&mut col);
+        }
+        for k in 0..n {
+            d.push(dist(&samples[(p * n + k) * 3..(p * n + k) * 3 + 3], &med));
+        }
+    }
+    // A distance of three noisy channels to a median: about 1.6 sigma.
+    let noise = (median_f32(&mut d) / 1.6).max(0.3);
+    let tol = (4.5 * noise).max(4.0);
+    // The densest colour cluster of every pixel and its share of the views.
+    let mut mode = vec![0f32; np * 3];
+    let mut support = vec![0f32; np];
+    let cand: Vec<usize> = if n > 48 { (0..n).step_by(2).collect() } else { (0..n).collect() };
+    for p in 0..np {
+        let s = &samples[p * n * 3..(p + 1) * n * 3];
+        let (mut best, mut best_j) = (0usize, 0usize);
+        for &j in &cand {
+            let sj = &s[j * 3..j * 3 + 3];
+            let c = (0..n).filter(|&i| dist(&s[i * 3..i * 3 + 3], sj) < tol).count();
+            if c > best {
+                best = c;
+                best_j = j;
+            }
+        }
+        let sj = [s[best_j * 3], s[best_j * 3 + 1], s[best_j * 3 + 2]];
+        let mut acc = [0f32; 3];
+        let mut m = 0f32;
+        for i in 0..n {
+            if dist(&s[i * 3..i * 3 + 3], &sj) < tol {
+                for c in 0..3 {
+                    acc[c] += s[i * 3 + c];
+                }
+                m += 1.0;
+            }
+        }
+        for c in 0..3 {
+            mode[p * 3 + c] = acc[c] / m.max(1.0);
+        }
+        support[p] = best as f32 / n as f32;
+    }
+    // The model: the largest dynamic region, holes filled, grown over the
+    // static pixels that differ from what lies beyond them.
+    let dynamic: Vec<bool> = support.iter().map(|&s| (s as f64) < STATIC_SUPPORT).collect();
+    let mut model = fill_holes(&largest_component(&dynamic, w, h), w, h);
+    if !model.iter().any(|&m| m) {
+        return Err(ReconError::reconstruction(
+            "the photos look the same from view to view: the model does not seem to turn on the turntable",
+        ));
+    }
+    for _ in 0..GROW_STEPS {
+        let near = nearest_in(&model, w, h, 1);
+        let mut add = Vec::new();
+        for p in 0..np {
+            let Some((qx, qy)) = near[p] else { continue };
+            let (x, y) = ((p % w) as f32, (p / w) as f32);
+            let (nx, ny) = (x - qx as f32, y - qy as f32);
+            let len = (nx * nx + ny * ny).sqrt();
+            if len == 0.0 || len > 1.5 {
+                continue;
+            }
+            let (nx, ny) = (nx / len, ny / len);
+            // The background beyond, along the outward direction (or, where
+            // the model curls round and the ray meets it again, turned
+            // 45 and 90 degrees either way).
+            let mut refs: Vec<[f32; 3]> = Vec::new();
+            for turn in [0.0f32, 0.785, -0.785, 1.571, -1.571] {
+                let (c, s) = (turn.cos(), turn.sin());
+                let (dx, dy) = (nx * c - ny * s, nx * s + ny * c);
+                refs.clear();
+                for t in REF_FROM..=REF_TO + 6 {
+                    let (rx, ry) = ((x + t as f32 * dx).round(), (y + t as f32 * dy).round());
+                    if rx < 0.0 || ry < 0.0 || rx >= w as f32 || ry >= h as f32 {
+                        break;
+                    }
+                    let q = ry as usize * w + rx as usize;
+                    if !model[q] && !dynamic[q] {
+                        refs.push([mode[q * 3], mode[q * 3 + 1], mode[q * 3 + 2]]);
+                        if refs.len() == 4 {
+                            break;
+                        }
+                    }
+                }
+                if refs.len() >= 2 {
+                    break;
+                }
+            }
+            if refs.len() < 2 {
+                continue;
+            }
+            let mut r = [0f32; 3];
+            for (c, rc) in r.iter_mut().enumerate() {
+                let mut v: Vec<f32> = refs.iter().map(|x| x[c]).collect();
+                *rc = median_f32(&mut v);
+            }
+            let mut spread: Vec<f32> = refs.iter().map(|x| dist(x, &r)).collect();
+            let spread = median_f32(&mut spread);
+            let limit = MIN_MODEL_CONTRAST.max(4.0 * spread).max(5.0 * noise);
+            if dist(&mode[p * 3..p * 3 + 3], &r) >= limit {
+                add.push(p);
+            }
+        }
+        if add.is_empty() {
+            break;
+        }
+        for p in add {
+            model[p] = true;
+        }
+        model = fill_holes(&model, w, h);
+    }
+    // The background: the dense colour outside the model; inside it, the
+    // colour seen where a pixel was uncovered when it fits the surroundings,
+    // else the surroundings' continuation.
+    let outside: Vec<bool> = model.iter().map(|&m| !m).collect();
+    let fill = push_pull(&mode, &outside, w, h);
+    let mut known = outside.clone();
+    let min_support = (2.0 / n as f32).max(0.08);
+    // The background seen between the model's views matches its
+    // surroundings to within the noise and the fill's own error (a
+    // gradient or vignetting interpolated across the model); the model's
+    // own colours can come within MIN_MODEL_CONTRAST of it and must not
+    // pass for it.
+    let accept = (6.0 * noise).max(ACCEPT_MIN);
+    for p in 0..np {
+        if model[p] && support[p] >= min_support && dist(&mode[p * 3..p * 3 + 3], &fill[p * 3..p * 3 + 3]) < accept {
+            known[p] = true;
+        }
+    }
+    let fill = push_pull(&mode, &known, w, h);
+    if let Ok(dir) = std::env::var("TOMOLIMB_DUMP") {
+        let img: Vec<u8> = known.iter().map(|&k| k as u8 * 255).collect();
+        let _ = std::fs::write(format!("{dir}/known-{w}x{h}.raw"), img);
+        let f8: Vec<u8> = fill.iter().map(|v| v.round().clamp(0.0, 255.0) as u8).collect();
+        let _ = std::fs::write(format!("{dir}/fill-{w}x{h}.raw"), f8);
+        let m8: Vec<u8> = mode.iter().map(|v| v.round().clamp(0.0, 255.0) as u8).collect();
+        let _ = std::fs::write(format!("{dir}/mode-{w}x{h}.raw"), m8);
+        let s8: Vec<u8> = support.iter().map(|v| (v * 255.0) as u8).collect();
+        let _ = std::fs::write(format!("{dir}/support-{w}x{h}.raw"), s8);
+    }
+    let mut rgb = vec![0f32; np * 3];
+    for p in 0..np {
+        let src = if known[p] { &mode } else { &fill };
+        rgb[p * 3..p * 3 + 3].copy_from_slice(&src[p * 3..p * 3 + 3]);
+    }
+    // How the model stands out, and how busy the background is.
+    let mut contrast = Vec::new();
+    for p in (0..np).filter(|&p| model[p]).step_by(3) {
+        for k in (0..n).step_by(2) {
+            contrast.push(dist(&samples[(p * n + k) * 3..(p * n + k) * 3 + 3], &rgb[p * 3..p * 3 + 3]));
+        }
+    }
+    let model_contrast = median_f32(&mut contrast);
+    let mut texture = Vec::new();
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            let p = y * w + x;
+            if model[p] {
+                continue;
+            }
+            // Difference from the 4-neighbour mean: fine texture only.
+            let mut m = [0f32; 3];
+            for q in [p - 1, p + 1, p - w, p + w] {
+                for c in 0..3 {
+                    m[c] += 0.25 * rgb[q * 3 + c];
+                }
+            }
+            texture.push(dist(&rgb[p * 3..p * 3 + 3], &m));
+        }
+    }
+    texture.sort_by(|a, b| a.total_cmp(b));
+    let texture = texture.get(texture.len() * 9 / 10).copied().unwrap_or(0.0);
+    let mut lumas: Vec<f32> = (0..np)
+        .filter(|&p| !model[p])
+        .map(|p| 0.299 * rgb[p * 3] + 0.587 * rgb[p * 3 + 1] + 0.114 * rgb[p * 3 + 2])
+        .collect();
+    lumas.sort_by(|a, b| a.total_cmp(b));
+    let dark = lumas.get(lumas.len() * 99 / 100).is_some_and(|&l| l <= DARK_LUMA);
+    Ok(BackgroundModel {
+        meta: BackgroundMeta { width: w, height: h, factor, gains, dark, noise, model_contrast, texture },
+        rgb,
+        model: model.iter().map(|&m| m as u8).collect(),
+    })
+}
+
+/// The photo's difference from the background at working resolution, as a
+/// grey image for the segmentation (colour distance, 0-255): the photo
+/// normalised by its view's gain, against the background upsampled
+/// (bilinear) from the thumbnail and, where that background has a sharp
+/// edge of its own (the turntable's rim, a mark, a fold), against any
+/// background colour within a thumbnail pixel: the smallest of those
+/// distances. An upsampled sharp edge is blurred over a thumbnail pixel, and
+/// the blur would otherwise outline every static edge in the difference,
+/// which the segmentation's growth and hole filling turn into a filled
+/// turntable. Across the model's own edge the background is one colour, so
+/// the distance there stays linear in the pixel's coverage.
+pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Grey> {
+    let m = &model.meta;
+    let f = m.factor.max(1) as f32;
+    let gain =
+        *m.gains.get(view).ok_or_else(|| ReconError::reconstruction("internal error: no gain for this photo"))?;
+    if model.rgb.len() != m.width * m.height * 3 || m.width < 2 || m.height < 2 {
+        return Err(ReconError::reconstruction("internal error: the background model is inconsistent"));
+    }
+    let mut out = Grey::new(rgb.width, rgb.height);
+    let (tw, th) = (m.width, m.height);
+    let b = |xx: usize, yy: usize| -> &[f32] { &model.rgb[(yy * tw + xx) * 3..(yy * tw + xx) * 3 + 3] };
+    // How far the background's colour varies across each thumbnail pixel's
+    // neighbourhood: only there is the neighbourhood searched.
+    let mut edge = vec![false; tw * th];
+    for yy in 0..th {
+        for xx in 0..tw {
+            let c = b(xx, yy);
+            let mut v = 0f32;
+            for (dx, dy) in [(-1isize, 0isize), (1, 0), (0, -1), (0, 1)] {
+                let (nx, ny) = (xx as isize + dx, yy as isize + dy);
+                if nx >= 0 && ny >= 0 && (nx as usize) < tw && (ny as usize) < th {
+                    v = v.max(dist(c, b(nx as usize, ny as usize)));
+                }
+            }
+            edge[yy * tw + xx] = v > STATIC_EDGE;
+        }
+    }
+    for y in 0..rgb.height {
+        let fy = ((y as f32 + 0.5) / f - 0.5).clamp(0.0, (th - 1) as f32);
+        let y0 = (fy as usize).min(th - 2);
+        let ty = fy - y0 as f32;
+        for x in 0..rgb.width {
+            let fx = ((x as f32 + 0.5) / f - 0.5).clamp(0.0, (tw - 1) as f32);
+            let x0 = (fx as usize).min(tw - 2);
+            let tx = fx - x0 as f32;
+            let i = (y * rgb.width + x) * 3;
+            let px = [rgb.data[i] as f32 / gain[0], rgb.data[i + 1] as f32 / gain[1], rgb.data[i + 2] as f32 / gain[2]];
+            let mut bg = [0f32; 3];
+            for c in 0..3 {
+                let top = b(x0, y0)[c] * (1.0 - tx) + b(x0 + 1, y0)[c] * tx;
+                let bot = b(x0, y0 + 1)[c] * (1.0 - tx) + b(x0 + 1, y0 + 1)[c] * tx;
+                bg[c] = top * (1.0 - ty) + bot * ty;
+            }
+            let mut d = dist(&px, &bg);
+            let near_edge = edge[y0 * tw + x0]
+                || edge[y0 * tw + x0 + 1]
+                || edge[(y0 + 1) * tw + x0]
+                || edge[(y0 + 1) * tw + x0 + 1];
+            if near_edge && d > 0.0 {
+                for yy in y0.saturating_sub(1)..=(y0 + 2).min(th - 1) {
+                    for xx in x0.saturating_sub(1)..=(x0 + 2).min(tw - 1) {
+                        d = d.min(dist(&px, b(xx, yy)));
+                    }
+                }
+            }
+            out.data[y * rgb.width + x] = d.round().min(255.0) as u8;
+        }
+    }
+    Ok(out)
+}

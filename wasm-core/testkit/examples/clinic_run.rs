@@ -1,0 +1,224 @@
+// Run the core natively on a rendered photo folder the way the command line
+// does (two-pass segmentation, calibration, hull), and compare with its
+// truth.json. For working on the algorithms without the JavaScript side:
+//   cargo run --release -p testkit --example clinic_run -- DIR [key=value ...]
+// keys: distance_mm, camera_height_mm, focal_px, pitch_deg, k1, step_deg,
+// turntable_diameter_mm (JSON numbers), direction (ccw|cw|auto).
+use recon::decode::{self, PhotoInfo};
+use recon::pipeline;
+use recon::prepare::{prepare, prepare_on};
+use recon::segment::background::{learn, thumb_factor};
+use recon::segment::ThresholdMode;
+use recon::settings::{RawSettings, Settings};
+use std::time::Instant;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let dir = args.next().expect("photo folder");
+    let truth: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(format!("{dir}/truth.json")).expect("truth.json")).expect("json");
+    let files: Vec<String> =
+        truth["files"].as_array().expect("files").iter().map(|f| f.as_str().unwrap().to_string()).collect();
+    let cal = &truth["calibration"];
+    let mut raw = serde_json::json!({
+        "distance_mm": cal["distance_mm"].as_f64().unwrap().round(),
+        "camera_height_mm": cal["camera_height_mm"].as_f64().unwrap().round(),
+        "levels_mm": truth["levels"].as_array().unwrap().iter().map(|l| l["height_mm"].clone()).collect::<Vec<_>>(),
+    });
+    for kv in args {
+        let (k, v) = kv.split_once('=').expect("key=value");
+        raw[k] = serde_json::from_str(v).unwrap_or(serde_json::Value::String(v.to_string()));
+    }
+    let raw: RawSettings = serde_json::from_value(raw).expect("settings");
+    let settings = Settings::from_raw(raw).expect("settings");
+    let bytes: Vec<Vec<u8>> = files.iter().map(|f| std::fs::read(format!("{dir}/{f}")).expect("photo")).collect();
+    let info: PhotoInfo = decode::probe(&bytes[0], &files[0]).expect("probe");
+    let plan = decode::plan_decode(&info, &settings).expect("plan");
+    let t = Instant::now();
+    let first: Vec<_> =
+        bytes.iter().zip(&files).map(|(b, n)| prepare(b, n, &plan, ThresholdMode::Auto).expect("prepare")).collect();
+    let thumbs: Vec<_> = first.iter().map(|p| p.thumbnail.clone().unwrap()).collect();
+    let fac = thumb_factor(first[0].grey.width);
+    let model = learn(&thumbs, fac, &files).expect("learn");
+    eprintln!(
+        "pass 1 + learn {:.1} s; dark {} contrast {:.1} texture {:.2} noise {:.2}",
+        t.elapsed().as_secs_f64(),
+        model.meta.dark,
+        model.meta.model_contrast,
+        model.meta.texture,
+        model.meta.noise
+    );
+    let mut scene = recon::pipeline::Scene::default();
+    if let Some(edges) = recon::calibrate::turntable::find_edges(&model) {
+        eprintln!("disc edges: {} upper, {} lower, {} side", edges.upper.len(), edges.lower.len(), edges.side.len());
+        let f = recon::decode::focal_full_px(&info, &settings).0.unwrap() / plan.scale(info.width, info.height);
+        let cam = recon::camera::Camera::new(
+            first[0].grey.width,
+            first[0].grey.height,
+            recon::camera::Projection::Pinhole { focal_px: f, distance_mm: settings.distance_mm.unwrap() },
+            settings.camera_height_mm.unwrap(),
+        );
+        use recon::calibrate::turntable::Scale;
+        let r = settings.turntable_diameter_mm.map(|d| d / 2.0);
+        let scale = match (r, std::env::var("FIT").as_deref()) {
+            (Some(r), Ok("focal")) => Scale::Focal { radius_mm: r },
+            (Some(r), _) => Scale::Distance { radius_mm: r },
+            (None, _) => Scale::Radius,
+        };
+        let t = Instant::now();
+        let fit = recon::calibrate::turntable::fit(&edges, &cam, scale);
+        eprintln!("disc fit (thumbnail edges) {:.0} ms: {fit:?}", t.elapsed().as_secs_f64() * 1e3);
+        let per: Vec<_> = bytes
+            .iter()
+            .zip(&files)
+            .enumerate()
+            .map(|(k, (b, n))| {
+                let (_, ycc) = recon::decode::decode_planned_ycc(b, n, &plan).unwrap();
+                let p = prepare_on(b, n, &plan, &model, k, None).unwrap();
+                let mask = p.silhouette.as_ref().ok().map(|s| s.full_mask());
+                recon::calibrate::turntable::refine_in_photo(&edges, &ycc.to_rgb(), mask.as_ref())
+            })
+            .collect();
+        let fine = recon::calibrate::turntable::combine(&edges, &per);
+        scene.turntable = Some(fine.clone());
+        {
+            let tc = &truth["calibration"];
+            let f_true = tc["focal_px"].as_f64().unwrap() / plan.scale(info.width, info.height);
+            let mut c = recon::camera::Camera::new(
+                cam.width,
+                cam.height,
+                recon::camera::Projection::Pinhole {
+                    focal_px: f_true,
+                    distance_mm: tc["distance_mm"].as_f64().unwrap(),
+                },
+                tc["camera_height_mm"].as_f64().unwrap(),
+            );
+            c.pitch_rad = tc["pitch_rad"].as_f64().unwrap();
+            c.roll_rad = tc["roll_rad"].as_f64().unwrap();
+            c.k1 = tc["k1"].as_f64().unwrap();
+            let d = recon::calibrate::turntable::distances(
+                &fine,
+                &c,
+                truth["render"]["disc"]["radius_mm"].as_f64().unwrap(),
+                truth["render"]["disc"]["thickness_mm"].as_f64().unwrap(),
+            );
+            let nu = fine.upper.len();
+            let nl = fine.lower.len();
+            let mean = |v: &[f64]| {
+                let mut v = v.to_vec();
+                v.sort_by(|a, b| a.total_cmp(b));
+                v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+            };
+            eprintln!(
+                "truth camera {c:?}; first upper {:?} d {:.2}; first lower {:?} d {:.2}",
+                fine.upper.first(),
+                d[0],
+                fine.lower.first(),
+                d[nu]
+            );
+            eprintln!(
+                "at the truth: upper {:.2} lower {:.2} side {:.2} px (median distance)",
+                mean(&d[..nu]),
+                mean(&d[nu..nu + nl]),
+                mean(&d[nu + nl..])
+            );
+            if let Ok(dir) = std::env::var("DUMP") {
+                std::fs::write(format!("{dir}/fine.json"), serde_json::to_string(&fine).unwrap()).unwrap();
+            }
+        }
+        let fit = recon::calibrate::turntable::fit(&fine, &cam, scale);
+        eprintln!(
+            "disc fit (photo edges: {} upper {} lower {} side): {fit:?}",
+            fine.upper.len(),
+            fine.lower.len(),
+            fine.side.len()
+        );
+        if let Ok(dir) = std::env::var("DUMP") {
+            let json = serde_json::to_string(&edges).unwrap();
+            std::fs::write(format!("{dir}/edges.json"), json).unwrap();
+        }
+    }
+    let sils: Vec<_> = if model.meta.dark {
+        first.into_iter().map(|p| p.silhouette.expect("silhouette")).collect()
+    } else {
+        bytes
+            .iter()
+            .zip(&files)
+            .enumerate()
+            .map(|(k, (b, n))| {
+                prepare_on(b, n, &plan, &model, k, None).expect("prepare").silhouette.expect("silhouette")
+            })
+            .collect()
+    };
+    eprintln!("segmented {:.1} s", t.elapsed().as_secs_f64());
+    if let Ok(out) = std::env::var("DUMP") {
+        for k in [0usize, 9] {
+            let s = &sils[k];
+            let m = s.full_mask();
+            let img: Vec<u8> = m.data.iter().map(|v| v * 255).collect();
+            image::save_buffer(
+                format!("{out}/mask{k}.png"),
+                &img,
+                m.width as u32,
+                m.height as u32,
+                image::ExtendedColorType::L8,
+            )
+            .unwrap();
+            if !model.meta.dark {
+                let p = prepare_on(&bytes[k], &files[k], &plan, &model, k, None).unwrap();
+                image::save_buffer(
+                    format!("{out}/diff{k}.png"),
+                    &p.grey.data,
+                    p.grey.width as u32,
+                    p.grey.height as u32,
+                    image::ExtendedColorType::L8,
+                )
+                .unwrap();
+            }
+        }
+    }
+    let out = pipeline::reconstruct_with(&sils, &info, &plan, &settings, &scene, &|| 0.0).expect("reconstruct");
+    let r = &out.report;
+    let pct = |a: f64, b: f64| 100.0 * (a / b - 1.0);
+    println!(
+        "volume {:+.2}%  height {:+.2}%",
+        pct(r.volume_ml, truth["volume_ml"].as_f64().unwrap()),
+        pct(r.height_mm, truth["height_mm"].as_f64().unwrap())
+    );
+    let tip = truth["height_mm"].as_f64().unwrap() - 10.0;
+    for l in truth["levels"].as_array().unwrap() {
+        let y = l["height_mm"].as_f64().unwrap();
+        if y > tip {
+            continue;
+        }
+        match r.levels.iter().find(|m| (m.height_mm - y).abs() < 1e-6) {
+            Some(m) => println!(
+                "  {y:5.0} mm: circ {:+.2}%  area {:+.2}%",
+                pct(m.circumference_mm, l["circumference_mm"].as_f64().unwrap()),
+                pct(m.area_mm2, l["area_mm2"].as_f64().unwrap())
+            ),
+            None => println!("  {y:5.0} mm: not measured"),
+        }
+    }
+    let c = &r.camera;
+    println!(
+        "camera: pitch {:.2} ({}, true {}), roll {:.2}, height {:.1} (true {}), focal {:?} {} (true {}), k1 {}",
+        c.pitch_deg,
+        c.pitch_source,
+        cal["pitch_deg"],
+        c.roll_deg,
+        c.camera_height_mm,
+        cal["camera_height_mm"],
+        c.focal_px,
+        c.focal_source,
+        cal["focal_px"],
+        c.k1
+    );
+    println!(
+        "turn: step {:.2} ({}), direction {} ({}); angles source {}",
+        r.step_deg, r.step_source, r.direction, r.direction_source, r.view_angles_source
+    );
+    for w in &r.warnings {
+        println!("warning: {w}");
+    }
+}
