@@ -89,23 +89,29 @@ fn setting_keys() -> &'static [&'static str] {
 /// form by this): found by trying a number, a list of numbers and text.
 fn setting_kinds() -> String {
     let mut out = format!(
-        "{HEADER}// How each setting (recon's RawSettings) is written: a number, a list of numbers, or text.\nexport const SETTING_KINDS = {{\n"
+        "{HEADER}// How each setting (recon's RawSettings) is written: a number, a list of numbers, text, or an object (the rig).\nexport const SETTING_KINDS = {{\n"
     );
     for key in setting_keys() {
         let accepts =
             |v: serde_json::Value| serde_json::from_value::<RawSettings>(serde_json::json!({ *key: v })).is_ok();
-        let kinds: Vec<&str> = [
-            ("number", accepts(serde_json::json!(1.5))),
-            ("numbers", accepts(serde_json::json!([1.5]))),
-            ("text", accepts(serde_json::json!("x"))),
-        ]
-        .into_iter()
-        .filter_map(|(k, ok)| ok.then_some(k))
-        .collect();
+        // A struct (the rig) reads from an object, and serde also lets it read
+        // its fields in order from a list: an object is tried first.
+        let kinds: Vec<&str> = if accepts(serde_json::json!({})) {
+            vec!["object"]
+        } else {
+            [
+                ("number", accepts(serde_json::json!(1.5))),
+                ("numbers", accepts(serde_json::json!([1.5]))),
+                ("text", accepts(serde_json::json!("x"))),
+            ]
+            .into_iter()
+            .filter_map(|(k, ok)| ok.then_some(k))
+            .collect()
+        };
         assert_eq!(
             kinds.len(),
             1,
-            "setting {key} must be exactly one of a number, a list of numbers or text: {kinds:?}"
+            "setting {key} must be exactly one of a number, a list of numbers, text or an object: {kinds:?}"
         );
         out += &format!("  {key}: '{}',\n", kinds[0]);
     }
@@ -156,7 +162,8 @@ fn every_setting_has_a_kind() {
     assert!(
         kinds.contains("levels_mm: 'numbers'")
             && kinds.contains("threshold: 'text'")
-            && kinds.contains("views: 'number'"),
+            && kinds.contains("views: 'number'")
+            && kinds.contains("rig: 'object'"),
         "{kinds}"
     );
 }

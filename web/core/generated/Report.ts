@@ -3,6 +3,7 @@ import type { AxisReport } from "./AxisReport.js";
 import type { CameraReport } from "./CameraReport.js";
 import type { Level } from "./Level.js";
 import type { MeshReport } from "./MeshReport.js";
+import type { Rig } from "./Rig.js";
 
 export type Report = { tomolimb: string, method: string, views: number, direction: string, direction_source: string, height_mm: number, volume_ml: number, levels: Array<Level>, 
 /**
@@ -27,4 +28,9 @@ mm_per_px: number, voxel_mm: number, threshold_mode: string,
 /**
  * Threshold used on each photo (grey 0-255), in photo order.
  */
-thresholds: Array<number>, photos: Array<string>, camera: CameraReport, mesh: MeshReport, warnings: Array<string>, timings_ms: { [key in string]: number }, };
+thresholds: Array<number>, photos: Array<string>, camera: CameraReport, 
+/**
+ * The set-up as the photos calibrated it, to be saved as a rig profile
+ * (the app's "Save this set-up", the command line's `--save-rig`).
+ */
+rig: Rig, mesh: MeshReport, warnings: Array<string>, timings_ms: { [key in string]: number }, };
