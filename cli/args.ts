@@ -1,14 +1,32 @@
 // Command-line arguments: flags to settings, with one-line usage errors.
 // Every setting of the core (recon's RawSettings, by the generated
 // SETTING_KINDS) is a flag: `distance_mm` is `--distance-mm`. A setting
-// added in Rust is a flag here without editing this file.
+// added in Rust is a flag here without editing this file. An object setting
+// (the rig) is named by a JSON file, which main.ts reads.
 import { SETTING_KINDS, type Settings, type SettingKey } from '../web/core/types.js';
 
 const HAND_WRITTEN_USAGE = `usage: tomolimb reconstruct <photo files or one folder> --out <dir>
     [--distance-mm D] [--camera-height-mm H] [--focal-px F]
     [--reference-height-mm R] [--views N] [--direction ccw|cw|auto]
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
-    [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]`;
+    [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]
+    [--rig FILE.json] [--save-rig FILE.json] [--turntable-diameter-mm D]
+    [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]
+
+The set-up (measured once per room; each flag optional):
+  --distance-mm D            tape-measured, lens to the turntable's centre (axis), mm
+  --camera-height-mm H       lens above the turntable top, mm (checked against the model's base)
+  --focal-px F               focal length in the photos' pixels (default: from the photos' EXIF)
+  --turntable-diameter-mm D  the turntable top's diameter, measured once with a ruler, mm; with the
+                             turntable in the photos it gives the scale without the tape distance
+  --pitch-deg P              how far the camera looks down, degrees, if known (found from the photos)
+  --roll-deg R               how far the camera leans sideways, degrees, if known
+  --k1 K                     lens distortion (barrel below 0), normally from a saved set-up
+  --k2 K                     its second term, likewise
+  --step-deg S               the turn between photos, degrees, if not 360 / the number of photos
+  --direction ccw|cw|auto    the turn seen from above (auto: found from the photos, the default)
+  --rig FILE.json            a saved set-up: fills in any of the above the run does not give
+  --save-rig FILE.json       after a good build, save the set-up as the photos measured it, for --rig`;
 
 export class UsageError extends Error {}
 
@@ -20,6 +38,10 @@ export interface Parsed {
   progressLines: boolean;
   /** Print peak memory and CPU time as JSON on stderr (for the benchmark). */
   stats: boolean;
+  /** Settings given as a JSON file (`--rig room2.json`), by key: read by the caller. */
+  files: Partial<Record<SettingKey, string>>;
+  /** Where to save the set-up after a good build (`--save-rig`). */
+  saveRig?: string;
 }
 
 const KEYS = Object.keys(SETTING_KINDS) as SettingKey[];
@@ -33,9 +55,11 @@ export function flagFor(key: string): string {
   return SETTING_FLAGS[key as SettingKey] ?? key;
 }
 
+const PLACEHOLDER = { number: 'N', numbers: 'a,b,c', text: 'TEXT', object: 'FILE.json' } as const;
+
 /** The help text: the hand-written lines, and any setting they do not mention yet. */
 export const USAGE = (() => {
-  const missing = KEYS.filter((k) => !HAND_WRITTEN_USAGE.includes(`${SETTING_FLAGS[k]} `)).map((k) => `[${SETTING_FLAGS[k]} ${SETTING_KINDS[k] === 'text' ? 'TEXT' : 'N'}]`);
+  const missing = KEYS.filter((k) => !HAND_WRITTEN_USAGE.includes(`${SETTING_FLAGS[k]} `)).map((k) => `[${SETTING_FLAGS[k]} ${PLACEHOLDER[SETTING_KINDS[k]]}]`);
   return missing.length ? `${HAND_WRITTEN_USAGE}\n    ${missing.join(' ')}` : HAND_WRITTEN_USAGE;
 })();
 
@@ -45,8 +69,11 @@ function parseNumber(flag: string, v: string): number {
   return n;
 }
 
-function settingValue(flag: string, key: SettingKey, value: string): number | number[] | string {
-  switch (SETTING_KINDS[key]) {
+type Kind = (typeof SETTING_KINDS)[SettingKey];
+
+/** A flag's text as its setting's kind (an object setting is named by its file instead). */
+function settingValue(flag: string, kind: Exclude<Kind, 'object'>, value: string): number | number[] | string {
+  switch (kind) {
     case 'number':
       return parseNumber(flag, value);
     case 'numbers': {
@@ -70,6 +97,8 @@ export function parseArgs(argv: string[]): Parsed {
   let quiet = false;
   let progressLines = false;
   let stats = false;
+  let saveRig: string | undefined;
+  const files: Partial<Record<SettingKey, string>> = {};
   for (let i = 1; i < argv.length; i++) {
     const a = argv[i];
     if (!a.startsWith('--')) {
@@ -92,13 +121,20 @@ export function parseArgs(argv: string[]): Parsed {
     }
     if (flag === '--help') throw new UsageError('help');
     const key = FLAG_KEYS.get(flag);
-    if (flag !== '--out' && !key) throw new UsageError(`unknown option ${flag}`);
+    if (flag !== '--out' && flag !== '--save-rig' && !key) throw new UsageError(`unknown option ${flag}`);
     const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
     if (value === undefined) throw new UsageError(`${flag}: needs a value`);
-    if (key) settings[key] = settingValue(flag, key, value);
-    else out = value;
+    if (key) {
+      const kind = SETTING_KINDS[key];
+      if (kind !== 'object') settings[key] = settingValue(flag, kind, value);
+      else if (value.trim() === '') throw new UsageError(`${flag}: give the file's name`);
+      else files[key] = value;
+    } else if (flag === '--save-rig') {
+      if (value.trim() === '') throw new UsageError(`${flag}: give the file's name`);
+      saveRig = value;
+    } else out = value;
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
   if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
-  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats };
+  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats, files, saveRig };
 }

@@ -1,20 +1,24 @@
 // tomolimb's command line:
 //   tomolimb reconstruct <photo files or one folder> --out <dir> [flags]
-// Writes <dir>/model.stl, report.json and report.csv (each written to a
-// temporary name, then renamed, so nothing is ever half-written), prints one
-// summary line on stdout; progress and warnings go to stderr.
+// Writes <dir>/model.stl, report.json and report.csv, and with --save-rig
+// the set-up (each written to a temporary name, then renamed, so nothing is
+// ever half-written), prints one summary line on stdout; progress and
+// warnings go to stderr.
 // Exit codes: 0 done, 2 usage error, 3 unusable input, 1 internal error.
 import { readdir, readFile, stat, mkdir, writeFile, rename, rm } from 'node:fs/promises';
-import { basename, join, resolve } from 'node:path';
+import { basename, dirname, join, resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
 import { reconstruct } from '../web/core/pipeline.js';
 import { summaryLine } from '../web/core/report.js';
 import { naturalSort, looksLikePhoto } from '../web/core/order.js';
 import { TomolimbError } from '../web/core/errors.js';
 import { WorkerPool } from '../web/core/pool.js';
-import type { PhotoInput } from '../web/core/types.js';
+import { localCore } from '../web/core/core.js';
+import { rigText, savedRig } from '../web/core/rig.js';
+import type { PhotoInput, SettingKey } from '../web/core/types.js';
 import { nodeWorker } from './node-worker.js';
 import { flagFor, parseArgs, UsageError, USAGE, type Parsed } from './args.js';
+import { readSettingFiles } from './setting-files.js';
 
 /** The photos named on the command line: files, or every photo in one folder. */
 async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
@@ -38,19 +42,25 @@ async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
   return paths.map((p) => ({ name: basename(p), source: { path: resolve(p) }, load: async () => new Uint8Array(await readFile(p)) }));
 }
 
-async function writeAtomically(dir: string, files: Record<string, Uint8Array | string>) {
-  await mkdir(dir, { recursive: true });
+/** Write every file under a temporary name, then rename them all: none is ever half-written. */
+async function writeAtomically(files: [path: string, data: Uint8Array | string][]) {
   const tmp: [string, string][] = [];
+  let current = '';
   try {
-    for (const [name, data] of Object.entries(files)) {
-      const t = join(dir, `.${name}.${process.pid}.tmp`);
+    for (const [path, data] of files) {
+      current = path;
+      await mkdir(dirname(path), { recursive: true });
+      const t = join(dirname(path), `.${basename(path)}.${process.pid}.tmp`);
       await writeFile(t, data);
-      tmp.push([t, join(dir, name)]);
+      tmp.push([t, path]);
     }
-    for (const [t, final] of tmp) await rename(t, final);
+    for (const [t, final] of tmp) {
+      current = final;
+      await rename(t, final);
+    }
   } catch (e) {
     await Promise.all(tmp.map(([t]) => rm(t, { force: true })));
-    throw new TomolimbError('input', `${dir}: cannot write the results (${(e as Error).message})`);
+    throw new TomolimbError('input', `${dirname(current)}: cannot write ${basename(current)} (${(e as Error).message})`);
   }
 }
 
@@ -69,12 +79,16 @@ export async function main(argv: string[]): Promise<number> {
     }
     throw e;
   }
-  const { inputs, out, settings, quiet, progressLines: showProgress } = parsed;
+  const { inputs, out, quiet, progressLines: showProgress } = parsed;
+  // A setting read from a file is named with its file (`--rig room2.json: ...`).
+  const words = (key: string) => (parsed.files[key as SettingKey] ? `${flagFor(key)} ${parsed.files[key as SettingKey]}` : flagFor(key));
   const progress = (msg: string) => {
     if (!quiet) process.stderr.write(msg);
   };
   let pool: WorkerPool | undefined;
   try {
+    const core = await localCore();
+    const settings = { ...parsed.settings, ...(await readSettingFiles(parsed.files, (s) => core.check({ settings: s }))) };
     const photos = await listPhotos(inputs);
     const workerUrl = new URL('./core-worker.js', import.meta.url);
     // The init message makes each worker load its core now, while the headers are read.
@@ -100,12 +114,14 @@ export async function main(argv: string[]): Promise<number> {
     });
     if (tty) progress('\n');
     result.report.timings_ms.total = performance.now() - t0;
-    await writeAtomically(out, {
-      'model.stl': result.stl,
-      'report.json': JSON.stringify(result.report, null, 2) + '\n',
-      'report.csv': result.csv,
-    });
+    await writeAtomically([
+      [join(out, 'model.stl'), result.stl],
+      [join(out, 'report.json'), JSON.stringify(result.report, null, 2) + '\n'],
+      [join(out, 'report.csv'), result.csv],
+      ...(parsed.saveRig ? ([[parsed.saveRig, rigText(savedRig(result.report.rig))]] as [string, string][]) : []),
+    ]);
     for (const w of result.report.warnings) process.stderr.write(`tomolimb: warning: ${w}\n`);
+    if (parsed.saveRig) progress(`tomolimb: the set-up is saved in ${parsed.saveRig} (use it with --rig)\n`);
     process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
     if (parsed.stats) {
       const u = process.resourceUsage();
@@ -116,7 +132,7 @@ export async function main(argv: string[]): Promise<number> {
     if (process.stderr.isTTY) progress('\n');
     if (e instanceof TomolimbError) {
       // The core names a setting by its key; here it is the flag.
-      process.stderr.write(`tomolimb: ${e.describe(flagFor)}\n`);
+      process.stderr.write(`tomolimb: ${e.describe(words)}\n`);
       return e.kind === 'usage' ? 2 : e.kind === 'internal' ? 1 : 3;
     }
     process.stderr.write(`tomolimb: internal error: ${(e as Error).message ?? e}\n`);
