@@ -11,10 +11,18 @@ import { Inspector } from './ui/inspector.js';
 import { BuildController, setStatus, type Built } from './ui/build.js';
 import { loadSample } from './ui/sample.js';
 import { registerServiceWorker, setUpEdition } from './ui/offline.js';
+import { RigPicker } from './ui/rig-picker.js';
+import { RigStore } from './app/rigs.js';
 import { $ } from './ui/dom.js';
 
 const cores = startCores();
-const form = new CalibrationForm($<HTMLFormElement>('calibration'), globalThis.localStorage);
+// The saved set-ups before the form, which keeps the one picked last time.
+const rigs = new RigPicker(new RigStore(globalThis.localStorage), async () => {
+  const core = await cores.page;
+  return (settings) => core.check({ settings });
+});
+const form = new CalibrationForm($<HTMLFormElement>('calibration'), globalThis.localStorage, (key, id) => (key === 'rig' ? rigs.forRun(id) : undefined));
+rigs.connect(form);
 const results = new ResultsView();
 
 const photos: PhotoListView = new PhotoListView({
@@ -63,7 +71,7 @@ const inspector: Inspector = new Inspector({
   },
 });
 
-const builder: BuildController = new BuildController({ cores, photos, form, results, inspector });
+const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });
 
 $('load-sample').addEventListener('click', () => {
   if (!builder.running) void loadSample(photos, form);
@@ -86,6 +94,12 @@ Object.assign(globalThis, {
     },
     get names() {
       return builder.last?.names ?? [];
+    },
+    get overlays() {
+      return builder.last?.result.overlays ?? null;
+    },
+    get settings() {
+      return builder.last?.settings ?? null;
     },
     crashWorker: () => cores.photos.crash(),
     version: __APP_VERSION__,

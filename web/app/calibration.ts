@@ -64,9 +64,11 @@ const byKey = (fields: FieldSpec[], key: SettingKey) => fields.find((f) => f.key
  * The form's text as the core's settings, with a message per field that
  * cannot be read. `exifFocalPx` is the photos' own focal length: shown in
  * the form, it is left to the core (as the command line does without
- * --focal-px), so both give the same report.
+ * --focal-px), so both give the same report. An object setting's field (the
+ * set-up picker) holds a name for it, which `objects` turns into the value
+ * (undefined: it is gone).
  */
-export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: number | null): Parsed {
+export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: number | null, objects?: (key: SettingKey, text: string) => unknown): Parsed {
   const errors: Record<string, string> = {};
   const s: Record<string, unknown> = {};
   for (const f of fields) {
@@ -90,11 +92,19 @@ export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: numb
       case 'text':
         s[f.key] = text;
         break;
+      case 'object': {
+        const value = objects?.(f.key, text);
+        if (value === undefined) errors[f.id] = `${f.label}: that one is no longer saved on this device; choose another`;
+        else s[f.key] = value;
+        break;
+      }
     }
   }
+  // The scale needs a distance, a measured height, or the turntable's diameter (the core says which it can use).
   const distance = byKey(fields, 'distance_mm');
-  const reference = byKey(fields, 'reference_height_mm');
-  if (distance && s.distance_mm === undefined && !errors[distance.id] && s.reference_height_mm === undefined && !(reference && errors[reference.id])) {
+  const others = (['reference_height_mm', 'turntable_diameter_mm'] as SettingKey[]).map((k) => byKey(fields, k));
+  const otherGiven = others.some((f) => f && (s[f.key!] !== undefined || errors[f.id]));
+  if (distance && s.distance_mm === undefined && !errors[distance.id] && !otherGiven) {
     errors[distance.id] = 'Enter the camera distance (tape-measured from the lens to the turntable axis), or the measured height of the model under More settings';
   }
   return { settings: s as Settings, errors };

@@ -3,6 +3,7 @@
 // command line writes).
 import type { Report } from '../core/types.js';
 import { reportCsv } from '../core/report.js';
+import { turnText } from './camera-check.js';
 
 export interface Row {
   height: string;
@@ -100,6 +101,14 @@ export function cameraHeightText(c: Report['camera']): string {
   return c.model === 'orthographic' ? 'not used (orthographic)' : h;
 }
 
+/** The camera's pitch as used, and whether the photos measured it. */
+export function pitchText(c: Report['camera']): string {
+  const sigma = c.pitch_sigma_deg != null ? ` ± ${c.pitch_sigma_deg.toFixed(2)}°` : '';
+  const p = Math.abs(c.pitch_deg) < 0.005 ? 'level' : `looking ${c.pitch_deg > 0 ? 'down' : 'up'} ${Math.abs(c.pitch_deg).toFixed(2)}°${sigma}`;
+  const from = { 'from the base': 'measured from the base', 'level (the base shows no pitch)': 'the base shows no tilt', given: 'as given', 'assumed level': 'assumed, not measured' }[c.pitch_source] ?? c.pitch_source;
+  return `${p} (${from})`;
+}
+
 /** The summary beside the table: label and value, in order. */
 export function summaryItems(rep: Report): [string, string][] {
   return [
@@ -107,6 +116,9 @@ export function summaryItems(rep: Report): [string, string][] {
     ['Volume', `${rep.volume_ml.toFixed(0)} ml`],
     ['Views', `${rep.views}, turning ${rep.direction === 'ccw' ? 'anticlockwise' : 'clockwise'}${rep.direction_source === 'auto' ? ' (found from the photos)' : ''}`],
     ['Camera height', cameraHeightText(rep.camera)],
+    // Older reports (and the orthographic camera) have no pitch to speak of.
+    ...(typeof rep.camera.pitch_deg === 'number' && rep.camera.model === 'pinhole' ? [['Camera tilt', pitchText(rep.camera)] as [string, string]] : []),
+    ...(Array.isArray(rep.view_angles_deg) && rep.view_angles_deg.length ? [['Turn', turnText(rep)] as [string, string]] : []),
     ['Method', rep.method === 'hull' ? 'outline carving' : 'Radon transform (thesis)'],
     ['Photo scale', `${rep.mm_per_px.toFixed(3)} mm per pixel at the axis`],
     ['Model', `${rep.mesh.triangles.toLocaleString('en')} triangles, ${rep.mesh.closed ? 'closed' : 'NOT closed'}`],

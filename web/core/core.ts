@@ -123,6 +123,7 @@ export function createCore(b: Bindings): CoreOps {
               normals: vertexNormals(positions, indices),
               outlines: rec.outlines(),
               sliceGrid: rec.sliceGrid(),
+              overlays: rec.overlays(),
             };
           } finally {
             if (keep) kept = rec;

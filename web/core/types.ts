@@ -2,10 +2,10 @@
 // Those the core defines (settings, report, photo info, silhouettes,
 // errors) are generated from the Rust types into ./generated/ and only
 // re-exported here: edit the Rust, then `npm run generate:types`.
-import type { Outlines, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
+import type { Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
 
 export type * from './generated/index.js';
-export { SETTING_KINDS } from './generated/index.js';
+export { SETTING_KINDS, RIG_KEYS } from './generated/index.js';
 
 /** What the user asks for: recon's RawSettings (snake_case, as report.json). */
 export type Settings = RawSettings;
@@ -44,4 +44,6 @@ export interface Model {
   normals: Float32Array;
   outlines: Outlines;
   sliceGrid: SliceGrid;
+  /** Lines to draw on each photo (base line, turntable rim), in photo pixels. */
+  overlays: Overlays;
 }

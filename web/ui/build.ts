@@ -11,6 +11,7 @@ import type { CalibrationForm } from './calibration-form.js';
 import type { PhotoListView } from './photo-list.js';
 import type { ResultsView } from './results-view.js';
 import type { Inspector } from './inspector.js';
+import type { RigPicker } from './rig-picker.js';
 import { $ } from './dom.js';
 
 export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
@@ -30,6 +31,8 @@ export interface Built {
   names: string[];
   files: Blob[];
   threshold: string;
+  /** The settings it was built with (the form's, and the saved set-up's rest). */
+  settings: Settings;
 }
 
 export interface BuildParts {
@@ -38,6 +41,7 @@ export interface BuildParts {
   form: CalibrationForm;
   results: ResultsView;
   inspector: Inspector;
+  rigs: RigPicker;
 }
 
 export class BuildController {
@@ -101,6 +105,8 @@ export class BuildController {
       return;
     }
     this.setBusy(true);
+    // The set-up to save is the next build's, not the last one's.
+    this.p.rigs.hideSave();
     $('progress').hidden = false;
     const started: Partial<Record<Stage, number>> = {};
     for (const s of STAGES) {
@@ -132,8 +138,9 @@ export class BuildController {
         },
       });
       result.report.timings_ms.total = performance.now() - t0;
-      this.last = { result, names, files: list.items.map((p) => p.file), threshold: settings.threshold ?? 'auto' };
+      this.last = { result, names, files: list.items.map((p) => p.file), threshold: settings.threshold ?? 'auto', settings };
       this.p.results.show(result);
+      this.p.rigs.offerSave(result.report.rig);
       setStatus('done', doneStatus(result.report, (performance.now() - t0) / 1000));
       // The 3D view and inspector after the status, each in its own task.
       const step = (name: string, fn: () => void) =>
@@ -143,7 +150,7 @@ export class BuildController {
           performance.measure(`tomolimb:${name}`, { start: t, end: performance.now() });
         }, 0);
       step('model', () => this.p.results.showModel(result));
-      step('inspector', () => this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid));
+      step('inspector', () => this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid, result.overlays, settings));
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       if (err.kind === 'cancelled') setStatus('cancelled', CANCELLED);

@@ -3,6 +3,7 @@
 // web/app/calibration.ts, kept on this device, and given the errors the
 // core names by key. The focal length is pre-filled from the photos' EXIF.
 import * as cal from '../app/calibration.js';
+import { setupFields } from '../app/rigs.js';
 import type { TomolimbError } from '../core/errors.js';
 import type { Settings, SettingKey } from '../core/types.js';
 import { $ } from './dom.js';
@@ -40,9 +41,18 @@ export class CalibrationForm {
   /** Whether the photos are loaded (for the focal length's hint). */
   hasPhotos = false;
 
+  /** A saved set-up's note for the focal length (its own, measured, is used unless another is typed). */
+  private rigFocal: string | null = null;
+
+  /**
+   * `objects` turns an object setting's field text (the set-up picker's
+   * choice) into its value; the picker's options must be there before this
+   * runs, so that the saved choice is kept.
+   */
   constructor(
     form: HTMLFormElement,
     private storage: Storage | undefined,
+    private objects?: (key: SettingKey, text: string) => unknown,
   ) {
     ({ fields: this.fields, inputs: this.inputs } = discover(form));
     this.focalId = this.fields.find((f) => f.key === 'focal_px')?.id ?? '';
@@ -109,7 +119,11 @@ export class CalibrationForm {
   private updateFocalHint() {
     const reset = $('focal-reset');
     const help = $('focal-help');
-    if (this.exifFocal != null) {
+    const own = this.exifFocal == null || Math.abs(Number(this.values[this.focalId]) - this.exifFocal) < cal.SAME_FOCAL;
+    if (this.rigFocal && (own || this.values[this.focalId].trim() === '')) {
+      help.textContent = this.rigFocal;
+      reset.hidden = true;
+    } else if (this.exifFocal != null) {
       const same = Math.abs(Number(this.values[this.focalId]) - this.exifFocal) < cal.SAME_FOCAL;
       help.textContent = same ? 'Read from the photos (EXIF).' : `The photos say ${this.exifFocal.toFixed(1)} px.`;
       reset.hidden = same;
@@ -125,7 +139,7 @@ export class CalibrationForm {
    */
   parse(check: (s: Settings) => void): cal.Parsed {
     this.read();
-    const parsed = cal.parseForm(this.values, this.fields, this.exifFocal);
+    const parsed = cal.parseForm(this.values, this.fields, this.exifFocal, this.objects);
     const ranges = cal.checkEach(parsed.settings, this.fields, this.values, check);
     return { settings: parsed.settings, errors: { ...ranges, ...parsed.errors } };
   }
@@ -154,10 +168,45 @@ export class CalibrationForm {
     this.inputs.get(id)?.focus();
   }
 
+  /** The form's values as they stand (by field id). */
+  current(): cal.FormValues {
+    this.read();
+    return { ...this.values };
+  }
+
+  /** Fill fields (a saved set-up's values), clear their errors, and keep them. */
+  fill(values: cal.FormValues) {
+    this.read();
+    Object.assign(this.values, values);
+    this.write();
+    for (const id of Object.keys(values)) this.showError(id, null);
+    this.save();
+    this.updateFocalHint();
+  }
+
+  /**
+   * A saved set-up's focal length: `note` says it is used (null: none).
+   * Picking the set-up (`picked`) takes back a focal length typed before,
+   * so that the set-up's own, measured one is used.
+   */
+  setRigFocal(note: string | null, picked = false) {
+    this.rigFocal = note;
+    if (note && picked && this.values[cal.FOCAL_SOURCE] === 'user') {
+      this.values[this.focalId] = this.exifFocal != null ? String(Number(this.exifFocal.toFixed(1))) : '';
+      this.values[cal.FOCAL_SOURCE] = this.exifFocal != null ? 'exif' : '';
+      this.write();
+      this.save();
+    }
+    this.updateFocalHint();
+  }
+
   /** The sample's calibration (its focal length counts as typed unless EXIF agrees). */
   applySample(c: { distance_mm: number; camera_height_mm: number; direction?: string; focal_px: number }) {
     const byKey = (k: SettingKey) => this.fields.find((f) => f.key === k)?.id ?? '';
+    // The sample is its own set-up: nothing of a saved one stays.
+    for (const f of setupFields(this.fields)) this.values[f.id] = f.choices?.[0] ?? '';
     Object.assign(this.values, {
+      [byKey('rig')]: '',
       [byKey('distance_mm')]: String(c.distance_mm),
       [byKey('camera_height_mm')]: String(c.camera_height_mm),
       [byKey('direction')]: c.direction ?? 'auto',
@@ -166,6 +215,8 @@ export class CalibrationForm {
       [cal.FOCAL_SOURCE]: 'user',
     });
     this.write();
+    // The set-up picker follows its field.
+    this.inputs.get(byKey('rig'))?.dispatchEvent(new Event('change'));
   }
 
   /** After the sample's photos are read: their EXIF focal length may be the one typed. */

@@ -1,8 +1,10 @@
-// "What the app saw": each photo's working grey image with the outline the
-// core kept and the turntable axis it estimated, a live threshold preview
-// (re-segmented in a worker), the sinogram of a chosen row, and the
-// cross-sections of the reconstructed field.
-import type { Prepared, Report, SilhouetteMeta, SliceGrid } from '../core/types.js';
+// "What the app saw": the camera and the turn as given and as used
+// (camera-view.ts), each photo's working grey image with the outline the
+// core kept, the turntable axis it estimated, the base line and the
+// turntable's rim, a live threshold preview (re-segmented in a worker), the
+// sinogram of a chosen row, and the cross-sections of the reconstructed field.
+import type { Overlays, Prepared, Report, Settings, SilhouetteMeta, SliceGrid } from '../core/types.js';
+import { showCameraCheck } from './camera-view.js';
 
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
@@ -34,11 +36,19 @@ function outlinePixels(s: Sil): number[] {
   return out;
 }
 
+/** A line that ends near its start is a loop (a base outline all round; a rim not hidden anywhere). */
+function closesOnItself(pts: [number, number][]): boolean {
+  const d = (a: [number, number], b: [number, number]) => Math.hypot(a[0] - b[0], a[1] - b[1]);
+  const steps = pts.slice(1).map((p, i) => d(p, pts[i])).sort((a, b) => a - b);
+  return d(pts[0], pts[pts.length - 1]) < 3 * steps[steps.length >> 1];
+}
+
 export class Inspector {
   private prepared: Prepared[] = [];
   private names: string[] = [];
   private report: Report | null = null;
   private grid: SliceGrid | null = null;
+  private overlays: Overlays | null = null;
   private index = 0;
   private preview: Sil | null = null;
   private previewToken = 0;
@@ -63,8 +73,16 @@ export class Inspector {
     $('use-threshold').addEventListener('click', () => deps.useThreshold(Number($<HTMLInputElement>('live-threshold').value)));
   }
 
-  show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid) {
+  show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid, overlays: Overlays, settings: Settings) {
     this.prepared = prepared;
+    this.overlays = overlays;
+    const rims = overlays.turntable_rims.filter((r) => r.length > 1).length;
+    showCameraCheck(report, settings, rims);
+    const bases = overlays.base_lines.filter((l) => l.length > 1).length;
+    $('overlay-note').textContent =
+      bases === 0
+        ? "The base line could not be drawn: the photos did not show where the model meets the turntable clearly. Keep the base in view, against the background."
+        : 'The cyan line is where the model meets the turntable, as the calibrated camera sees it: it should follow the bottom of the model in every photo.';
     this.greys.clear();
     for (const [i, p] of prepared.entries()) if (p.grey) this.greys.set(i, p.grey);
     this.names = names;
@@ -218,6 +236,20 @@ export class Inspector {
       ctx.lineTo(col(height), height);
       ctx.stroke();
       ctx.setLineDash([]);
+    }
+    if (this.report && this.overlays) {
+      // Overlays are in the original photo's pixels.
+      const k = width / this.report.camera.photo_width;
+      const line = (pts: [number, number][] | undefined, colour: string) => {
+        if (!pts || pts.length < 2) return;
+        ctx.strokeStyle = colour;
+        ctx.beginPath();
+        pts.forEach(([u, v], i) => (i ? ctx.lineTo(u * k, v * k) : ctx.moveTo(u * k, v * k)));
+        if (closesOnItself(pts)) ctx.closePath();
+        ctx.stroke();
+      };
+      line(this.overlays.turntable_rims[this.index], 'rgb(255,220,0)');
+      line(this.overlays.base_lines[this.index], 'rgb(0,210,255)');
     }
     const row = Number($<HTMLInputElement>('sino-row').value);
     ctx.strokeStyle = 'rgba(255,60,160,0.9)';

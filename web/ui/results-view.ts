@@ -5,19 +5,9 @@ import { circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems }
 import type { Model, Report } from '../core/types.js';
 import { ModelView } from '../viewer/scene.js';
 import { $ } from './dom.js';
+import { downloadFile as save } from './download.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
-
-function save(name: string, data: BlobPart, type: string) {
-  const url = URL.createObjectURL(new Blob([data], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}
 
 export class ResultsView {
   private view: ModelView | null = null;

@@ -53,13 +53,15 @@ fn generate() -> BTreeMap<String, String> {
         index += &format!("export type * from './{}.js';\n", name.trim_end_matches(".ts"));
     }
     index += "export { SETTING_KINDS } from './settingKinds.js';\n";
+    index += "export { RIG_KEYS } from './rigKeys.js';\n";
     files.insert("index.ts".into(), index);
     files.insert("settingKinds.ts".into(), setting_kinds());
+    files.insert("rigKeys.ts".into(), rig_keys());
     files
 }
 
-/// `RawSettings`' field names in order, read from its Deserialize impl.
-fn setting_keys() -> &'static [&'static str] {
+/// A struct's field names in order, read from its Deserialize impl.
+fn fields_of<'de, T: Deserialize<'de>>() -> &'static [&'static str] {
     struct Names(Option<&'static [&'static str]>);
     impl<'de> Deserializer<'de> for &mut Names {
         type Error = de::value::Error;
@@ -73,7 +75,7 @@ fn setting_keys() -> &'static [&'static str] {
             Err(de::Error::custom("only the names were wanted"))
         }
         fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Self::Error> {
-            Err(de::Error::custom("RawSettings is not a struct"))
+            Err(de::Error::custom("not a struct"))
         }
         serde::forward_to_deserialize_any! {
             bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf option
@@ -81,8 +83,23 @@ fn setting_keys() -> &'static [&'static str] {
         }
     }
     let mut names = Names(None);
-    let _ = RawSettings::deserialize(&mut names);
-    names.0.expect("RawSettings derives Deserialize as a struct")
+    let _ = T::deserialize(&mut names);
+    names.0.expect("the type derives Deserialize as a struct")
+}
+
+/// `RawSettings`' field names in order.
+fn setting_keys() -> &'static [&'static str] {
+    fields_of::<RawSettings>()
+}
+
+/// The fields a rig profile can hold (the app's form fills the settings
+/// among them from a saved set-up).
+fn rig_keys() -> String {
+    let keys: Vec<String> = fields_of::<Rig>().iter().map(|k| format!("'{k}'")).collect();
+    format!(
+        "{HEADER}// The fields of a rig profile (recon's Rig), in order.\nexport const RIG_KEYS = [{}] as const;\n",
+        keys.join(", ")
+    )
 }
 
 /// How each setting is written (the command line parses flags, the app its
@@ -166,4 +183,5 @@ fn every_setting_has_a_kind() {
             && kinds.contains("rig: 'object'"),
         "{kinds}"
     );
+    assert!(rig_keys().contains("'distance_mm', 'camera_height_mm'"), "{}", rig_keys());
 }

@@ -16,3 +16,4 @@ export type * from './Rig.js';
 export type * from './SilhouetteMeta.js';
 export type * from './SliceGrid.js';
 export { SETTING_KINDS } from './settingKinds.js';
+export { RIG_KEYS } from './rigKeys.js';
