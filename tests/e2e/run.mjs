@@ -154,7 +154,7 @@ let hostedReport = null;
 
 await test('the page loads with every test hook and labelled controls', async () => {
   await page.goto(url);
-  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report']) {
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart']) {
     check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
   }
   check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
@@ -317,6 +317,86 @@ await test('settings persist on the device between visits', async () => {
   check((await page.inputValue('[data-testid=camera-height-mm]')) === '118', 'camera height not kept');
   check((await page.inputValue('[data-testid=distance-mm]')) === String(cal.distance_mm), 'distance not kept');
   await page.fill('[data-testid=camera-height-mm]', String(cal.camera_height_mm));
+});
+
+await test('saved set-ups: import one, pick it, build with it, save the measured one, and they are still there after a reload', async () => {
+  const rigPath = join(served, 'room-2.json');
+  const W = hostedReport.camera.photo_width, H = hostedReport.camera.photo_height;
+  writeFileSync(rigPath, JSON.stringify({ tomolimb_rig: 1, name: 'Room 2 lazy Susan', distance_mm: cal.distance_mm, camera_height_mm: cal.camera_height_mm, focal_px: cal.focal_px, focal_photo_width: W, focal_photo_height: H }));
+  await page.setInputFiles('[data-testid=photos]', photoFiles);
+  await page.fill('[data-testid=distance-mm]', '');
+  await page.fill('[data-testid=camera-height-mm]', '');
+  // Importing keeps it and picks it: the form shows its values.
+  await page.setInputFiles('[data-testid=import-rig]', rigPath);
+  await page.waitForFunction(() => document.querySelector('[data-testid=rig-select]').selectedOptions[0]?.textContent === 'Room 2 lazy Susan', null, { timeout: 5000 });
+  check(Number(await page.inputValue('[data-testid=distance-mm]')) === cal.distance_mm, 'the set-up fills the distance');
+  check(Number(await page.inputValue('[data-testid=camera-height-mm]')) === cal.camera_height_mm, 'the set-up fills the camera height');
+  let r = await buildAndWait(page);
+  check(r.state === 'done', `build with the set-up: ${r.text}`);
+  const rep = await page.evaluate(() => window.tomolimb.report);
+  check(rep.camera.focal_source === 'rig', `the set-up's focal length is used (source ${rep.camera.focal_source})`);
+  check(rep.camera.distance_mm === cal.distance_mm && rep.camera.camera_height_given_mm === cal.camera_height_mm, 'the set-up gives the distance and the camera height');
+  checkAccuracy(rep);
+  // What the app saw: the camera as given and used, each photo's turn, the base line on the photo.
+  await page.waitForFunction(() => document.querySelectorAll('#camera-table tbody tr').length >= 7 && document.querySelectorAll('#turn-svg rect').length >= 36, null, { timeout: 10_000 });
+  check(/saved set-up/.test(await page.textContent('#camera-table')), 'the camera table says what came from the saved set-up');
+  const cyan = await page.evaluate(() => {
+    const c = document.getElementById('photo-canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] < 60 && d[i + 1] > 170 && d[i + 2] > 220) n++;
+    return n;
+  });
+  check(rep && cyan > 50, `the base line is drawn on the photo (${cyan} pixels of its colour)`);
+  // Save the set-up as the photos measured it, under a new name.
+  check(await page.isVisible('#save-rig-box'), '"Save this set-up" is offered after the build');
+  await page.fill('[data-testid=rig-name]', 'Room 3 white lazy Susan');
+  await page.click('[data-testid=save-rig]');
+  await page.waitForFunction(() => document.querySelector('[data-testid=rig-select]').selectedOptions[0]?.textContent === 'Room 3 white lazy Susan', null, { timeout: 5000 });
+  const exported = JSON.parse((await download(page, 'export-rig')).toString('utf8'));
+  check(exported.tomolimb_rig === 1 && exported.name === 'Room 3 white lazy Susan', `exported profile: ${JSON.stringify(exported)}`);
+  check(exported.camera_height_mm === rep.camera.camera_height_mm && exported.distance_mm === rep.camera.distance_mm, 'the saved set-up is the one the photos measured');
+  check(!Object.values(exported).includes(null), 'no empty values in the exported profile');
+  // The command line takes the exported file as it is.
+  const exportedPath = join(served, 'exported.json');
+  writeFileSync(exportedPath, JSON.stringify(exported));
+  const out = mkdtempSync(join(tmpdir(), 'tomolimb-cli-rig-'));
+  const cli = spawnSync(process.execPath, [join(root, 'cli/tomolimb.mjs'), 'reconstruct', sampleDir, '--out', out, '--rig', exportedPath, '--quiet'], { encoding: 'utf8' });
+  rmSync(out, { recursive: true, force: true });
+  check(cli.status === 0, `the command line refuses the exported set-up: ${cli.stderr}`);
+  // Still there after a reload, still picked.
+  await page.reload();
+  const names = await page.$$eval('[data-testid=rig-select] option', (os) => os.map((o) => o.textContent));
+  check(names.includes('Room 2 lazy Susan') && names.includes('Room 3 white lazy Susan'), `after a reload the set-ups are ${names.join(', ')}`);
+  check((await page.$eval('[data-testid=rig-select]', (s) => s.selectedOptions[0].textContent)) === 'Room 3 white lazy Susan', 'the picked set-up is kept');
+  // Rename one, delete the other (and undo once).
+  await page.click('[data-testid=rename-rig]');
+  await page.fill('[data-testid=rig-new-name]', 'Room 3');
+  await page.press('[data-testid=rig-new-name]', 'Enter');
+  await page.waitForFunction(() => [...document.querySelectorAll('[data-testid=rig-select] option')].some((o) => o.textContent === 'Room 3'));
+  check((await page.getAttribute('[data-testid=status]', 'data-state')) !== 'running', 'Enter in the name does not start a build');
+  await page.selectOption('[data-testid=rig-select]', { label: 'Room 2 lazy Susan' });
+  await page.click('[data-testid=delete-rig]');
+  await page.click('[data-testid=undo-delete-rig]');
+  await page.waitForFunction(() => document.querySelector('[data-testid=rig-select]').selectedOptions[0]?.textContent === 'Room 2 lazy Susan');
+  await page.click('[data-testid=delete-rig]');
+  await page.reload();
+  const left = await page.$$eval('[data-testid=rig-select] option', (os) => os.slice(1).map((o) => o.textContent));
+  check(JSON.stringify(left) === JSON.stringify(['Room 3']), `after rename and delete: ${left.join(', ')}`);
+  // Back to typing the measurements, as the tests after this one expect.
+  await page.selectOption('[data-testid=rig-select]', '');
+  await page.evaluate(() => {
+    for (const id of ['turntableDiameter', 'pitch', 'roll', 'k1', 'k2', 'step']) {
+      const el = document.getElementById(id);
+      el.value = '';
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+    const d = document.getElementById('direction');
+    d.value = 'auto';
+    d.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  await fillCalibration(page);
+  if (shots) await page.screenshot({ path: join(shots, 'set-ups.png'), fullPage: true });
 });
 
 await test('offline: after one visit the app reloads and reconstructs with the network off', async () => {
