@@ -5,7 +5,7 @@
 import { checkRig, parseRigText, rigText } from '../core/rig.js';
 import { TomolimbError } from '../core/errors.js';
 import type { Rig, Settings } from '../core/types.js';
-import { RigError, RigStore, exportName, formFromRig, formMatchesRig, importName, rigForRun, type SavedRig } from '../app/rigs.js';
+import { RigError, RigStore, exportName, formFromRig, formMatchesRig, importName, rigForRun, setupFields, type SavedRig } from '../app/rigs.js';
 import { rigSentence } from '../app/camera-check.js';
 import type { CalibrationForm } from './calibration-form.js';
 import { downloadFile } from './download.js';
@@ -119,12 +119,20 @@ export class RigPicker {
     }
   }
 
-  private updateNote() {
+  /** What the picker's note says after `done` (a sentence about what was just done, if anything). */
+  private updateNote(done = '') {
     if (this.deleted) return;
     const r = this.current();
-    if (!r || !this.form) return this.note('');
-    const same = formMatchesRig(r.rig, this.form.fields, this.form.current());
-    this.note(same ? `The measurements below are those of "${r.rig.name}".` : `Changed since you picked "${r.rig.name}": the values below are used for this build; the saved set-up stays as it was.`);
+    if (!r || !this.form) return this.note(done);
+    const values = this.form.current();
+    const same = formMatchesRig(r.rig, this.form.fields, values);
+    // Values it put under the closed "More settings" are named, so none is a surprise.
+    const more = setupFields(this.form.fields)
+      .filter((f) => document.getElementById(f.id)?.closest('#more-settings') && (values[f.id] ?? '') !== (f.choices?.[0] ?? ''))
+      .map((f) => f.label.toLowerCase());
+    const also = more.length ? ` (also ${more.join(', ')}, under More settings)` : '';
+    const state = same ? `The measurements below are those of "${r.rig.name}"${also}.` : `Changed since you picked "${r.rig.name}": the values below are used for this build; the saved set-up stays as it was.`;
+    this.note(done ? `${done} ${state}` : state);
   }
 
   private fail(id: string, e: unknown) {
@@ -157,7 +165,7 @@ export class RigPicker {
     this.form!.showError('rig', null);
     this.stopRename();
     this.renderOptions();
-    this.note(`Renamed to "${this.store.get(r.id)!.rig.name}".`);
+    this.updateNote(`Renamed to "${this.store.get(r.id)!.rig.name}".`);
     this.select.focus();
   }
 
@@ -202,7 +210,7 @@ export class RigPicker {
       const { id, replaced } = this.store.save(rig, name);
       this.deleted = null;
       this.choose(id);
-      this.note(`Imported "${name}" from ${file.name}${replaced ? ', replacing the set-up of that name' : ''}.`);
+      this.updateNote(`Imported "${name}" from ${file.name}${replaced ? ', replacing the set-up of that name' : ''}.`);
     } catch (e) {
       if (e instanceof TomolimbError) this.form!.showError('rig', `${file.name}: ${e.problem}`);
       else this.fail('rig', e);
