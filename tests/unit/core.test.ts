@@ -47,6 +47,15 @@ describe('arguments', () => {
     expect(p.out).toBe('o');
     expect(p.settings).toEqual({ distance_mm: 750, camera_height_mm: 120, levels_mm: [20, 40, 60], method: 'fbp', threshold: 'otsu' });
   });
+  it('takes an object setting (the rig) as a file to read, and --save-rig as an output', () => {
+    const p = parseArgs(['reconstruct', 'p', '--out', 'o', '--rig', 'rigs/room 2.json', '--save-rig=new.json', '--pitch-deg', '2.5']);
+    expect(p.files).toEqual({ rig: 'rigs/room 2.json' });
+    expect(p.settings).toEqual({ pitch_deg: 2.5 });
+    expect(p.saveRig).toBe('new.json');
+    expect(() => parseArgs(['reconstruct', 'p', '--out', 'o', '--rig', ''])).toThrow(/--rig: give the file's name/);
+    expect(() => parseArgs(['reconstruct', 'p', '--out', 'o', '--rig'])).toThrow(/--rig: needs a value/);
+    expect(USAGE).toMatch(/--rig FILE\.json/);
+  });
   it('rejects what it does not know, naming it', () => {
     expect(() => parseArgs(['reconstruct', 'p', '--out', 'o', '--distance', '7'])).toThrow(/unknown option --distance/);
     expect(() => parseArgs(['reconstruct', 'p', '--out', 'o', '--views', 'many'])).toThrow(/--views: 'many' is not a number/);
