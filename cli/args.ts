@@ -11,9 +11,9 @@ const HAND_WRITTEN_USAGE = `usage: tomolimb reconstruct <photo files or one fold
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
     [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]
     [--rig FILE.json] [--save-rig FILE.json] [--turntable-diameter-mm D]
-    [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]
+    [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]`;
 
-The set-up (measured once per room; each flag optional):
+const SETUP_HELP = `The set-up (measured once per room; each flag optional):
   --distance-mm D            tape-measured, lens to the turntable's centre (axis), mm
   --camera-height-mm H       lens above the turntable top, mm (checked against the model's base)
   --focal-px F               focal length in the photos' pixels (default: from the photos' EXIF)
@@ -57,10 +57,11 @@ export function flagFor(key: string): string {
 
 const PLACEHOLDER = { number: 'N', numbers: 'a,b,c', text: 'TEXT', object: 'FILE.json' } as const;
 
-/** The help text: the hand-written lines, and any setting they do not mention yet. */
+/** The help text: the hand-written lines, any setting they do not mention yet, and what the set-up flags mean. */
 export const USAGE = (() => {
   const missing = KEYS.filter((k) => !HAND_WRITTEN_USAGE.includes(`${SETTING_FLAGS[k]} `)).map((k) => `[${SETTING_FLAGS[k]} ${PLACEHOLDER[SETTING_KINDS[k]]}]`);
-  return missing.length ? `${HAND_WRITTEN_USAGE}\n    ${missing.join(' ')}` : HAND_WRITTEN_USAGE;
+  const synopsis = missing.length ? `${HAND_WRITTEN_USAGE}\n    ${missing.join(' ')}` : HAND_WRITTEN_USAGE;
+  return `${synopsis}\n\n${SETUP_HELP}`;
 })();
 
 function parseNumber(flag: string, v: string): number {
