@@ -61,9 +61,14 @@ const inspector: Inspector = new Inspector({
   grey: async (i): Promise<Uint8Array> => {
     const b: Built | null = builder.last;
     if (!b) throw new Error('no build yet');
-    const p = await cores.photos.call('prepare', { photo: b.files[i], name: b.names[i], plan: b.result.plan, threshold: b.threshold, keepGrey: true });
-    if (!p.grey) throw new Error('no grey image');
-    return p.grey;
+    const { plan, background } = b.result;
+    // The image the segmentation saw: the difference from the learned
+    // background when there was one, else the photo's grey.
+    const grey = background && !background.meta.dark
+      ? (await cores.photos.call('prepareOn', { photo: b.files[i], name: b.names[i], plan, keepGrey: true, background, view: i })).grey
+      : (await cores.photos.call('prepare', { photo: b.files[i], name: b.names[i], plan, threshold: b.threshold, keepGrey: true })).prepared?.grey;
+    if (!grey) throw new Error('no grey image');
+    return grey;
   },
   useThreshold: (value) => {
     form.useThreshold(value);

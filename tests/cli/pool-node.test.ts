@@ -20,9 +20,11 @@ describe('the worker pool on worker_threads', () => {
       const info = await pool.call('probe', { photo: { path: photo }, name: 'view_000.jpg' });
       expect(info.width).toBeGreaterThan(100);
       const plan = await pool.call('plan', { info, settings: { distance_mm: 750 } });
-      const p = await pool.call('prepare', { photo: { path: photo }, name: 'view_000.jpg', plan, threshold: 'auto', keepGrey: false });
+      const first = await pool.call('prepare', { photo: { path: photo }, name: 'view_000.jpg', plan, threshold: 'auto', keepGrey: false });
+      const p = first.prepared!;
       expect(p.mask.length).toBe(p.silhouette.w * p.silhouette.h);
       expect(p.sdf).toBeInstanceOf(Float32Array);
+      expect(first.thumb.data.length).toBe(first.thumb.width * first.thumb.height * 3);
 
       const bad = await pool.call('check', { settings: { distance_mm: -1 } }).catch((e) => e);
       expect(bad).toBeInstanceOf(TomolimbError);

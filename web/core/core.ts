@@ -4,8 +4,8 @@
 import { loadWasm, type Bindings } from './wasm.js';
 import { fromCore, TomolimbError } from './errors.js';
 import type { CoreOps } from './operations.js';
-import type { PhotoSource } from './types.js';
-import type { Reconstruction } from '../../wasm-core/pkg/tomolimb_bindings.js';
+import type { PhotoInfo, PhotoSource, Prepared } from './types.js';
+import type { PreparedPhoto, Reconstruction } from '../../wasm-core/pkg/tomolimb_bindings.js';
 
 /** Run a call into the core, turning what it throws into a TomolimbError. */
 function guard<T>(f: () => T): T {
@@ -53,6 +53,20 @@ export function vertexNormals(pos: Float32Array, idx: Uint32Array): Float32Array
   return n;
 }
 
+/** The silhouette of a prepared photo, as plain values. */
+function takePrepared(p: PreparedPhoto, info: PhotoInfo, keepGrey: boolean, ms: { decode_segment: number }): Prepared {
+  const discPoints = p.discPoints();
+  return {
+    info,
+    silhouette: p.silhouette(),
+    mask: p.mask(),
+    sdf: p.sdf(),
+    grey: keepGrey ? (p.grey() ?? undefined) : undefined,
+    discPoints: discPoints ?? undefined,
+    ms,
+  };
+}
+
 export function createCore(b: Bindings): CoreOps {
   // The last reconstruction, when kept for its slices.
   let kept: Reconstruction | null = null;
@@ -81,16 +95,50 @@ export function createCore(b: Bindings): CoreOps {
       const t0 = performance.now();
       const p = guard(() => b.preparePhoto(bytes, name, plan, threshold, keepGrey));
       try {
-        return guard(() => ({
-          info: p.info(),
-          silhouette: p.silhouette(),
-          mask: p.mask(),
-          sdf: p.sdf(),
-          grey: keepGrey ? (p.grey() ?? undefined) : undefined,
-          ms: { decode_segment: performance.now() - t0 },
-        }));
+        return guard(() => {
+          const info = p.info();
+          const error = p.error();
+          const ms = { decode_segment: performance.now() - t0 };
+          const thumb = { data: p.thumbnail() ?? new Uint8Array(0), width: p.thumbnailWidth(), height: p.thumbnailHeight(), factor: p.thumbnailFactor() };
+          if (error) return { info, error: fromCore(error).toWire(), thumb, ms };
+          return { info, prepared: takePrepared(p, info, keepGrey, ms), thumb, ms };
+        });
       } finally {
         p.free();
+      }
+    },
+
+    learnBackground: ({ thumbs, factor, names }) =>
+      guard(() => {
+        const { width, height } = thumbs[0];
+        const all = new Uint8Array(width * height * 3 * thumbs.length);
+        thumbs.forEach((t, i) => all.set(t.data, i * width * height * 3));
+        const bg = b.learnBackground(all, width, height, factor, names);
+        try {
+          return { meta: bg.meta(), rgb: bg.rgb(), model: bg.model(), edges: bg.edges() };
+        } finally {
+          bg.free();
+        }
+      }),
+
+    async prepareOn({ photo, name, plan, keepGrey, background, view }) {
+      const bytes = await readPhoto(photo, name);
+      const t0 = performance.now();
+      const bg = guard(() => b.Background.fromParts(background.meta, background.rgb, background.model, background.edges));
+      try {
+        const p = guard(() => b.preparePhotoOn(bytes, name, plan, keepGrey, bg, view));
+        try {
+          return guard(() => {
+            const info = p.info();
+            const error = p.error();
+            if (error) throw error;
+            return takePrepared(p, info, keepGrey, { decode_segment: performance.now() - t0 });
+          });
+        } finally {
+          p.free();
+        }
+      } finally {
+        bg.free();
       }
     },
 
@@ -104,13 +152,23 @@ export function createCore(b: Bindings): CoreOps {
         }
       }),
 
-    reconstruct: ({ silhouettes, info, plan, settings, keep }) =>
+    reconstruct: ({ silhouettes, turntable, info, plan, settings, keep }) =>
       guard(() => {
         kept?.free();
         kept = null;
         const job = new b.Job();
         try {
           for (const s of silhouettes) job.addSilhouette(s.silhouette, s.mask, s.sdf);
+          if (turntable) {
+            const n = turntable.points.reduce((a, p) => a + p.length, 0);
+            const all = new Float64Array(n);
+            let at = 0;
+            for (const p of turntable.points) {
+              all.set(p, at);
+              at += p.length;
+            }
+            job.setTurntable(turntable.edges, all, turntable.points.length);
+          }
           const rec = job.reconstruct(info, plan, settings);
           try {
             const positions = rec.positions();

@@ -3,7 +3,7 @@
 // implementation (core.ts) runs behind this list in the app's workers, the
 // command line's workers and in-process in the library, so the sequence of
 // core calls is written once (after Squoosh's worker bridge).
-import type { DecodePlan, Model, PhotoInfo, PhotoSource, Prepared, Settings, SilhouetteMeta } from './types.js';
+import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, PhotoInfo, PhotoSource, Prepared, Settings, SilhouetteMeta, Thumbnail } from './types.js';
 
 export interface PrepareArgs {
   photo: PhotoSource;
@@ -12,6 +12,23 @@ export interface PrepareArgs {
   threshold: string;
   /** Keep the working grey image (the inspector's picture). */
   keepGrey: boolean;
+}
+
+export interface PrepareOnArgs {
+  photo: PhotoSource;
+  name: string;
+  plan: DecodePlan;
+  keepGrey: boolean;
+  background: LearnedBackground;
+  /** The photo's place in the set (its exposure gain). */
+  view: number;
+}
+
+export interface LearnArgs {
+  thumbs: Thumbnail[];
+  /** Working pixels per thumbnail pixel. */
+  factor: number;
+  names: string[];
 }
 
 export interface SegmentArgs {
@@ -28,8 +45,16 @@ export interface SilhouetteData {
   sdf: Float32Array;
 }
 
+/** The turntable's edges in the background, and where each photo placed them. */
+export interface TurntableData {
+  edges: DiscEdges;
+  /** Per photo, u and v per edge point (NaN where not shown). */
+  points: Float64Array[];
+}
+
 export interface ReconstructArgs {
   silhouettes: SilhouetteData[];
+  turntable?: TurntableData;
   info: PhotoInfo;
   plan: DecodePlan;
   settings: Settings;
@@ -46,8 +71,12 @@ export interface CoreOps {
   plan(a: { info: PhotoInfo; settings: Settings }): DecodePlan;
   /** Focal length in pixels from the photo's EXIF 35 mm equivalent, if it has one. */
   exifFocalPx(a: { info: PhotoInfo }): number | null;
-  /** Decode, reduce and segment one photo. */
-  prepare(a: PrepareArgs): Promise<Prepared>;
+  /** Decode, reduce and segment one photo as against a dark background; keep its thumbnail. */
+  prepare(a: PrepareArgs): Promise<FirstPass>;
+  /** Learn the background from every photo's thumbnail. */
+  learnBackground(a: LearnArgs): LearnedBackground;
+  /** Segment one photo against the learned background, and find the turntable in it. */
+  prepareOn(a: PrepareOnArgs): Promise<Prepared>;
   /** Segment a working grey image again (the live threshold preview). */
   segment(a: SegmentArgs): { silhouette: SilhouetteMeta; mask: Uint8Array };
   /** Silhouettes to a measured model. */
@@ -68,6 +97,7 @@ interface Moves<K extends OpName> {
 }
 
 const buffer = (a: ArrayBufferView) => a.buffer as ArrayBuffer;
+const preparedBuffers = (r: Prepared) => [buffer(r.mask), buffer(r.sdf), ...(r.grey ? [buffer(r.grey)] : []), ...(r.discPoints ? [buffer(r.discPoints)] : [])];
 
 export const OPERATIONS: { [K in OpName]: Moves<K> } = {
   check: {},
@@ -76,13 +106,20 @@ export const OPERATIONS: { [K in OpName]: Moves<K> } = {
   exifFocalPx: {},
   prepare: {
     args: (a) => (a.photo instanceof Uint8Array ? [buffer(a.photo)] : []),
-    result: (r) => [buffer(r.mask), buffer(r.sdf), ...(r.grey ? [buffer(r.grey)] : [])],
+    result: (r) => [buffer(r.thumb.data), ...(r.prepared ? preparedBuffers(r.prepared) : [])],
+  },
+  // The thumbnails stay with the caller (small); the background moves back.
+  learnBackground: { result: (r) => [buffer(r.rgb), buffer(r.model)] },
+  // The background is copied to every worker: it is small, and shared.
+  prepareOn: {
+    args: (a) => (a.photo instanceof Uint8Array ? [buffer(a.photo)] : []),
+    result: (r) => preparedBuffers(r),
   },
   // The grey image stays with the caller: the inspector keeps it for the next cut.
   segment: { result: (r) => [buffer(r.mask)] },
   // The masks stay (the inspector draws them); the distance maps move.
   reconstruct: {
-    args: (a) => a.silhouettes.map((s) => buffer(s.sdf)),
+    args: (a) => [...a.silhouettes.map((s) => buffer(s.sdf)), ...(a.turntable?.points.map(buffer) ?? [])],
     result: (r) => [buffer(r.stl), buffer(r.positions), buffer(r.indices), buffer(r.normals)],
   },
   slice: { result: (r) => [buffer(r)] },

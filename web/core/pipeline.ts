@@ -5,9 +5,10 @@
 // the core's operations (operations.ts), run here or by the given runners.
 import { localCore } from './core.js';
 import { TomolimbError } from './errors.js';
-import { localRunner, type Runner } from './operations.js';
+import { localRunner, type Runner, type TurntableData } from './operations.js';
 import { reportCsv } from './report.js';
-import type { DecodePlan, Model, PhotoInfo, PhotoInput, Prepared, Settings } from './types.js';
+import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, Settings } from './types.js';
+
 
 export type Stage = 'read' | 'prepare' | 'reconstruct';
 export interface Progress {
@@ -33,6 +34,8 @@ export interface Result extends Model {
   csv: string;
   prepared: Prepared[];
   plan: DecodePlan;
+  /** The background learned from the photos (unless a threshold was given). */
+  background?: LearnedBackground;
 }
 
 function checkAborted(signal?: AbortSignal) {
@@ -60,34 +63,72 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   const plan = await here.call('plan', { info, settings });
   timings.read = performance.now() - t;
 
-  // Decode and segment, a few at a time, keeping photo order.
+  // Decode and segment, a few at a time, keeping photo order. The first
+  // pass segments as against a dark background and keeps a thumbnail of
+  // each photo; unless the background then proves dark and plain, a
+  // second pass segments every photo against the background learned from
+  // all the thumbnails.
   t = performance.now();
   const runner = opts.photos ?? here;
   const threshold = settings.threshold ?? 'auto';
-  const prepared: Prepared[] = new Array(photos.length);
-  let next = 0;
-  let done = 0;
-  const lane = async () => {
-    while (next < photos.length) {
-      const i = next++;
-      checkAborted(opts.signal);
-      const photo = photos[i].source ?? (await photos[i].load());
-      prepared[i] = await runner.call('prepare', { photo, name: photos[i].name, plan, threshold, keepGrey: !!opts.keepGrey }, photos[i].name);
-      done++;
-      progress({ stage: 'prepare', done, total: photos.length });
-    }
+  const lanes = async <T>(stage: Stage, work: (i: number) => Promise<T>): Promise<T[]> => {
+    const out: T[] = new Array(photos.length);
+    let next = 0;
+    let done = 0;
+    const lane = async () => {
+      while (next < photos.length) {
+        const i = next++;
+        checkAborted(opts.signal);
+        out[i] = await work(i);
+        done++;
+        progress({ stage, done, total: photos.length });
+      }
+    };
+    await Promise.all(Array.from({ length: Math.max(1, Math.min(runner.concurrency, photos.length)) }, lane));
+    return out;
   };
-  await Promise.all(Array.from({ length: Math.max(1, Math.min(runner.concurrency, photos.length)) }, lane));
+  const source = async (i: number) => photos[i].source ?? (await photos[i].load());
+  const first = await lanes('prepare', async (i) =>
+    runner.call('prepare', { photo: await source(i), name: photos[i].name, plan, threshold, keepGrey: !!opts.keepGrey }, photos[i].name),
+  );
   timings.decode_segment = performance.now() - t;
-  timings.decode_segment_cpu = prepared.reduce((s, p) => s + p.ms.decode_segment, 0);
+  timings.decode_segment_cpu = first.reduce((s, p) => s + p.ms.decode_segment, 0);
+  checkAborted(opts.signal);
+  let prepared: Prepared[];
+  let turntable: TurntableData | undefined;
+  // A threshold other than the default is the thesis's grey method: no learning.
+  const learn = threshold === 'auto';
+  let background: LearnedBackground | undefined;
+  if (learn) {
+    t = performance.now();
+    background = await (opts.model ?? here).call('learnBackground', { thumbs: first.map((f) => f.thumb), factor: first[0].thumb.factor, names: photos.map((p) => p.name) });
+    timings.learn_background = performance.now() - t;
+  }
+  if (!background || background.meta.dark) {
+    // The photos as the first pass segmented them; the first failure is the error.
+    const failed = first.find((f) => !f.prepared);
+    if (failed?.error) throw TomolimbError.fromWire(failed.error);
+    prepared = first.map((f) => f.prepared!);
+  } else {
+    t = performance.now();
+    const bg = background;
+    prepared = await lanes('prepare', async (i) =>
+      runner.call('prepareOn', { photo: await source(i), name: photos[i].name, plan, keepGrey: !!opts.keepGrey, background: bg, view: i }, photos[i].name),
+    );
+    timings.segment_on_background = performance.now() - t;
+    timings.decode_segment_cpu += prepared.reduce((s, p) => s + p.ms.decode_segment, 0);
+    if (bg.edges) turntable = { edges: bg.edges, points: prepared.map((p) => p.discPoints ?? new Float64Array(0)) };
+  }
   checkAborted(opts.signal);
 
   t = performance.now();
   progress({ stage: 'reconstruct', done: 0, total: 1 });
   const silhouettes = prepared.map((p) => ({ silhouette: p.silhouette, mask: p.mask, sdf: p.sdf }));
-  const out = await (opts.model ?? here).call('reconstruct', { silhouettes, info, plan, settings, keep: opts.keepModel });
+  // The turntable's points move to the model's worker: keep a copy for the result.
+  const tt = turntable && { edges: turntable.edges, points: turntable.points.map((p) => p.slice()) };
+  const out = await (opts.model ?? here).call('reconstruct', { silhouettes, turntable: tt, info, plan, settings, keep: opts.keepModel });
   progress({ stage: 'reconstruct', done: 1, total: 1 });
   timings.reconstruct_total = performance.now() - t;
   out.report.timings_ms = { ...timings, ...out.report.timings_ms };
-  return { ...out, csv: reportCsv(out.report), prepared, plan };
+  return { ...out, csv: reportCsv(out.report), prepared, plan, background };
 }

@@ -2,7 +2,8 @@
 // Those the core defines (settings, report, photo info, silhouettes,
 // errors) are generated from the Rust types into ./generated/ and only
 // re-exported here: edit the Rust, then `npm run generate:types`.
-import type { Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
+import type { BackgroundMeta, DiscEdges, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
+import type { WireError } from './errors.js';
 
 export type * from './generated/index.js';
 export { SETTING_KINDS, RIG_KEYS } from './generated/index.js';
@@ -23,14 +24,44 @@ export interface PhotoInput {
   source?: Blob | { path: string };
 }
 
+/** A colour thumbnail (RGB, interleaved) for learning the background. */
+export interface Thumbnail {
+  data: Uint8Array;
+  width: number;
+  height: number;
+  /** Working pixels per thumbnail pixel. */
+  factor: number;
+}
+
+/** The first pass over a photo: its segmentation against a dark background (or why it failed), and its thumbnail. */
+export interface FirstPass {
+  info: PhotoInfo;
+  /** The silhouette, when the grey segmentation worked. */
+  prepared?: Prepared;
+  /** Why it did not (expected on a coloured background: the second pass counts). */
+  error?: WireError;
+  thumb: Thumbnail;
+  ms: { decode_segment: number };
+}
+
+/** The learned background, in parts that cross to the workers. */
+export interface LearnedBackground {
+  meta: BackgroundMeta;
+  rgb: Float32Array;
+  model: Uint8Array;
+  edges: DiscEdges | null;
+}
+
 /** One photo after decoding and segmentation. */
 export interface Prepared {
   info: PhotoInfo;
   silhouette: SilhouetteMeta;
   mask: Uint8Array;
   sdf: Float32Array;
-  /** Working grey image, when asked for (the app's previews). */
+  /** Working grey image, when asked for (the app's previews): the difference from the background on a coloured one. */
   grey?: Uint8Array;
+  /** Where this photo shows the turntable's edges (u, v per edge point, NaN where not). */
+  discPoints?: Float64Array;
   ms: { decode_segment: number };
 }
 

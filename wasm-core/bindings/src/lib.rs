@@ -178,6 +178,11 @@ impl PreparedPhoto {
     pub fn thumbnail_width(&self) -> usize {
         self.p.thumbnail.as_ref().map_or(0, |t| t.width)
     }
+    /// Working pixels per thumbnail pixel.
+    #[wasm_bindgen(js_name = thumbnailFactor)]
+    pub fn thumbnail_factor(&self) -> usize {
+        recon::segment::background::thumb_factor(self.p.grey.width)
+    }
     #[wasm_bindgen(js_name = thumbnailHeight)]
     pub fn thumbnail_height(&self) -> usize {
         self.p.thumbnail.as_ref().map_or(0, |t| t.height)
