@@ -19,6 +19,7 @@ import { join } from 'node:path';
 import { CASES, thesisSets, FBP_WORKING_WIDTH, THESIS_WORKING_WIDTH } from './validate/cases.mjs';
 import { buildTools, renderCached, runCli, compare, misses, clinicCalibration, levelsOf, fmt, table, cacheRoot, writeJson } from './validate/lib.mjs';
 import { runThesis } from './validate/thesis.mjs';
+import { runClinic } from './validate/clinic.mjs';
 
 const argv = process.argv.slice(2);
 const has = (f) => argv.includes(f);
@@ -64,6 +65,8 @@ async function main() {
   let failed = false;
   if (!has('--thesis-only')) {
     const cases = CASES.filter((c) => !only || only.includes(c.name));
+    const clinicOnly = has('--clinic-only');
+    if (clinicOnly) cases.length = 0;
     const rows = [HEADER];
     for (const c of cases) {
       const set = renderCached(c, { log });
@@ -90,7 +93,7 @@ async function main() {
 
     // Thesis reproduction on the same shapes.
     const trows = [HEADER];
-    for (const c of thesisSets().filter((t) => !only || only.some((n) => t.name.endsWith(n)))) {
+    for (const c of thesisSets().filter((t) => !clinicOnly && (!only || only.some((n) => t.name.endsWith(n))))) {
       const set = renderCached(c, { log });
       log(`${c.name}: thesis fbp and hull`);
       const th = runCli(set.dir, join(outRoot, `${c.name}-thesis`), thesisArgs(set.truth));
@@ -107,7 +110,7 @@ async function main() {
     // The camera height is checked against the base in the photos and must
     // still meet the targets; a distance error scales everything (about
     // 0.13 % of length per mm at 750 mm) and is shown, not held to them.
-    if (!has('--no-tape')) {
+    if (!has('--no-tape') && !clinicOnly) {
       const rowsT = [['case', 'typed', 'camera used', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'seconds']];
       for (const c of CASES.filter((c) => TAPE_CASES.includes(c.name) && (!only || only.includes(c.name)))) {
         const set = renderCached(c, { log });
@@ -130,6 +133,14 @@ async function main() {
         }
       }
       process.stdout.write(`\nTape errors: the same photos, camera height or distance typed off by a few mm (camera height: checked against the base and held to the targets; distance: scales everything, shown only)\n\n${table(rowsT)}\n`);
+    }
+    if (!has('--no-clinic')) {
+      const clinic = await runClinic({ log, outRoot, only });
+      results.clinic = clinic.results;
+      if (clinic.failures.length) {
+        failed = true;
+        results.failures.push(...clinic.failures);
+      }
     }
     if (results.failures.length) {
       process.stdout.write(`\nhull misses the targets (volume, height, every circumference within 1 %, every area within 2 %):\n`);

@@ -64,8 +64,7 @@ export function renderArgs(c) {
 }
 
 /** Render (or reuse) a photo set; returns { dir, truth, cached, seconds }. */
-export function renderCached(c, { cache = cacheRoot, log = () => {} } = {}) {
-  const args = renderArgs(c);
+export function renderCached(c, { cache = cacheRoot, log = () => {}, args = renderArgs(c) } = {}) {
   const key = createHash('sha1').update(JSON.stringify([rendererVersion(), args])).digest('hex').slice(0, 16);
   const dir = join(cache, key);
   if (existsSync(join(dir, '.done'))) {

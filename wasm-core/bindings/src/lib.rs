@@ -331,10 +331,13 @@ impl PreparedPhotoSilhouette {
 
 /// The silhouettes of one reconstruction, added one by one as the photo
 /// workers finish, then reconstructed.
+/// Per photo, where it placed each of the turntable's edge points.
+type PhotoPoints = Vec<Vec<Option<[f64; 2]>>>;
+
 #[wasm_bindgen]
 pub struct Job {
     sils: Vec<Silhouette>,
-    turntable: Option<(DiscEdges, Vec<Vec<Option<[f64; 2]>>>)>,
+    turntable: Option<(DiscEdges, PhotoPoints)>,
 }
 
 #[wasm_bindgen]

@@ -150,7 +150,12 @@ fn main() {
             })
             .collect()
     };
-    eprintln!("segmented {:.1} s", t.elapsed().as_secs_f64());
+    eprintln!(
+        "segmented {:.1} s; view 0 threshold {} low {:?}",
+        t.elapsed().as_secs_f64(),
+        sils[0].threshold,
+        sils[0].low_threshold
+    );
     if let Ok(out) = std::env::var("DUMP") {
         for k in [0usize, 9] {
             let s = &sils[k];

@@ -79,7 +79,7 @@ fn sixteen_photos_that_turn_376_degrees() {
     let degrees: Vec<f64> = (0..16).map(|k| 23.5 * k as f64 + err[k]).collect();
     let sils = photos(&degrees);
     let (step, v, v0) =
-        angles::step_from_hull(&sils, &camera(), Direction::Ccw, 22.5f64.to_radians(), 2.0).expect("step");
+        angles::step_from_hull(&sils, &camera(), Direction::Ccw, 22.5f64.to_radians(), 2.0, 0.0).expect("step");
     eprintln!("step {:.3} (volume {v:.0} vs {v0:.0} at 22.5)", step.to_degrees());
     assert!((step.to_degrees() - 23.5).abs() < 0.2, "step {}", step.to_degrees());
     assert!(v > v0 * 1.005);

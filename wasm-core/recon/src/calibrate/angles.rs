@@ -223,11 +223,12 @@ pub fn step_from_hull(
     direction: Direction,
     nominal: f64,
     voxel_mm: f64,
+    y_min: f64,
 ) -> Result<(f64, f64, f64)> {
     let n = sils.len();
     let opts = HullOptions { voxel_mm };
     let volume = |step: f64| -> Result<f64> {
-        Ok(hull::soft_volume(&hull::carve(sils, camera, &Turn::with_step(n, step, direction), &opts)?))
+        Ok(hull::soft_volume_above(&hull::carve(sils, camera, &Turn::with_step(n, step, direction), &opts)?, y_min))
     };
     let k_max = 8i32;
     let at = |i: f64| nominal * (1.0 + STEP_RANGE * i / k_max as f64);

@@ -62,8 +62,17 @@ pub fn choose_direction(
 ) -> Result<DirectionCheck> {
     let n = sils.len();
     let coarse = HullOptions { voxel_mm: (vox * 3.0).max(3.0) };
-    let ccw = hull::node_volume(&hull::carve(sils, camera, &Turn::with_step(n, step_rad, Direction::Ccw), &coarse)?);
-    let cw = hull::node_volume(&hull::carve(sils, camera, &Turn::with_step(n, step_rad, Direction::Cw), &coarse)?);
+    // Above a quarter of the object's height: near the turntable a shadow
+    // fixed to the camera agrees with the views in either direction.
+    let y_min = 0.25 * hull::bounds(sils, camera)?.top_mm;
+    let ccw = hull::soft_volume_above(
+        &hull::carve(sils, camera, &Turn::with_step(n, step_rad, Direction::Ccw), &coarse)?,
+        y_min,
+    );
+    let cw = hull::soft_volume_above(
+        &hull::carve(sils, camera, &Turn::with_step(n, step_rad, Direction::Cw), &coarse)?,
+        y_min,
+    );
     let mut check = DirectionCheck { direction: Direction::Ccw, source: "auto", ccw_mm3: ccw, cw_mm3: cw };
     let margin = check.margin();
     match settings.direction {

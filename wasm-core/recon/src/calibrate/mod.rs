@@ -281,7 +281,8 @@ pub fn calibrate(
     // A set that turns more or less than once: the step whose hull is
     // largest, when it clearly beats an even turn.
     if settings.step_deg.is_none() {
-        let (s, v, v0) = angles::step_from_hull(&view.rect, &view.level, check.direction, nominal, coarse)?;
+        let y_min = 0.25 * view.bounds.top_mm;
+        let (s, v, v0) = angles::step_from_hull(&view.rect, &view.level, check.direction, nominal, coarse, y_min)?;
         if (s / nominal - 1.0).abs() > STEP_MIN_CHANGE && v > v0 * (1.0 + STEP_MIN_GAIN) {
             step = s;
             said.clear();

@@ -298,12 +298,20 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, turn: &Turn, opts: &HullOptio
 /// inside it is (a linear ramp one voxel wide): smooth in the camera's
 /// parameters, so a scan over them has a clean maximum.
 pub fn soft_volume(field: &Field) -> f64 {
+    soft_volume_above(field, 0.0)
+}
+
+/// `soft_volume` of the part above `y_min` mm: comparisons of camera
+/// parameters leave out the region near the turntable, where a shadow or
+/// the turntable itself, fixed to the camera while the model turns, makes
+/// the views agree better when they are taken to turn less.
+pub fn soft_volume_above(field: &Field, y_min: f64) -> f64 {
     let cell = field.spacing.powi(3);
     let inv = 1.0 / field.spacing as f32;
     let mut v = 0.0f64;
     for k in 0..field.nz {
         for j in 0..field.ny {
-            if field.origin[1] + field.spacing * j as f64 <= 0.0 {
+            if field.origin[1] + field.spacing * j as f64 <= y_min.max(0.0) {
                 continue;
             }
             let row = field.index(0, j, k);

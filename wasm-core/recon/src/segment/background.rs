@@ -44,7 +44,7 @@ pub const THUMB_WIDTH: usize = 320;
 /// Share of the frame (of its smaller side) that the border bands take.
 const BORDER: f64 = 0.06;
 /// A pixel is static when one colour cluster holds this share of the views.
-const STATIC_SUPPORT: f64 = 0.5;
+const STATIC_SUPPORT: f64 = 0.75;
 /// Static pixels next to the model are tested this many times (pixels of
 /// thumbnail: about 4 px, 8-16 mm at the model).
 const GROW_STEPS: usize = 5;
