@@ -10,7 +10,7 @@ const HAND_WRITTEN_USAGE = `usage: tomolimb reconstruct <photo files or one fold
     [--reference-height-mm R] [--views N] [--direction ccw|cw|auto]
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
     [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]
-    [--rig FILE.json] [--save-rig FILE.json] [--turntable-diameter-mm D]
+    [--rig FILE.json] [--save-rig FILE.json] [--turntable-diameter-mm D] [--turntable-thickness-mm T]
     [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]`;
 
 const SETUP_HELP = `The set-up (measured once per room; each flag optional):
@@ -19,6 +19,8 @@ const SETUP_HELP = `The set-up (measured once per room; each flag optional):
   --focal-px F               focal length in the photos' pixels (default: from the photos' EXIF)
   --turntable-diameter-mm D  the turntable top's diameter, measured once with a ruler, mm; with the
                              turntable in the photos it gives the scale without the tape distance
+  --turntable-thickness-mm T the disc's thickness, mm (its side shows below the top; known, it
+                             steadies the turntable's pose)
   --pitch-deg P              how far the camera looks down, degrees, if known (found from the photos)
   --roll-deg R               how far the camera leans sideways, degrees, if known
   --k1 K                     lens distortion (barrel below 0), normally from a saved set-up

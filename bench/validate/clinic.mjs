@@ -32,6 +32,7 @@ function rigFor(truth) {
   if (disc) {
     // A ruler across the disc, read to half a millimetre.
     rig.turntable_diameter_mm = Math.round(4 * disc.radius_mm) / 2;
+    rig.turntable_thickness_mm = Math.round(2 * disc.thickness_mm) / 2;
   } else {
     // Measured in an earlier session with the turntable in view: 0.1 % off.
     rig.focal_px = cal.focal_px * 1.001;

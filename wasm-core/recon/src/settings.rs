@@ -70,6 +70,10 @@ pub struct RawSettings {
     /// Diameter of the turntable's top, mm (measured once, with a ruler):
     /// the scale when the turntable is in view.
     pub turntable_diameter_mm: Option<f64>,
+    /// Thickness of the turntable disc, mm (its side shows below its top;
+    /// known, it steadies the pose from a disc whose top and side look
+    /// alike).
+    pub turntable_thickness_mm: Option<f64>,
     /// A saved set-up (`--rig <file.json>`); values given here win over it.
     pub rig: Option<Rig>,
 }
@@ -146,6 +150,7 @@ impl Settings {
             raw.roll_deg = raw.roll_deg.or(r.roll_deg);
             raw.step_deg = raw.step_deg.or(r.step_deg);
             raw.turntable_diameter_mm = raw.turntable_diameter_mm.or(r.turntable_diameter_mm);
+            raw.turntable_thickness_mm = raw.turntable_thickness_mm.or(r.turntable_thickness_mm);
             if raw.direction.is_none() {
                 raw.direction = r.direction.clone();
             }
@@ -204,7 +209,13 @@ impl Settings {
                 2000.0,
                 "millimetres",
             )?,
-            turntable_thickness_mm: rig.as_ref().and_then(|r| r.turntable_thickness_mm),
+            turntable_thickness_mm: within(
+                "turntable_thickness_mm",
+                raw.turntable_thickness_mm,
+                0.0,
+                200.0,
+                "millimetres",
+            )?,
             rig,
         })
     }

@@ -66,7 +66,7 @@ fn main() {
             (None, _) => Scale::Radius,
         };
         let t = Instant::now();
-        let fit = recon::calibrate::turntable::fit(&edges, &cam, scale);
+        let fit = recon::calibrate::turntable::fit(&edges, &cam, scale, settings.turntable_thickness_mm);
         eprintln!("disc fit (thumbnail edges) {:.0} ms: {fit:?}", t.elapsed().as_secs_f64() * 1e3);
         let per: Vec<_> = bytes
             .iter()
@@ -112,9 +112,9 @@ fn main() {
             eprintln!(
                 "truth camera {c:?}; first upper {:?} d {:.2}; first lower {:?} d {:.2}",
                 fine.upper.first(),
-                d[0],
+                d.first().copied().unwrap_or(f64::NAN),
                 fine.lower.first(),
-                d[nu]
+                d.get(nu).copied().unwrap_or(f64::NAN)
             );
             eprintln!(
                 "at the truth: upper {:.2} lower {:.2} side {:.2} px (median distance)",
@@ -126,7 +126,7 @@ fn main() {
                 std::fs::write(format!("{dir}/fine.json"), serde_json::to_string(&fine).unwrap()).unwrap();
             }
         }
-        let fit = recon::calibrate::turntable::fit(&fine, &cam, scale);
+        let fit = recon::calibrate::turntable::fit(&fine, &cam, scale, settings.turntable_thickness_mm);
         eprintln!(
             "disc fit (photo edges: {} upper {} lower {} side): {fit:?}",
             fine.upper.len(),
@@ -134,6 +134,15 @@ fn main() {
             fine.side.len()
         );
         if let Ok(dir) = std::env::var("DUMP") {
+            let bimg: Vec<u8> = model.rgb.iter().map(|v| v.round().clamp(0.0, 255.0) as u8).collect();
+            image::save_buffer(
+                format!("{dir}/rs-B.png"),
+                &bimg,
+                model.meta.width as u32,
+                model.meta.height as u32,
+                image::ExtendedColorType::Rgb8,
+            )
+            .unwrap();
             let json = serde_json::to_string(&edges).unwrap();
             std::fs::write(format!("{dir}/edges.json"), json).unwrap();
         }

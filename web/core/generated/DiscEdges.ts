@@ -17,4 +17,9 @@ lower: Array<[number, number]>,
  * The left and right ends of the disc, against the wall (what fixes
  * its width, and so the scale).
  */
-side: Array<[number, number]>, };
+side: Array<[number, number]>, 
+/**
+ * The lowest step of each column: the disc's bottom against what is
+ * below it.
+ */
+bottom: Array<[number, number]>, };

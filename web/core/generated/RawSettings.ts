@@ -51,6 +51,12 @@ step_deg?: number,
  */
 turntable_diameter_mm?: number, 
 /**
+ * Thickness of the turntable disc, mm (its side shows below its top;
+ * known, it steadies the pose from a disc whose top and side look
+ * alike).
+ */
+turntable_thickness_mm?: number, 
+/**
  * A saved set-up (`--rig <file.json>`); values given here win over it.
  */
 rig?: Rig, };

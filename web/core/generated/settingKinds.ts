@@ -21,5 +21,6 @@ export const SETTING_KINDS = {
   k2: 'number',
   step_deg: 'number',
   turntable_diameter_mm: 'number',
+  turntable_thickness_mm: 'number',
   rig: 'object',
 } as const;

@@ -113,7 +113,7 @@ fn turntable_pose(
         c
     };
     let Some(r) = settings.turntable_diameter_mm.map(|d| 0.5 * d) else {
-        let f = turntable::fit(edges, &start, Scale::Radius)?;
+        let f = turntable::fit(edges, &start, Scale::Radius, settings.turntable_thickness_mm)?;
         warnings.push(format!(
             "the turntable is in view and measures about {:.0} mm across: measure its diameter once with a ruler and give it (or save it in the set-up), and the photos give the scale without the tape distance",
             2.0 * f.radius_mm
@@ -121,15 +121,15 @@ fn turntable_pose(
         return Some(f);
     };
     let f = if settings.distance_mm.is_some() {
-        turntable::fit(edges, &start, Scale::Focal { radius_mm: r })?
+        turntable::fit(edges, &start, Scale::Focal { radius_mm: r }, settings.turntable_thickness_mm)?
     } else {
-        let d = turntable::fit(edges, &start, Scale::Distance { radius_mm: r })?;
+        let d = turntable::fit(edges, &start, Scale::Distance { radius_mm: r }, settings.turntable_thickness_mm)?;
         let mut c = start;
         c.projection = Projection::Pinhole { focal_px, distance_mm: d.distance_mm };
         c.pitch_rad = d.pitch_rad;
         c.roll_rad = d.roll_rad;
         c.camera_height_mm = d.camera_height_mm;
-        turntable::fit(edges, &c, Scale::Focal { radius_mm: r })?
+        turntable::fit(edges, &c, Scale::Focal { radius_mm: r }, settings.turntable_thickness_mm)?
     };
     let change = f.focal_px / focal_px - 1.0;
     if change.abs() > FOCAL_CHECK {

@@ -32,18 +32,22 @@ pub struct DiscEdges {
     /// The left and right ends of the disc, against the wall (what fixes
     /// its width, and so the scale).
     pub side: Vec<[f64; 2]>,
+    /// The lowest step of each column: the disc's bottom against what is
+    /// below it.
+    #[serde(default)]
+    pub bottom: Vec<[f64; 2]>,
 }
 
 impl DiscEdges {
-    /// All points: upper, lower, side.
+    /// All points: upper, lower, side, bottom.
     pub fn points(&self) -> impl Iterator<Item = &[f64; 2]> {
-        self.upper.iter().chain(&self.lower).chain(&self.side)
+        self.upper.iter().chain(&self.lower).chain(&self.side).chain(&self.bottom)
     }
 }
 
 /// Search half-width along the column when an edge is refined in a photo,
 /// working px.
-const REFINE_REACH: usize = 10;
+const REFINE_REACH: usize = 14;
 
 /// The edges found in the learned background (thumbnail resolution),
 /// located again in one photo at working resolution: along the column
@@ -64,11 +68,12 @@ pub fn refine_in_photo(
     };
     let d3 = |a: [f32; 3], b: [f32; 3]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
     let sides = edges.upper.len() + edges.lower.len();
+    let bottoms = sides + edges.side.len();
     edges
         .points()
         .enumerate()
         .map(|(i, e)| {
-            if i >= sides {
+            if i >= sides && i < bottoms {
                 return refine_row(e, rgb, mask);
             }
             let x = e[0].floor();
@@ -195,10 +200,11 @@ fn refine_row(e: &[f64; 2], rgb: &crate::grid::Rgb, mask: Option<&crate::grid::M
 /// The edges again, each at the median of where the photos placed it (None
 /// where fewer than three did), upper and lower as before.
 pub fn combine(edges: &DiscEdges, per_photo: &[Vec<Option<[f64; 2]>>]) -> DiscEdges {
-    let (n_up, n_low) = (edges.upper.len(), edges.lower.len());
+    let (n_up, n_low, n_side) = (edges.upper.len(), edges.lower.len(), edges.side.len());
     let mut out = DiscEdges::default();
     for (i, e) in edges.points().enumerate() {
-        let side = i >= n_up + n_low;
+        let side = i >= n_up + n_low && i < n_up + n_low + n_side;
+        let bottom = i >= n_up + n_low + n_side;
         // The refined coordinate: v for upper and lower points, u for sides.
         let k = if side { 0 } else { 1 };
         let mut v: Vec<f64> = per_photo.iter().filter_map(|p| p.get(i).copied().flatten()).map(|q| q[k]).collect();
@@ -209,6 +215,8 @@ pub fn combine(edges: &DiscEdges, per_photo: &[Vec<Option<[f64; 2]>>]) -> DiscEd
         let pt = if side { [m, e[1].floor() + 0.5] } else { [e[0].floor() + 0.5, m] };
         if i < n_up {
             out.upper.push(pt);
+        } else if bottom {
+            out.bottom.push(pt);
         } else if !side {
             out.lower.push(pt);
         } else {
@@ -382,6 +390,7 @@ pub fn find_edges(model: &BackgroundModel) -> Option<DiscEdges> {
         // against what is below); the fit takes each for whichever rim it
         // lies on. A parabola through the step's gradient places it.
         let grad = |y: usize| cdist(col(x, y - 1), col(x, y + 1));
+        let mut steps = Vec::new();
         for y in (first + 3).max(1)..(last + 4).min(h - 1) {
             if near_model[y * w + x] {
                 continue;
@@ -393,8 +402,18 @@ pub fn find_edges(model: &BackgroundModel) -> Option<DiscEdges> {
             let (a, c) = (grad(y - 1), grad(y + 1));
             let den = a - 2.0 * g + c;
             let off = if den < -1e-6 { (0.5 * (a - c) / den).clamp(-0.5, 0.5) } else { 0.0 };
-            edges.lower.push([(x as f64 + 0.5) * factor, (y as f64 + 0.5 + off as f64) * factor]);
+            steps.push([(x as f64 + 0.5) * factor, (y as f64 + 0.5 + off as f64) * factor]);
         }
+        // The lowest step is the disc's bottom when it lies at the disc
+        // region's lower boundary; the others are the top's near rim (and
+        // marks).
+        if let Some(&lowest) = steps.last() {
+            if (lowest[1] / factor - (last as f64 + 1.0)).abs() <= 2.0 {
+                steps.pop();
+                edges.bottom.push(lowest);
+            }
+        }
+        edges.lower.extend(steps);
     }
     // Side points: the leftmost and rightmost disc pixel of each row, where
     // the boundary runs steeply (the ends of the ellipse and the disc's
@@ -615,7 +634,7 @@ fn residuals(edges: &DiscEdges, base: &Camera, scale: Scale, p: &[f64; NP]) -> V
 fn residuals_by(edges: &DiscEdges, base: &Camera, scale: Scale, p: &[f64; NP], strict: bool) -> Vec<f64> {
     let Some((cam, radius)) = camera_with(base, p, scale) else { return Vec::new() };
     let o = outline(&cam, radius, p[5]);
-    let mut out = Vec::with_capacity(edges.upper.len() + edges.lower.len() + edges.side.len());
+    let mut out = Vec::with_capacity(edges.points().count());
     // Each point to the nearest part of the outline: which part a point
     // lies on is clear from where it is (the labels only say how it was
     // found), and at the ends of the ellipse the parts meet.
@@ -625,15 +644,21 @@ fn residuals_by(edges: &DiscEdges, base: &Camera, scale: Scale, p: &[f64; NP], s
             out.push(to_polyline(e, &o.top_far));
         }
         for &e in &edges.lower {
-            out.push(to_polyline(e, &o.top_near).min(to_polyline(e, &o.bottom_near)));
+            out.push(to_polyline(e, &o.top_near));
         }
         for &e in &edges.side {
             out.push(sides(e));
+        }
+        for &e in &edges.bottom {
+            out.push(to_polyline(e, &o.bottom_near));
         }
         return out;
     }
     for &e in &edges.upper {
         out.push(to_polyline(e, &o.top_far).min(sides(e)));
+    }
+    for &e in &edges.bottom {
+        out.push(to_polyline(e, &o.bottom_near).min(sides(e)));
     }
     for &e in edges.lower.iter().chain(&edges.side) {
         out.push(
@@ -650,19 +675,23 @@ fn residuals_by(edges: &DiscEdges, base: &Camera, scale: Scale, p: &[f64; NP], s
 /// as given (focal length and distance; pitch, roll, height and the axis's
 /// x are the start). None when the fit does not settle on something a
 /// tripod could be.
-pub fn fit(edges: &DiscEdges, camera: &Camera, scale_by: Scale) -> Option<DiscFit> {
+pub fn fit(edges: &DiscEdges, camera: &Camera, scale_by: Scale, thickness: Option<f64>) -> Option<DiscFit> {
     // First each point to the part its label names, then each to the
     // nearest part (at the ends of the ellipse the labels blur).
-    let first = fit_stage(edges, camera, scale_by, None, true)?;
-    fit_stage(edges, camera, scale_by, Some(first), false)
+    let first = fit_stage(edges, camera, scale_by, None, true, thickness)?;
+    fit_stage(edges, camera, scale_by, Some(first), false, thickness)
 }
 
+/// `thickness`: the disc's, when known (a rig profile): kept fixed. When a
+/// black disc shows no edge between its top and its side, only the bottom
+/// rim is seen at the front, and a free thickness trades with the pitch.
 fn fit_stage(
     edges: &DiscEdges,
     camera: &Camera,
     scale_by: Scale,
     from: Option<DiscFit>,
     strict: bool,
+    thickness: Option<f64>,
 ) -> Option<DiscFit> {
     let Projection::Pinhole { distance_mm, focal_px } = camera.projection else { return None };
     let start = match scale_by {
@@ -683,6 +712,10 @@ fn fit_stage(
         };
         p = [f.pitch_rad, f.roll_rad, f.camera_height_mm, s, f.centre_x_mm, f.thickness_mm];
     }
+    if let Some(t) = thickness {
+        p[5] = t;
+    }
+    let free = |k: usize| k != 5 || thickness.is_none();
     let residuals = |e: &DiscEdges, c: &Camera, sc: Scale, q: &[f64; NP]| residuals_by(e, c, sc, q, strict);
     let steps = [1e-4, 1e-4, 0.05, start * 1e-4, 0.05, 0.05];
     let mut lambda = 1e-3;
@@ -716,6 +749,9 @@ fn fit_stage(
         scale = robust(&r0);
         let jac: Vec<Vec<f64>> = (0..NP)
             .map(|k| {
+                if !free(k) {
+                    return vec![0.0; r0.len()];
+                }
                 let mut q = p;
                 q[k] += steps[k];
                 let r1 = residuals(edges, camera, scale_by, &q);
@@ -739,12 +775,14 @@ fn fit_stage(
         for _ in 0..10 {
             let mut damped = a;
             for d in 0..NP {
-                damped[d][d] = damped[d][d] * (1.0 + lambda) + 1e-12;
+                damped[d][d] = damped[d][d] * (1.0 + lambda) + 1e-12 + if free(d) { 0.0 } else { 1.0 };
             }
             let Some(delta) = solve(damped, g.map(|v| -v)) else { break };
             let mut q = p;
             for k in 0..NP {
-                q[k] += delta[k];
+                if free(k) {
+                    q[k] += delta[k];
+                }
             }
             if cost(&q, scale) < c0 - 1e-9 {
                 p = q;
@@ -754,7 +792,11 @@ fn fit_stage(
             }
             lambda *= 10.0;
         }
-        if let Some(inv) = invert(a) {
+        let mut a_reg = a;
+        if !free(5) {
+            a_reg[5][5] += 1.0;
+        }
+        if let Some(inv) = invert(a_reg) {
             cov = inv;
         }
         if !improved {

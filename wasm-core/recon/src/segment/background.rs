@@ -104,6 +104,20 @@ pub fn thumbnail(ycc: &Ycc) -> Rgb {
     ycc.reduced(thumb_factor(ycc.y.width)).to_rgb()
 }
 
+/// Distance from `p` to the segment between colours `a` and `b`.
+#[inline]
+fn to_segment(p: &[f32], a: &[f32; 3], b: &[f32; 3]) -> f32 {
+    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let l2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let t = if l2 > 0.0 {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1] + (p[2] - a[2]) * d[2]) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let q = [a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2]];
+    dist(p, &q)
+}
+
 #[inline]
 fn dist(a: &[f32], b: &[f32]) -> f32 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
@@ -621,9 +635,23 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
                 || edge[(y0 + 1) * tw + x0]
                 || edge[(y0 + 1) * tw + x0 + 1];
             if near_edge && d > 0.0 {
+                // Any background colour nearby, or any mix of two of them: a
+                // pixel half over the turntable's rim is half each side.
+                let mut cands: [[f32; 3]; 16] = [[0.0; 3]; 16];
+                let mut m = 0;
                 for yy in y0.saturating_sub(1)..=(y0 + 2).min(th - 1) {
                     for xx in x0.saturating_sub(1)..=(x0 + 2).min(tw - 1) {
-                        d = d.min(dist(&px, b(xx, yy)));
+                        let c = b(xx, yy);
+                        cands[m] = [c[0], c[1], c[2]];
+                        m += 1;
+                    }
+                }
+                for i in 0..m {
+                    d = d.min(dist(&px, &cands[i]));
+                    for j in i + 1..m {
+                        if dist(&cands[i], &cands[j]) > STATIC_EDGE {
+                            d = d.min(to_segment(&px, &cands[i], &cands[j]));
+                        }
                     }
                 }
             }
