@@ -1,11 +1,13 @@
 #!/usr/bin/env node
 // Set-up for a fresh machine, then (with --build) the build. Installs only
 // what is missing: the wasm32 target, the wasm-bindgen CLI at exactly the
-// version of the wasm-bindgen crate, npm packages, and (with --test-tools)
-// Chromium for the browser tests. Only Node built-ins here: this runs before
-// node_modules exists.
+// version of the wasm-bindgen crate, npm packages (binaryen's wasm-opt among
+// them), and (with --test-tools) wasm-pack and Chromium for the tests. Only
+// Node built-ins here: this runs before node_modules exists.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, statSync, mkdirSync, copyFileSync, readdirSync } from 'node:fs';
+import { createHash } from 'node:crypto';
+import { existsSync, readFileSync, statSync, mkdirSync, copyFileSync, renameSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -51,6 +53,18 @@ function ensureRust() {
   }
 }
 
+// wasm-pack runs the core's tests in WebAssembly (`wasm-pack test --node`).
+// Any installed version will do; a missing one is built from source (there
+// is no download of prebuilt binaries here). scripts/test.mjs runs it with
+// `--mode no-install`, so it uses the pinned wasm-bindgen above and never
+// downloads one.
+const WASM_PACK = '0.15.1';
+function ensureWasmPack() {
+  if (output('wasm-pack', ['--version']) !== null) return;
+  log(`installing wasm-pack ${WASM_PACK} (builds from source once, 4-8 minutes)`);
+  run('cargo', ['install', 'wasm-pack', '--version', `=${WASM_PACK}`]);
+}
+
 function ensureNpm() {
   const lock = join(root, 'package-lock.json');
   const marker = join(root, 'node_modules/.package-lock.json');
@@ -81,6 +95,30 @@ function buildWasm() {
   });
   const wasm = join(root, 'wasm-core/target/wasm32-unknown-unknown/release/tomolimb_bindings.wasm');
   run('wasm-bindgen', ['--target', 'web', '--out-dir', join(root, 'wasm-core/pkg'), wasm]);
+  optimiseWasm(join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm'));
+}
+
+// wasm-opt -O3 (binaryen from npm; Debian's is older) on wasm-bindgen's
+// output, as wasm-pack would do. The features come from the module's own
+// target_features section. Optimising takes a minute or two on two cores,
+// so the result is kept under target/wasm-opt/, by the input's hash.
+function optimiseWasm(file) {
+  const input = readFileSync(file);
+  const hash = createHash('sha256').update(input).digest('hex').slice(0, 16);
+  const cacheDir = join(root, 'wasm-core/target/wasm-opt');
+  const cached = join(cacheDir, `${hash}.wasm`);
+  if (!existsSync(cached)) {
+    log('optimising the WebAssembly core with wasm-opt -O3 (binaryen)');
+    mkdirSync(cacheDir, { recursive: true });
+    const tmp = `${cached}.tmp`;
+    run(process.execPath, [join(root, 'node_modules/binaryen/bin/wasm-opt'), file, '-O3', '-o', tmp]);
+    renameSync(tmp, cached);
+  }
+  copyFileSync(cached, file);
+  const output = readFileSync(file);
+  const kb = (n) => `${(n / 1024).toFixed(0)} KiB`;
+  const gz = (b) => gzipSync(b, { level: 9 }).length;
+  log(`wasm-opt: ${kb(input.length)} -> ${kb(output.length)} (gzipped ${kb(gz(input))} -> ${kb(gz(output))})`);
 }
 
 function buildJs() {
@@ -100,7 +138,10 @@ function buildApp() {
 try {
   ensureRust();
   ensureNpm();
-  if (args.has('--test-tools')) ensureChromium();
+  if (args.has('--test-tools')) {
+    ensureWasmPack();
+    ensureChromium();
+  }
   if (args.has('--build')) {
     buildWasm();
     buildJs();

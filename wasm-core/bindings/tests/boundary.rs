@@ -19,6 +19,17 @@ fn back(v: JsValue) -> Value {
     serde_wasm_bindgen::from_value(v).expect("from js")
 }
 
+/// The error a call threw, checked field by field: its kind, the setting
+/// (by key) or photo it names, and that the sentence is there.
+fn assert_error(e: JsValue, kind: &str, setting: Option<&str>, photo: Option<&str>) -> Value {
+    let e = back(e);
+    assert_eq!(e["kind"], kind, "{e}");
+    assert_eq!(e["setting"].as_str(), setting, "{e}");
+    assert_eq!(e["photo"].as_str(), photo, "{e}");
+    assert!(e["message"].as_str().is_some_and(|m| !m.is_empty()), "{e}");
+    e
+}
+
 fn plan() -> JsValue {
     js(json!({ "factor": 1, "exact_width": null }))
 }
@@ -47,9 +58,37 @@ fn radon_then_iradon_recovers_a_disk() {
     let rec = iradon(&sino, n, &thetas, "ramp", "linear", true, 0).expect("iradon");
     let centre = rec[(n / 2) * n + n / 2];
     assert!((centre - 1.0).abs() < 0.05, "centre {centre}");
-    // A sinogram whose columns do not match the angles is refused.
-    assert!(iradon(&sino, n, &thetas[..10], "ramp", "linear", true, 0).is_err());
-    assert!(iradon(&sino, n, &thetas, "sharpen", "linear", true, 0).is_err());
+    // A sinogram whose columns do not match the angles is refused, naming
+    // the argument; so are an unknown filter, interpolation and a NaN angle.
+    let e = assert_error(
+        iradon(&sino, n, &thetas[..10], "ramp", "linear", true, 0).expect_err("10 angles"),
+        "usage",
+        Some("thetas"),
+        None,
+    );
+    assert!(e["message"].as_str().expect("message").contains("do not match the sinogram"), "{e}");
+    let e = assert_error(
+        iradon(&sino, n, &thetas, "sharpen", "linear", true, 0).expect_err("no such filter"),
+        "usage",
+        Some("filter"),
+        None,
+    );
+    assert!(e["message"].as_str().expect("message").contains("sharpen"), "{e}");
+    assert_error(
+        iradon(&sino, n, &thetas, "ramp", "spline", true, 0).expect_err("spline"),
+        "usage",
+        Some("interpolation"),
+        None,
+    );
+    let mut nan = thetas.clone();
+    nan[3] = f64::NAN;
+    assert_error(radon(&img, n, &nan, true).expect_err("NaN angle"), "usage", Some("thetas"), None);
+    assert_error(
+        iradon_stack(&[0.0; 5], 2, n, &thetas, "ramp").expect_err("short stack"),
+        "usage",
+        Some("sinograms"),
+        None,
+    );
 }
 
 #[wasm_bindgen_test]
@@ -74,10 +113,27 @@ fn bad_photos_are_plain_errors() {
         e,
         json!({ "kind": "input", "setting": null, "photo": "notes.txt", "message": "is not a JPEG or PNG image" })
     );
+    // A photo with nothing on it decodes, and its segmentation's error is
+    // kept (the first pass expects failures on a coloured background).
     let dark = png_of(64, 64, |_, _| 12);
-    let e = back(prepare_photo(&dark, "dark.png", plan(), "auto", false).err().expect("no object"));
-    assert_eq!(e["kind"], "input");
-    assert_eq!(e["photo"], "dark.png");
+    let p = prepare_photo(&dark, "dark.png", plan(), "auto", false).expect("decodes");
+    let e = assert_error(p.error(), "input", None, Some("dark.png"));
+    assert!(e["message"].as_str().expect("message").starts_with("no object found"), "{e}");
+    assert_error(p.silhouette().expect_err("no silhouette"), "input", None, Some("dark.png"));
+    // A bad threshold is the setting's error.
+    assert_error(
+        prepare_photo(&dark, "dark.png", plan(), "bright", false).err().expect("bad threshold"),
+        "usage",
+        Some("threshold"),
+        None,
+    );
+    let e = assert_error(
+        segment_grey(&[0; 10], 4, 4, "preview.png", "auto").err().expect("wrong size"),
+        "input",
+        None,
+        Some("preview.png"),
+    );
+    assert!(e["message"].as_str().expect("message").contains("4 x 4"), "{e}");
 }
 
 #[wasm_bindgen_test]
@@ -87,9 +143,23 @@ fn errors_name_the_setting_by_its_key() {
     assert_eq!(e["setting"], "distance_mm");
     assert_eq!(e["photo"], Value::Null);
     assert!(e["message"].as_str().expect("message").starts_with("must be a positive distance"), "{e}");
-    let e = back(check_settings(js(json!({ "colour": "red" }))).expect_err("unknown setting"));
-    assert_eq!(e["kind"], "usage");
+    // A misspelt setting is a usage error of the settings as a whole (no
+    // key of ours to name), its sentence naming the stranger.
+    let e =
+        assert_error(check_settings(js(json!({ "colour": "red" }))).expect_err("unknown setting"), "usage", None, None);
     assert!(e["message"].as_str().expect("message").contains("colour"), "{e}");
+    assert_error(
+        check_settings(js(json!({ "levels_mm": [20, -5] }))).expect_err("negative level"),
+        "usage",
+        Some("levels_mm"),
+        None,
+    );
+    assert_error(
+        check_settings(js(json!({ "threshold": "bright" }))).expect_err("bad threshold"),
+        "usage",
+        Some("threshold"),
+        None,
+    );
     assert!(check_settings(js(json!({ "distance_mm": 700, "levels_mm": [20, 40] }))).is_ok());
     // The photo set: too few is an input error about no single photo.
     let e = back(check_photo_count(3).expect_err("too few"));
@@ -98,15 +168,25 @@ fn errors_name_the_setting_by_its_key() {
     assert!(check_photo_count(8).is_ok());
     let a = js(json!({ "format": "jpeg", "width": 640, "height": 480, "orientation": 1, "focal_35mm": 28 }));
     let b = js(json!({ "format": "jpeg", "width": 480, "height": 640, "orientation": 6, "focal_35mm": 28 }));
-    let e = back(check_same_size("a.jpg", a.clone(), "b.jpg", b).expect_err("rotated"));
-    assert_eq!(e["photo"], "b.jpg");
+    assert_error(check_same_size("a.jpg", a.clone(), "b.jpg", b).expect_err("rotated"), "input", None, Some("b.jpg"));
     assert!(check_same_size("a.jpg", a.clone(), "c.jpg", a.clone()).is_ok());
     // The CIPA 43.27 mm diagonal, from the core.
     let f = exif_focal_px(a).expect("focal").expect("has EXIF");
     assert!((f - 28.0 / 43.266_615_305_567_87 * 800.0).abs() < 1e-9, "{f}");
     // A value the TypeScript side built wrongly is an internal error.
-    let e = back(plan_decode(js(json!({ "width": "wide" })), js(json!({}))).expect_err("bad info"));
-    assert_eq!(e["kind"], "internal");
+    assert_error(
+        plan_decode(js(json!({ "width": "wide" })), js(json!({}))).expect_err("bad info"),
+        "internal",
+        None,
+        None,
+    );
+    // Parts that do not fit are internal errors too (the TypeScript side made them).
+    assert_error(
+        learn_background(&[0; 10], 2, 2, 1, vec!["a.jpg".into()]).err().expect("bad thumbs"),
+        "internal",
+        None,
+        None,
+    );
 }
 
 #[wasm_bindgen_test]
@@ -127,10 +207,11 @@ fn a_whole_reconstruction_through_the_boundary() {
     let mut job = Job::new();
     for k in 0..12 {
         let p = prepare_photo(&png, &format!("view_{k:02}.png"), plan(), "auto", false).expect("prepare");
-        job.add_silhouette(p.silhouette().expect("meta"), p.mask(), p.sdf()).expect("add");
+        job.add_silhouette(p.silhouette().expect("meta"), p.mask().expect("mask"), p.sdf().expect("sdf")).expect("add");
     }
     // 140 px tall = 140 mm: 1 mm per pixel.
-    let settings = js(json!({ "reference_height_mm": 140, "views": 12, "levels_mm": [70], "voxel_mm": 1 }));
+    let settings_again = || js(json!({ "reference_height_mm": 140, "views": 12, "levels_mm": [70], "voxel_mm": 1 }));
+    let settings = settings_again();
     let rec = job.reconstruct(info.clone(), plan(), settings).expect("reconstruct");
     let report = back(rec.report().expect("report"));
     let volume = report["volume_ml"].as_f64().expect("volume") * 1000.0;
@@ -145,6 +226,15 @@ fn a_whole_reconstruction_through_the_boundary() {
     let grid = back(rec.slice_grid().expect("grid"));
     assert_eq!(rec.slice(0).len() as u64, grid["nx"].as_u64().expect("nx") * grid["nz"].as_u64().expect("nz"));
     // Parameter errors are marked as usage errors, by the setting's key.
-    let bad = back(job.reconstruct(info, plan(), js(json!({ "reference_height_mm": -1 }))).err().expect("bad height"));
-    assert_eq!((bad["kind"].as_str(), bad["setting"].as_str()), (Some("usage"), Some("reference_height_mm")));
+    assert_error(
+        job.reconstruct(info.clone(), plan(), js(json!({ "reference_height_mm": -1 }))).err().expect("bad height"),
+        "usage",
+        Some("reference_height_mm"),
+        None,
+    );
+    // Too few silhouettes: the photo set's error, naming no single photo.
+    let mut short = Job::new();
+    let p = prepare_photo(&png, "view_00.png", plan(), "auto", false).expect("prepare");
+    short.add_silhouette(p.silhouette().expect("meta"), p.mask().expect("mask"), p.sdf().expect("sdf")).expect("add");
+    assert_error(short.reconstruct(info, plan(), settings_again()).err().expect("one photo"), "input", None, None);
 }

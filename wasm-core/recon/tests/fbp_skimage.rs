@@ -4,20 +4,77 @@
 
 use recon::radon::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
 use std::collections::HashMap;
-use std::path::PathBuf;
 
-fn dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/skimage")
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+/// The fixtures, compiled in so the same tests run in WebAssembly (which
+/// has no files). `every_fixture_file_is_embedded` keeps the list complete.
+macro_rules! fixtures {
+    ($($name:literal),* $(,)?) => {
+        &[$(($name, include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures/skimage/", $name, ".f64")))),*]
+    };
 }
+const FIXTURES: &[(&str, &[u8])] = fixtures![
+    "img_32_c",
+    "img_32_n",
+    "img_33_c",
+    "img_33_n",
+    "rec_32_c_cosine_linear",
+    "rec_32_c_hamming_linear",
+    "rec_32_c_hann_cubic",
+    "rec_32_c_hann_linear",
+    "rec_32_c_hann_nearest",
+    "rec_32_c_none_linear",
+    "rec_32_c_ramp_cubic",
+    "rec_32_c_ramp_linear",
+    "rec_32_c_ramp_nearest",
+    "rec_32_c_shepp-logan_linear",
+    "rec_32_n_cosine_linear",
+    "rec_32_n_hamming_linear",
+    "rec_32_n_hann_cubic",
+    "rec_32_n_hann_linear",
+    "rec_32_n_hann_nearest",
+    "rec_32_n_none_linear",
+    "rec_32_n_ramp_cubic",
+    "rec_32_n_ramp_linear",
+    "rec_32_n_ramp_nearest",
+    "rec_32_n_shepp-logan_linear",
+    "rec_33_c_ramp_cubic",
+    "rec_33_c_ramp_linear",
+    "rec_33_c_ramp_nearest",
+    "rec_33_n_ramp_cubic",
+    "rec_33_n_ramp_linear",
+    "rec_33_n_ramp_nearest",
+    "rec_360",
+    "rec_cubic_360_0",
+    "rec_cubic_360_1",
+    "rec_thesis_rows",
+    "rec_ties_0",
+    "rec_ties_1",
+    "sino_32_c",
+    "sino_32_n",
+    "sino_33_c",
+    "sino_33_n",
+    "sino_360",
+    "sino_cubic_360",
+    "sino_ties",
+    "theta_32",
+    "theta_33",
+    "theta_360",
+    "theta_ties",
+];
+const CASES: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures/skimage/cases.txt"));
 
 fn load(name: &str) -> Vec<f64> {
-    let bytes = std::fs::read(dir().join(format!("{name}.f64"))).expect("fixture file");
+    let (_, bytes) =
+        FIXTURES.iter().find(|(n, _)| *n == name).unwrap_or_else(|| panic!("fixture {name}.f64 is not embedded"));
     bytes.chunks_exact(8).map(|b| f64::from_le_bytes(b.try_into().unwrap())).collect()
 }
 
 fn cases() -> Vec<HashMap<String, String>> {
-    let text = std::fs::read_to_string(dir().join("cases.txt")).expect("cases.txt");
-    text.lines()
+    CASES
+        .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .map(|l| {
             l.split_whitespace()
@@ -26,6 +83,22 @@ fn cases() -> Vec<HashMap<String, String>> {
                 .collect()
         })
         .collect()
+}
+
+/// Every .f64 file generate.py wrote is in FIXTURES (natively: WebAssembly
+/// cannot list the folder), so a new case cannot be left out unnoticed.
+#[cfg(not(target_arch = "wasm32"))]
+#[test]
+fn every_fixture_file_is_embedded() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/skimage");
+    let mut on_disk: Vec<String> = std::fs::read_dir(&dir)
+        .expect("fixture folder")
+        .filter_map(|e| e.ok()?.file_name().to_str()?.strip_suffix(".f64").map(str::to_string))
+        .collect();
+    on_disk.sort();
+    let mut embedded: Vec<String> = FIXTURES.iter().map(|(n, _)| n.to_string()).collect();
+    embedded.sort();
+    assert_eq!(on_disk, embedded);
 }
 
 fn max_abs(v: &[f64]) -> f64 {

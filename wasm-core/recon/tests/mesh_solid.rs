@@ -206,40 +206,6 @@ fn smoothing_keeps_volume_and_cap_and_improves_a_binary_sphere() {
     assert!(rel(volume_mm3(&m), 4.0 / 3.0 * PI * R.powi(3)).abs() < 0.005);
 }
 
-/// A limb-sized field (150 x 150 x 450 mm at 1 mm): run with --ignored.
-#[cfg_attr(not(target_arch = "wasm32"), test)]
-#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
-#[ignore]
-fn timing_limb_sized_field() {
-    let limb = |p: [f64; 3]| {
-        let r = 55.0 - 0.06 * (400.0 - p[1]).max(0.0) * 0.0 - 0.05 * p[1];
-        let rr = (p[0] * p[0] + p[2] * p[2]).sqrt();
-        // Tapered cylinder with a rounded distal end at y = 40.
-        if p[1] < 40.0 {
-            r - (rr * rr + (40.0 - p[1]).powi(2)).sqrt()
-        } else {
-            (r - rr).min(420.0 - p[1])
-        }
-    };
-    let f = field([-75.0, -10.0, -75.0], [75.0, 440.0, 75.0], 1.0, limb);
-    let t = std::time::Instant::now();
-    let m = mesh_solid(&f, 0.0, &Smoothing::default()).unwrap();
-    let t1 = t.elapsed();
-    let s = mesh_solid(&f, 0.0, &Smoothing { iterations: 5 }).unwrap();
-    let t2 = t.elapsed() - t1;
-    check_closed(&s).unwrap();
-    println!(
-        "limb field {}x{}x{}: {} triangles, {} vertices, mesh {:.0} ms, mesh+smooth(5) {:.0} ms",
-        f.nx,
-        f.ny,
-        f.nz,
-        m.triangles.len(),
-        m.positions.len(),
-        t1.as_secs_f64() * 1e3,
-        t2.as_secs_f64() * 1e3
-    );
-}
-
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn hollow_sphere_has_an_inner_wall_and_annular_sections() {

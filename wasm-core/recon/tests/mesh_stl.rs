@@ -4,6 +4,9 @@ use recon::grid::Mesh;
 use recon::mesh::{check_closed, largest_component};
 use recon::stl;
 
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 /// A closed, outward unit-ish cube (12 triangles), optionally offset.
 fn cube(s: f32, o: f32) -> Mesh {
     let mut positions = Vec::new();
@@ -105,31 +108,4 @@ fn largest_component_picks_the_part_with_most_triangles() {
     let l = largest_component(&m);
     assert_eq!((l.triangles.len(), l.positions.len()), (13, 8));
     assert!(l.positions.iter().all(|p| p[0] >= 20.0 && p[0] <= 21.0));
-}
-
-#[test]
-fn openlimb_mean_skin_loads_as_an_open_mesh() {
-    let path =
-        concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl");
-    let Ok(bytes) = std::fs::read(path) else {
-        println!("note: {path} absent, skipping the OpenLimb test");
-        return;
-    };
-    let all = stl::read(&bytes, "Mean_Skin_Shape.stl").unwrap();
-    let skin = largest_component(&all);
-    println!(
-        "OpenLimb mean skin: {} of {} triangles, {} vertices",
-        skin.triangles.len(),
-        all.triangles.len(),
-        skin.positions.len()
-    );
-    assert!(skin.triangles.len() > 1000);
-    assert!(skin.positions.iter().all(|p| p.iter().all(|x| x.is_finite())));
-    let e = check_closed(&skin).expect_err("the proximal end is open");
-    assert!(e.contains("boundary edges"), "{e}");
-    // Sections work on the open mesh too (mid-height of its y range).
-    let (lo, hi) = skin.positions.iter().fold((f32::MAX, f32::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
-    let s = recon::measure::section(&skin, (lo as f64 + hi as f64) / 2.0).expect("a mid-height section");
-    println!("  mid section: circumference {:.3}, area {:.3} (normalised units)", s.circumference_mm, s.area_mm2);
-    assert!(s.circumference_mm > 0.0 && s.area_mm2 > 0.0);
 }

@@ -4,6 +4,9 @@
 
 use recon::segment::{histogram, otsu_threshold, otsu_threshold_counts};
 
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 struct Case {
     name: String,
     expected: f64,
@@ -12,8 +15,8 @@ struct Case {
 }
 
 fn cases() -> Vec<Case> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures/segment/otsu_cases.txt");
-    let text = std::fs::read_to_string(path).expect("fixture otsu_cases.txt");
+    // Compiled in, so the same test runs in WebAssembly (which has no files).
+    let text = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures/segment/otsu_cases.txt"));
     let mut out = Vec::new();
     for line in text.lines() {
         if line.starts_with('#') || line.trim().is_empty() {

@@ -8,6 +8,9 @@ use recon::segment::{fill_holes, largest_component, segment, Segmentation, Thres
 use segment_synth::*;
 use std::f64::consts::PI;
 
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 const W: usize = 320;
 const H: usize = 240;
 const CX: f64 = 160.3;

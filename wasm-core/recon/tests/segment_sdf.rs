@@ -8,6 +8,9 @@ use recon::segment::{segment, signed_distance, signed_distance_subpixel, Thresho
 use segment_synth::*;
 use std::f64::consts::PI;
 
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
 fn brute(m: &Mask) -> Vec<f32> {
     let (w, h) = (m.width, m.height);
     let mut out = vec![0f32; w * h];
@@ -243,39 +246,6 @@ fn subpixel_on_straight_antialiased_edge() {
         assert!((d[row + 10] as f64 - (40.0 + frac - 10.5)).abs() < 0.07);
         assert!((d[row + 70] as f64 + (70.5 - 40.0 - frac)).abs() < 0.07);
     }
-}
-
-#[test]
-#[ignore]
-fn timing_3mp() {
-    // cargo test -p recon --release --test segment_sdf -- --ignored --nocapture
-    let (w, h) = (2048usize, 1536usize);
-    let limb = Limb { cx: 1000.0, y_top: 100.0, y_end: 1300.0, r_top: 420.0, r_end: 300.0 };
-    let p = render(w, h, &limb, &Look::side_lit(1.0, 1));
-    let t = std::time::Instant::now();
-    let reps = 5;
-    let mut ms = [0f64; 4];
-    for _ in 0..reps {
-        let t0 = std::time::Instant::now();
-        let o = segment(&p.grey, ThresholdMode::Otsu, "t").unwrap();
-        let t1 = std::time::Instant::now();
-        let s = segment(&p.grey, ThresholdMode::Auto, "t").unwrap();
-        let t2 = std::time::Instant::now();
-        let b = signed_distance(&s.mask);
-        let t3 = std::time::Instant::now();
-        let sp = signed_distance_subpixel(&p.grey, &s);
-        let t4 = std::time::Instant::now();
-        std::hint::black_box((o, b, sp));
-        ms[0] += (t1 - t0).as_secs_f64() * 1e3;
-        ms[1] += (t2 - t1).as_secs_f64() * 1e3;
-        ms[2] += (t3 - t2).as_secs_f64() * 1e3;
-        ms[3] += (t4 - t3).as_secs_f64() * 1e3;
-    }
-    let r = reps as f64;
-    eprintln!(
-        "{}x{} ({:.1} MP): segment Otsu {:.1} ms, Auto {:.1} ms, signed_distance {:.1} ms, subpixel {:.1} ms (total {:.0} ms for {reps} reps)",
-        w, h, (w * h) as f64 / 1e6, ms[0] / r, ms[1] / r, ms[2] / r, ms[3] / r, t.elapsed().as_secs_f64() * 1e3
-    );
 }
 
 #[test]

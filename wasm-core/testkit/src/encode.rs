@@ -1,7 +1,10 @@
-//! Photo files: JPEG with a minimal EXIF APP1 (Orientation, and
-//! FocalLengthIn35mmFilm in the Exif SubIFD), PNG with the same EXIF block in
-//! an `eXIf` chunk. Optionally store the pixels rotated (Orientation 6 or 8)
-//! the way phones do, to exercise EXIF handling.
+//! Photo files: JPEG and PNG carrying a minimal EXIF block (Orientation, and
+//! FocalLengthIn35mmFilm in the Exif SubIFD), written by `image`'s own
+//! encoders (`ImageEncoder::set_exif_metadata`: an APP1 segment after the
+//! JFIF APP0 in a JPEG, an `eXIf` chunk in a PNG). `image` takes the EXIF as
+//! raw TIFF bytes and builds no tags, so the block itself is made here.
+//! Optionally store the pixels rotated (Orientation 6 or 8) the way phones
+//! do, to exercise EXIF handling.
 
 use super::Rgb;
 use image::ImageEncoder;
@@ -105,7 +108,7 @@ fn rotate_pixels(photo: Photo<'_>, orientation: u16) -> Result<(usize, usize, Ve
 }
 
 /// JPEG of an upright grey image, stored as `info.orientation` says, with
-/// the EXIF APP1 right after SOI.
+/// its EXIF in an APP1 segment.
 pub fn encode_jpeg(img: &Grey, quality: u8, info: &ExifInfo) -> Result<Vec<u8>> {
     encode_jpeg_photo(Photo::Grey(img), quality, info)
 }
@@ -116,28 +119,16 @@ pub fn encode_jpeg_photo(photo: Photo<'_>, quality: u8, info: &ExifInfo) -> Resu
         return Err(ReconError::parameter("quality", "must be between 1 and 100"));
     }
     let (sw, sh, data) = rotate_pixels(photo, info.orientation)?;
-    let kind =
-        if matches!(photo, Photo::Grey(_)) { image::ExtendedColorType::L8 } else { image::ExtendedColorType::Rgb8 };
     let mut jpg = Vec::new();
-    image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpg, quality)
-        .write_image(&data, sw as u32, sh as u32, kind)
+    let mut enc = image::codecs::jpeg::JpegEncoder::new_with_quality(&mut jpg, quality);
+    enc.set_exif_metadata(tiff_block(info)).map_err(|e| ReconError::input("jpeg", format!("takes no EXIF ({e})")))?;
+    enc.write_image(&data, sw as u32, sh as u32, colour_type(photo))
         .map_err(|e| ReconError::input("jpeg", format!("could not be encoded ({e})")))?;
-    if jpg.len() < 2 || jpg[0] != 0xFF || jpg[1] != 0xD8 {
-        return Err(ReconError::input("jpeg", "encoder produced no SOI marker"));
-    }
-    let tiff = tiff_block(info);
-    let len = (2 + 6 + tiff.len()) as u16;
-    let mut out = Vec::with_capacity(jpg.len() + tiff.len() + 10);
-    out.extend_from_slice(&[0xFF, 0xD8, 0xFF, 0xE1]);
-    out.extend_from_slice(&len.to_be_bytes());
-    out.extend_from_slice(b"Exif\0\0");
-    out.extend_from_slice(&tiff);
-    out.extend_from_slice(&jpg[2..]);
-    Ok(out)
+    Ok(jpg)
 }
 
 /// PNG of an upright grey image, stored as `info.orientation` says, with an
-/// `eXIf` chunk after IHDR.
+/// `eXIf` chunk before the image data.
 pub fn encode_png(img: &Grey, info: &ExifInfo) -> Result<Vec<u8>> {
     encode_png_photo(Photo::Grey(img), info)
 }
@@ -145,38 +136,17 @@ pub fn encode_png(img: &Grey, info: &ExifInfo) -> Result<Vec<u8>> {
 /// [`encode_png`] for grey or RGB pixels.
 pub fn encode_png_photo(photo: Photo<'_>, info: &ExifInfo) -> Result<Vec<u8>> {
     let (sw, sh, data) = rotate_pixels(photo, info.orientation)?;
-    let kind =
-        if matches!(photo, Photo::Grey(_)) { image::ExtendedColorType::L8 } else { image::ExtendedColorType::Rgb8 };
     let mut png = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut png)
-        .write_image(&data, sw as u32, sh as u32, kind)
+    let mut enc = image::codecs::png::PngEncoder::new(&mut png);
+    enc.set_exif_metadata(tiff_block(info)).map_err(|e| ReconError::input("png", format!("takes no EXIF ({e})")))?;
+    enc.write_image(&data, sw as u32, sh as u32, colour_type(photo))
         .map_err(|e| ReconError::input("png", format!("could not be encoded ({e})")))?;
-    // Signature (8) + IHDR chunk (4 + 4 + 13 + 4 = 25).
-    let at = 8 + 25;
-    if png.len() < at || &png[12..16] != b"IHDR" {
-        return Err(ReconError::input("png", "encoder produced no IHDR chunk"));
-    }
-    let tiff = tiff_block(info);
-    let mut chunk = Vec::with_capacity(tiff.len() + 12);
-    chunk.extend_from_slice(&(tiff.len() as u32).to_be_bytes());
-    chunk.extend_from_slice(b"eXIf");
-    chunk.extend_from_slice(&tiff);
-    let crc = crc32(&chunk[4..]);
-    chunk.extend_from_slice(&crc.to_be_bytes());
-    let mut out = Vec::with_capacity(png.len() + chunk.len());
-    out.extend_from_slice(&png[..at]);
-    out.extend_from_slice(&chunk);
-    out.extend_from_slice(&png[at..]);
-    Ok(out)
+    Ok(png)
 }
 
-fn crc32(data: &[u8]) -> u32 {
-    let mut c = 0xFFFF_FFFFu32;
-    for &b in data {
-        c ^= b as u32;
-        for _ in 0..8 {
-            c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
-        }
+fn colour_type(photo: Photo<'_>) -> image::ExtendedColorType {
+    match photo {
+        Photo::Grey(_) => image::ExtendedColorType::L8,
+        Photo::Rgb(_) => image::ExtendedColorType::Rgb8,
     }
-    !c
 }

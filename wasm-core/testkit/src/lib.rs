@@ -21,10 +21,11 @@
 //!   sensor noise, 8 bit grey or RGB. Deterministic for a given seed and
 //!   view, whatever the thread count.
 //! - [`turn`] makes hand-turned tables: per-view angle errors, other steps.
-//! - [`encode`] writes JPEG (with an EXIF APP1: FocalLengthIn35mmFilm and
-//!   Orientation) and PNG.
+//! - [`encode`] writes JPEG and PNG with EXIF (FocalLengthIn35mmFilm and
+//!   Orientation).
 //! - [`solid::prepare_limb`] closes an OpenLimbTT skin into a standing solid;
-//!   [`truth::truth`] measures the exact answer.
+//!   [`truth::truth`] measures the exact answer; [`openlimb`] finds the
+//!   shapes.
 
 // `!(x > 0.0)` is used on purpose: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -35,6 +36,7 @@ pub mod disc;
 pub mod encode;
 pub mod exposure;
 pub mod light;
+pub mod openlimb;
 pub mod photo;
 pub mod raster;
 pub mod render;

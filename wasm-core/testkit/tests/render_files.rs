@@ -61,11 +61,20 @@ fn parse_tiff(t: &[u8]) -> (Option<u16>, Option<u16>) {
     (orientation, focal)
 }
 
+/// The EXIF of a JPEG: its one APP1 "Exif" segment among the segments
+/// before the scan (after JFIF's APP0, where `image` writes it).
 fn jpeg_exif(j: &[u8]) -> (Option<u16>, Option<u16>) {
-    assert_eq!(&j[0..4], &[0xFF, 0xD8, 0xFF, 0xE1], "APP1 right after SOI");
-    let len = u16::from_be_bytes([j[4], j[5]]) as usize;
-    assert_eq!(&j[6..12], b"Exif\0\0");
-    parse_tiff(&j[12..4 + len])
+    assert_eq!(&j[0..2], &[0xFF, 0xD8], "SOI");
+    let (mut at, mut found) = (2, Vec::new());
+    while at + 4 <= j.len() && j[at] == 0xFF && j[at + 1] != 0xDA {
+        let len = u16::from_be_bytes([j[at + 2], j[at + 3]]) as usize;
+        if j[at + 1] == 0xE1 && j[at + 4..].starts_with(b"Exif\0\0") {
+            found.push(parse_tiff(&j[at + 10..at + 2 + len]));
+        }
+        at += 2 + len;
+    }
+    assert_eq!(found.len(), 1, "one EXIF APP1 segment before the scan");
+    found[0]
 }
 
 fn png_exif(p: &[u8]) -> (Option<u16>, Option<u16>) {

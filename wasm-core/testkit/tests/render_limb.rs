@@ -1,5 +1,6 @@
 //! A real limb: the OpenLimbTT mean skin closed into a standing solid. Skips
-//! (with a note) when the shared data folder is absent.
+//! (with a note) when the shared data folder is absent, fails under CI=true
+//! (`testkit::openlimb`).
 
 use std::path::PathBuf;
 use testkit::solid::{prepare_limb_report, PrepareOptions};
@@ -7,15 +8,7 @@ use testkit::truth::truth;
 use testkit::{render_view, RenderSettings, Solid};
 
 fn data(name: &str) -> Option<PathBuf> {
-    // shared/ lies beside the repository (as in CI).
-    let p =
-        PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/openlimb/version-2025-04")).join(name);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!("note: {} not found; skipping the OpenLimb test", p.display());
-        None
-    }
+    testkit::openlimb::mesh_file(name)
 }
 
 #[test]
@@ -90,95 +83,6 @@ fn full_size_mean_skin_matches_the_normalised_one_at_381_mm() {
     assert!((ta.height_mm / tb.height_mm - 1.0).abs() < 0.1, "{} vs {} mm", ta.height_mm, tb.height_mm);
 }
 
-/// Midpoint subdivision (each triangle into four), keeps the mesh closed.
-fn subdivide(m: &recon::grid::Mesh) -> recon::grid::Mesh {
-    let mut positions = m.positions.clone();
-    let mut mid = std::collections::HashMap::new();
-    let mut tris = Vec::with_capacity(m.triangles.len() * 4);
-    for t in &m.triangles {
-        let mut e = [0u32; 3];
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            e[k] = *mid.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                let (p, q) = (positions[a as usize], positions[b as usize]);
-                positions.push([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]);
-                (positions.len() - 1) as u32
-            });
-        }
-        tris.push([t[0], e[0], e[2]]);
-        tris.push([t[1], e[1], e[0]]);
-        tris.push([t[2], e[2], e[1]]);
-        tris.push([e[0], e[1], e[2]]);
-    }
-    recon::grid::Mesh { positions, triangles: tris }
-}
-
-/// Timing, not an oracle: `cargo test --release -p recon --test render_limb -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn time_a_12_megapixel_photo_of_the_mean_limb() {
-    let Some(path) = data("Mean_Skin_Shape.stl") else { return };
-    let mesh = recon::stl::read(&std::fs::read(&path).unwrap(), "limb").unwrap();
-    let Solid::Mesh(m) = testkit::solid::prepare_limb(&mesh, 381.0, &PrepareOptions::default()).unwrap() else {
-        panic!()
-    };
-    let t = truth(&Solid::Mesh(m.clone()), &[]).unwrap();
-    eprintln!("mean limb at 381 mm: height {:.2} mm, volume {:.2} ml", t.height_mm, t.volume_ml);
-    let mut meshes = vec![m.mesh.clone()];
-    meshes.push(subdivide(&meshes[0]));
-    meshes.push(subdivide(&meshes[1]));
-    for mm in meshes {
-        let n = mm.triangles.len();
-        let t0 = std::time::Instant::now();
-        let solid = Solid::Mesh(testkit::MeshSolid::new(mm));
-        let build = t0.elapsed().as_secs_f64();
-        // 0.2 mm/px at the axis: the limb fills the frame height.
-        let cam = recon::camera::Camera {
-            width: 4000,
-            height: 3000,
-            projection: recon::camera::Projection::Pinhole { focal_px: 750.0 / 0.1, distance_mm: 750.0 },
-            camera_height_mm: t.height_mm / 2.0,
-            axis_offset_mm: 0.0,
-            axis_tilt_rad: 0.0,
-            pitch_rad: 0.0,
-            roll_rad: 0.0,
-            k1: 0.0,
-            k2: 0.0,
-            principal: [4000.0 / 2.0, 3000.0 / 2.0],
-        };
-        for ss in [1usize, 4] {
-            {
-                let threads = 2usize;
-                let mut s = RenderSettings::new(cam);
-                s.supersample = ss;
-                s.threads = threads;
-                s.noise_sigma = 3.0;
-                let c0 = cpu_seconds();
-                let t1 = std::time::Instant::now();
-                let f = testkit::render_view_f32(&solid, &s, 1);
-                let trace = t1.elapsed().as_secs_f64();
-                let cpu_trace = cpu_seconds() - c0;
-                drop(f);
-                let t1 = std::time::Instant::now();
-                let g = render_view(&solid, &s, 1);
-                let secs = t1.elapsed().as_secs_f64();
-                eprint!("(trace {trace:.3} s wall, {cpu_trace:.2} s CPU) ");
-                let lit = g.data.iter().filter(|&&v| v > 20).count();
-                eprintln!("{n} triangles (BVH {build:.3} s), supersample {ss}, {threads} threads: {secs:.3} s per 12 MP photo, {:.1}% of pixels on the limb", 100.0 * lit as f64 / g.data.len() as f64);
-            }
-        }
-    }
-}
-
-/// CPU seconds used by this process so far (Linux; 0 elsewhere).
-fn cpu_seconds() -> f64 {
-    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else { return 0.0 };
-    let Some(rest) = stat.rsplit(')').next() else { return 0.0 };
-    let f: Vec<&str> = rest.split_whitespace().collect();
-    let ticks = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
-    (ticks(11) + ticks(12)) / 100.0
-}
-
 #[test]
 fn virtual_patients_with_tip_defects_are_repaired_and_closed() {
     for name in ["102m.stl", "102p.stl", "1m20.stl", "1p20.stl"] {
@@ -242,4 +146,27 @@ fn orthographic_silhouette_widths_of_the_limb_equal_the_truth_widths() {
             );
         }
     }
+}
+
+#[test]
+fn openlimb_mean_skin_loads_as_an_open_mesh() {
+    // recon's STL reader and connectivity checks on a real scan's file.
+    let Some(path) = data("Mean_Skin_Shape.stl") else { return };
+    let all = recon::stl::read(&std::fs::read(&path).unwrap(), "Mean_Skin_Shape.stl").unwrap();
+    let skin = recon::mesh::largest_component(&all);
+    println!(
+        "OpenLimb mean skin: {} of {} triangles, {} vertices",
+        skin.triangles.len(),
+        all.triangles.len(),
+        skin.positions.len()
+    );
+    assert!(skin.triangles.len() > 1000);
+    assert!(skin.positions.iter().all(|p| p.iter().all(|x| x.is_finite())));
+    let e = recon::mesh::check_closed(&skin).expect_err("the proximal end is open");
+    assert!(e.contains("boundary edges"), "{e}");
+    // Sections work on the open mesh too (mid-height of its y range).
+    let (lo, hi) = skin.positions.iter().fold((f32::MAX, f32::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
+    let s = recon::measure::section(&skin, (lo as f64 + hi as f64) / 2.0).expect("a mid-height section");
+    println!("  mid section: circumference {:.3}, area {:.3} (normalised units)", s.circumference_mm, s.area_mm2);
+    assert!(s.circumference_mm > 0.0 && s.area_mm2 > 0.0);
 }
