@@ -1,8 +1,10 @@
 #!/usr/bin/env node
-// Every suite, in order: Rust natively, the same core's tests in WebAssembly
-// under Node, the TypeScript typecheck and lint, Vitest (TypeScript units
-// and the command line end to end), and the browser tests in headless
-// Chromium (which fail, not skip, when Chromium is missing and CI=true).
+// Every suite, in order: the Rust format and lints, Rust natively, the
+// core's and the bindings' tests again in WebAssembly under Node
+// (wasm-pack), the offline wasm-pack build, the TypeScript typecheck and
+// lint, Vitest (TypeScript units and the command line end to end), and the
+// browser tests in headless Chromium (which fail, not skip, when Chromium is
+// missing and CI=true).
 import { spawnSync } from 'node:child_process';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -14,16 +16,25 @@ let failed = [];
 function step(name, cmd, args, opts = {}) {
   process.stderr.write(`\n=== ${name}\n`);
   const r = spawnSync(cmd, args, { stdio: 'inherit', cwd: root, ...opts, env: { ...process.env, ...(opts.env ?? {}) } });
+  if (r.error) process.stderr.write(`${cmd} could not be started (${r.error.message})\n`);
   if (r.status !== 0) failed.push(name);
 }
 
+step('rustfmt (cargo fmt --all --check)', 'cargo', ['fmt', '--all', '--check'], { cwd: wasmCore });
+step('clippy (cargo clippy --workspace --all-targets -- -D warnings)', 'cargo', ['clippy', '--workspace', '--all-targets', '-q', '--', '-D', 'warnings'], { cwd: wasmCore });
 step('cargo test (native)', 'cargo', ['test', '--workspace'], { cwd: wasmCore });
-// The core's numeric oracles and unit tests again, compiled to WebAssembly
-// and run in Node, plus the bindings' boundary tests.
-const wasmTests = ['--lib', '--test', 'fbp_filter_dft', '--test', 'fbp_plan', '--test', 'fbp_skimage_properties', '--test', 'mesh_solid'];
-const wasmEnv = { CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER: 'wasm-bindgen-test-runner', RUSTFLAGS: '-C target-feature=+simd128' };
-step('cargo test recon (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'recon', ...wasmTests], { cwd: wasmCore, env: wasmEnv });
-step('cargo test bindings (wasm32 in Node)', 'cargo', ['test', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], { cwd: wasmCore, env: wasmEnv });
+// The same core's unit and integration tests, and the bindings' boundary
+// tests, compiled to WebAssembly and run in Node. wasm-pack uses the
+// wasm-bindgen on PATH when its version is the one Cargo.lock pins (set-up
+// installs exactly that one); --mode no-install makes anything else an
+// error instead of a download.
+const wasmEnv = { RUSTFLAGS: '-C target-feature=+simd128' };
+step('wasm-pack test --node recon (the core in WebAssembly)', 'wasm-pack', ['test', '--node', '--mode', 'no-install', 'recon'], { cwd: wasmCore, env: wasmEnv });
+step('wasm-pack test --node bindings (the boundary in WebAssembly)', 'wasm-pack', ['test', '--node', '--mode', 'no-install', 'bindings'], { cwd: wasmCore, env: wasmEnv });
+// wasm-pack's own build of the bindings, offline, beside set-up's (which
+// runs cargo, wasm-bindgen and wasm-opt itself to print the sizes); no
+// wasm-opt here, the release build is set-up's and is reused.
+step('wasm-pack build bindings (offline, no wasm-opt)', 'wasm-pack', ['build', '--mode', 'no-install', '--no-opt', '--no-pack', '--target', 'web', '--out-dir', join(wasmCore, 'target/wasm-pack-pkg'), 'bindings'], { cwd: wasmCore, env: wasmEnv });
 // The renderer the command-line tests make their photos with.
 step('build tomolimb-render', 'cargo', ['build', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render'], { cwd: wasmCore });
 step('typecheck (tsc)', process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json')]);
