@@ -11,6 +11,7 @@ import { tmpdir, cpus } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from '../scripts/serve.mjs';
+import { openlimb } from './validate/lib.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
@@ -25,7 +26,7 @@ if (!existsSync(join(root, 'dist/index.html'))) {
 if (!existsSync(join(dir, 'view_035.jpg'))) {
   console.error(`bench: rendering 36 photos of 4000 x 3000 into ${dir} (once)…`);
   const r = spawnSync('cargo', ['run', '--release', '-q', '-p', 'testkit', '--bin', 'tomolimb-render', '--',
-    '--stl', join(root, '../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl'), '--scale-mm', '381',
+    '--stl', join(openlimb, 'Mean_Skin_Shape.stl'), '--scale-mm', '381',
     '--views', '36', '--distance-mm', String(CAL.distance), '--focal-35mm', '28', '--width', '4000', '--height', '3000',
     '--camera-height-mm', String(CAL.height), '--levels-mm', '20,40,60,80,100,120,140,160,180,200,220,240', '--quality', '90', '--out', dir],
     { cwd: join(root, 'wasm-core'), stdio: 'inherit' });

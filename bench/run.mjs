@@ -10,11 +10,12 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { openlimb } from './validate/lib.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const cache = join(root, '.tomolimb-cache/bench');
 const render = join(root, 'wasm-core/target/release/tomolimb-render');
-const limb = join(root, '../shared/data/openlimb/version-2025-04/Mean_Skin_Shape.stl');
+const limb = join(openlimb, 'Mean_Skin_Shape.stl');
 const args = new Set(process.argv.slice(2));
 const fmt = (ms) => `${(ms / 1000).toFixed(2)} s`;
 

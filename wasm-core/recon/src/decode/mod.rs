@@ -396,6 +396,11 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
     let (planes, w, h): ([Vec<u8>; 3], usize, usize) = match info.format {
         Format::Jpeg => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_ycc_options());
+            dec.decode_headers().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
+            // zune-jpeg refuses to map a grey JPEG to YCbCr: decode its luma.
+            if dec.input_colorspace() == Some(ColorSpace::Luma) {
+                dec.set_options(jpeg_options());
+            }
             let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
             let (w, h) =
                 dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
@@ -486,6 +491,18 @@ mod tests {
         let (info, g) = decode_grey(&bytes, "a.jpg", 4).expect("decode");
         assert_eq!((info.width, info.height), (64, 48));
         assert_eq!((g.width, g.height), (16, 12));
+    }
+
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+    fn grey_jpeg_decodes_in_colour_as_its_luma() {
+        // zune-jpeg refused Luma to YCbCr ("Unimplemented colorspace mapping").
+        let bytes = jpeg(64, 48);
+        let plan = DecodePlan { factor: 2, exact_width: None };
+        let (_, ycc) = decode_planned_ycc(&bytes, "grey.jpg", &plan).expect("decode");
+        let (_, grey) = decode_planned(&bytes, "grey.jpg", &plan).expect("decode");
+        assert_eq!(ycc.y, grey);
+        assert!(ycc.cb.data.iter().chain(&ycc.cr.data).all(|&v| v == 128));
     }
 
     #[cfg_attr(not(target_arch = "wasm32"), test)]
