@@ -215,6 +215,40 @@ pub fn estimate(sils: &[Silhouette], cy: f64, angles: &[f64]) -> Result<AxisEsti
     Ok(AxisEstimate { column: c, slope: s, rows_used: kept.len(), residual_px: rms, pair_disagreement_px: pair })
 }
 
+/// Least-squares line y = a + b x through `pts`, refitted twice without the
+/// points beyond three robust standard deviations: rows where every view
+/// shows the same shadow or glint on one side (a shadow on the turntable
+/// falls on the same side of the model in every photo) would otherwise
+/// lean the axis.
+fn robust_line(pts: &[(f64, f64)]) -> (f64, f64) {
+    let fit = |pts: &[&(f64, f64)]| -> (f64, f64) {
+        let m = pts.len() as f64;
+        let (mx, my) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
+        let (mx, my) = (mx / m, my / m);
+        let (mut num, mut den) = (0.0, 0.0);
+        for p in pts {
+            num += (p.0 - mx) * (p.1 - my);
+            den += (p.0 - mx).powi(2);
+        }
+        let b = if den > 1e-9 { num / den } else { 0.0 };
+        (my - b * mx, b)
+    };
+    let mut kept: Vec<&(f64, f64)> = pts.iter().collect();
+    let mut line = fit(&kept);
+    for _ in 0..2 {
+        let mut res: Vec<f64> = pts.iter().map(|p| (p.1 - line.0 - line.1 * p.0).abs()).collect();
+        let mad = median(&mut res).max(0.02);
+        let next: Vec<&(f64, f64)> =
+            pts.iter().filter(|p| (p.1 - line.0 - line.1 * p.0).abs() <= 3.0 * 1.4826 * mad).collect();
+        if next.len() < 3 || next.len() == kept.len() {
+            break;
+        }
+        kept = next;
+        line = fit(&kept);
+    }
+    line
+}
+
 /// Outermost silhouette edge along the ray from `a` in direction `n`
 /// (unit), as a distance in px; sphere tracing on the signed distance map
 /// from `far` inwards.
@@ -282,16 +316,34 @@ fn refine(sils: &[Silhouette], opp: &[Opposite], c: f64, s: f64, cy: f64, lo: us
     if pts.len() < 3 {
         return None;
     }
-    let m = pts.len() as f64;
-    let (mx, my) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
-    let (mx, my) = (mx / m, my / m);
-    let (mut num, mut den) = (0.0, 0.0);
-    for p in &pts {
-        num += (p.0 - mx) * (p.1 - my);
-        den += (p.0 - mx).powi(2);
-    }
-    let b = if den > 1e-9 { num / den } else { 0.0 };
-    let a0 = my - b * mx;
+    let (a0, b) = robust_line(&pts);
     // A shift e(v) along the normal moves the column by e * norm at fixed v.
     Some((a0 * norm, b * norm))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::robust_line;
+
+    /// A shadow on the turntable moves the rows near the base the same way
+    /// in every view: the line through the rest is found as if it were not
+    /// there, where a plain least-squares fit leans.
+    #[test]
+    fn robust_line_ignores_rows_a_shadow_moves() {
+        let mut pts: Vec<(f64, f64)> =
+            (0..200).map(|i| (i as f64, 3.0 + 0.01 * i as f64 + 0.05 * ((i * 7919) % 13) as f64 / 13.0)).collect();
+        for p in pts.iter_mut().skip(180) {
+            p.1 += 6.0;
+        }
+        let (a, b) = robust_line(&pts);
+        assert!((b - 0.01).abs() < 5e-4, "slope {b}");
+        assert!((a - 3.025).abs() < 0.05, "intercept {a}");
+    }
+
+    #[test]
+    fn robust_line_is_least_squares_without_outliers() {
+        let pts: Vec<(f64, f64)> = (0..50).map(|i| (i as f64, -1.0 + 0.2 * i as f64)).collect();
+        let (a, b) = robust_line(&pts);
+        assert!((a + 1.0).abs() < 1e-9 && (b - 0.2).abs() < 1e-12);
+    }
 }

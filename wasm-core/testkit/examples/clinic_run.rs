@@ -66,7 +66,13 @@ fn main() {
             (None, _) => Scale::Radius,
         };
         let t = Instant::now();
-        let fit = recon::calibrate::turntable::fit(&edges, &cam, scale, settings.turntable_thickness_mm);
+        let fit = recon::calibrate::turntable::fit(
+            &edges,
+            &cam,
+            scale,
+            settings.turntable_thickness_mm,
+            settings.k1.is_none(),
+        );
         eprintln!("disc fit (thumbnail edges) {:.0} ms: {fit:?}", t.elapsed().as_secs_f64() * 1e3);
         let per: Vec<_> = bytes
             .iter()
@@ -80,7 +86,9 @@ fn main() {
             })
             .collect();
         let fine = recon::calibrate::turntable::combine(&edges, &per);
-        scene.turntable = Some(fine.clone());
+        if std::env::var("NOSCENE").is_err() {
+            scene.turntable = Some(fine.clone());
+        }
         {
             let tc = &truth["calibration"];
             let f_true = tc["focal_px"].as_f64().unwrap() / plan.scale(info.width, info.height);
@@ -126,7 +134,13 @@ fn main() {
                 std::fs::write(format!("{dir}/fine.json"), serde_json::to_string(&fine).unwrap()).unwrap();
             }
         }
-        let fit = recon::calibrate::turntable::fit(&fine, &cam, scale, settings.turntable_thickness_mm);
+        let fit = recon::calibrate::turntable::fit(
+            &fine,
+            &cam,
+            scale,
+            settings.turntable_thickness_mm,
+            settings.k1.is_none(),
+        );
         eprintln!(
             "disc fit (photo edges: {} upper {} lower {} side): {fit:?}",
             fine.upper.len(),
@@ -193,6 +207,9 @@ fn main() {
     }
     let out = pipeline::reconstruct_with(&sils, &info, &plan, &settings, &scene, &|| 0.0).expect("reconstruct");
     let r = &out.report;
+    if let Ok(path) = std::env::var("OUTLINES") {
+        std::fs::write(path, serde_json::to_string(&out.outlines).unwrap()).unwrap();
+    }
     let pct = |a: f64, b: f64| 100.0 * (a / b - 1.0);
     println!(
         "volume {:+.2}%  height {:+.2}%",
@@ -231,6 +248,10 @@ fn main() {
     println!(
         "turn: step {:.2} ({}), direction {} ({}); angles source {}",
         r.step_deg, r.step_source, r.direction, r.direction_source, r.view_angles_source
+    );
+    println!(
+        "axis: column {:.2}, tilt {:.3} deg, offset {:.2} mm, residual {:.2} px; voxel {:.3} mm",
+        r.axis.column, r.axis.tilt_deg, r.axis.offset_mm, r.axis.residual_px, r.voxel_mm
     );
     for w in &r.warnings {
         println!("warning: {w}");

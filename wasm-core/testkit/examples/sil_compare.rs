@@ -16,6 +16,7 @@ fn main() {
     let thumbs: Vec<_> = first.iter().map(|p| p.thumbnail.clone().unwrap()).collect();
     let model = learn(&thumbs, thumb_factor(info.width), &files).unwrap();
     let mut all = Vec::new();
+    let mut bands: std::collections::BTreeMap<usize, Vec<f64>> = Default::default();
     for (k, f) in files.iter().enumerate().step_by(3) {
         let s = prepare_on(&read(&a, f), f, &plan, &model, k, None).unwrap().silhouette.unwrap();
         let r = prepare(&read(&b, f), f, &plan, ThresholdMode::Auto).unwrap().silhouette.unwrap();
@@ -31,6 +32,7 @@ fn main() {
                     sum += d;
                     n += 1;
                     all.push(d);
+                    bands.entry(y / 25 * 25).or_default().push(d);
                     if d.abs() > worst.0.abs() {
                         worst = (d, y, side);
                     }
@@ -47,6 +49,10 @@ fn main() {
             worst.1,
             worst.2
         );
+    }
+    for (y, v) in bands.iter_mut() {
+        v.sort_by(|x, y| x.total_cmp(y));
+        println!("rows {y}: median {:+.2} ({} edges)", v[v.len() / 2], v.len());
     }
     all.sort_by(|x, y| x.total_cmp(y));
     println!(

@@ -112,25 +112,60 @@ fn turntable_pose(
         }
         c
     };
+    // The lens's distortion, when not given, from the disc's rims (only
+    // with the diameter known: the size then pins the scale, and what is
+    // left of the rims' shape is the lens).
+    let free_k1 = settings.k1.is_none();
     let Some(r) = settings.turntable_diameter_mm.map(|d| 0.5 * d) else {
-        let f = turntable::fit(edges, &start, Scale::Radius, settings.turntable_thickness_mm)?;
+        let f = turntable::fit(edges, &start, Scale::Radius, settings.turntable_thickness_mm, false)?;
         warnings.push(format!(
             "the turntable is in view and measures about {:.0} mm across: measure its diameter once with a ruler and give it (or save it in the set-up), and the photos give the scale without the tape distance",
             2.0 * f.radius_mm
         ));
         return Some(f);
     };
-    let f = if settings.distance_mm.is_some() {
-        turntable::fit(edges, &start, Scale::Focal { radius_mm: r }, settings.turntable_thickness_mm)?
-    } else {
-        let d = turntable::fit(edges, &start, Scale::Distance { radius_mm: r }, settings.turntable_thickness_mm)?;
+    // The pose with the photos' focal length first, its distance free: the
+    // disc's size then sits in one parameter and the fit settles where
+    // pitch, height and scale would otherwise trade along a valley. From
+    // there the focal length at the typed distance; a fit straight from
+    // the start as well when the distance is typed, and the closer of the
+    // two kept.
+    let thickness = settings.turntable_thickness_mm;
+    let d = turntable::fit(edges, &start, Scale::Distance { radius_mm: r }, thickness, false);
+    let from_distance = d.and_then(|d| {
         let mut c = start;
-        c.projection = Projection::Pinhole { focal_px, distance_mm: d.distance_mm };
+        // The scene as the distance fit saw it, moved to the typed
+        // distance: the focal length and the height scale with it.
+        let k = if settings.distance_mm.is_some() { distance_mm / d.distance_mm } else { 1.0 };
+        c.projection = Projection::Pinhole { focal_px: focal_px * k, distance_mm: d.distance_mm * k };
         c.pitch_rad = d.pitch_rad;
         c.roll_rad = d.roll_rad;
-        c.camera_height_mm = d.camera_height_mm;
-        turntable::fit(edges, &c, Scale::Focal { radius_mm: r }, settings.turntable_thickness_mm)?
+        c.camera_height_mm = d.camera_height_mm * k;
+        c.axis_offset_mm = d.centre_x_mm * k;
+        turntable::fit(edges, &c, Scale::Focal { radius_mm: r }, thickness, free_k1)
+    });
+    let direct = if settings.distance_mm.is_some() {
+        turntable::fit(edges, &start, Scale::Focal { radius_mm: r }, thickness, free_k1)
+    } else {
+        None
     };
+    let f = match (from_distance, direct) {
+        (Some(a), Some(b)) => {
+            if b.residual_px < a.residual_px {
+                b
+            } else {
+                a
+            }
+        }
+        (a, b) => a.or(b)?,
+    };
+    if f.residual_px > MAX_DISC_RESIDUAL_PX {
+        warnings.push(format!(
+            "the turntable's edge could not be followed well in the photos (its outline fits them only to {:.1} px), so the camera's pose and the scale come from the model and the numbers typed instead: a plain turntable with a clear edge against the background gives them better",
+            f.residual_px
+        ));
+        return None;
+    }
     let change = f.focal_px / focal_px - 1.0;
     if change.abs() > FOCAL_CHECK {
         warnings.push(format!(
@@ -145,6 +180,10 @@ fn turntable_pose(
     let _ = distance_mm;
     Some(f)
 }
+
+/// A disc outline that fits its edge points worse than this (robust
+/// scale, px) has followed something else: a cloth's folds, a shadow.
+const MAX_DISC_RESIDUAL_PX: f64 = 1.5;
 
 /// Pitches the base cannot tell from zero, degrees, are taken as zero.
 const PITCH_ZERO_DEG: f64 = 0.1;
@@ -266,6 +305,7 @@ pub fn calibrate(
             camera.pitch_rad = if settings.pitch_deg.is_some() { camera.pitch_rad } else { f.pitch_rad };
             camera.roll_rad = if settings.roll_deg.is_some() { camera.roll_rad } else { f.roll_rad };
             camera.camera_height_mm = f.camera_height_mm;
+            camera.k1 = f.k1;
             camera.projection = Projection::Pinhole { focal_px: f.focal_px, distance_mm: f.distance_mm };
             fit_pitch = false;
             disc = Some(f);
@@ -389,6 +429,10 @@ pub fn calibrate(
         }
         if settings.roll_deg.is_none() {
             report.roll_source = "from the turntable";
+        }
+        if f.k1_sigma > 0.0 {
+            report.k1 = f.k1;
+            report.distortion_source = "from the turntable";
         }
         if base.is_none() {
             report.camera_height_source = "from the turntable";

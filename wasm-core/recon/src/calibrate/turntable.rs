@@ -518,7 +518,14 @@ pub struct DiscFit {
     pub pitch_sigma_rad: f64,
     pub roll_sigma_rad: f64,
     pub scale_sigma: f64,
+    /// The lens's radial distortion as used (fitted when it was free).
+    pub k1: f64,
+    /// One standard error of k1 when it was fitted, else 0.
+    pub k1_sigma: f64,
 }
+
+/// A fitted k1 beyond this is not a phone's lens but a fit gone astray.
+const MAX_K1: f64 = 0.3;
 
 /// A rim (radius `r`, height `y`, turntable frame at view 0) through
 /// `camera` as a dense polyline: its far half (away from the camera) or
@@ -569,8 +576,8 @@ pub enum Scale {
 }
 
 /// Parameters, in order: pitch, roll, height, scale (see [`Scale`]),
-/// centre x, thickness.
-const NP: usize = 6;
+/// centre x, thickness, and the lens's radial distortion k1.
+const NP: usize = 7;
 
 fn camera_with(base: &Camera, p: &[f64; NP], scale: Scale) -> Option<(Camera, f64)> {
     let Projection::Pinhole { focal_px, distance_mm } = base.projection else { return None };
@@ -580,6 +587,7 @@ fn camera_with(base: &Camera, p: &[f64; NP], scale: Scale) -> Option<(Camera, f6
     c.camera_height_mm = p[2];
     c.axis_offset_mm = p[4];
     c.axis_tilt_rad = 0.0;
+    c.k1 = p[6];
     let radius = match scale {
         Scale::Distance { radius_mm } => {
             c.projection = Projection::Pinhole { focal_px, distance_mm: p[3] };
@@ -675,12 +683,38 @@ fn residuals_by(edges: &DiscEdges, base: &Camera, scale: Scale, p: &[f64; NP], s
 /// as given (focal length and distance; pitch, roll, height and the axis's
 /// x are the start). None when the fit does not settle on something a
 /// tripod could be.
-pub fn fit(edges: &DiscEdges, camera: &Camera, scale_by: Scale, thickness: Option<f64>) -> Option<DiscFit> {
+///
+/// `free_k1`: the lens's distortion is unknown and fitted too, from the
+/// start `camera.k1`. The disc spans much of the frame's width, and barrel
+/// distortion bends its rims: a phone's k1 of -0.04 moves the rims' ends by
+/// a pixel or so against their middle, which the pose alone cannot follow;
+/// untold, it shifts the scale by about half a percent and the outline's
+/// far parts by more.
+pub fn fit(
+    edges: &DiscEdges,
+    camera: &Camera,
+    scale_by: Scale,
+    thickness: Option<f64>,
+    free_k1: bool,
+) -> Option<DiscFit> {
     // First each point to the part its label names, then each to the
-    // nearest part (at the ends of the ellipse the labels blur).
-    let first = fit_stage(edges, camera, scale_by, None, true, thickness)?;
-    fit_stage(edges, camera, scale_by, Some(first), false, thickness)
+    // nearest part (at the ends of the ellipse the labels blur); the lens
+    // only once the pose has settled.
+    let first = fit_stage(edges, camera, scale_by, None, true, thickness, false)?;
+    let second = fit_stage(edges, camera, scale_by, Some(first), false, thickness, false)?;
+    if !free_k1 {
+        return Some(second);
+    }
+    // The lens is kept only when the rims tell it to a hundredth (a k1 the
+    // points cannot pin would trade with the pose) and the fit got closer.
+    match fit_stage(edges, camera, scale_by, Some(second.clone()), false, thickness, true) {
+        Some(f) if f.k1_sigma < MAX_K1_SIGMA && f.residual_px <= second.residual_px => Some(f),
+        _ => Some(second),
+    }
 }
+
+/// The largest standard error of a fitted k1 that is kept.
+const MAX_K1_SIGMA: f64 = 0.01;
 
 /// `thickness`: the disc's, when known (a rig profile): kept fixed. When a
 /// black disc shows no edge between its top and its side, only the bottom
@@ -692,6 +726,7 @@ fn fit_stage(
     from: Option<DiscFit>,
     strict: bool,
     thickness: Option<f64>,
+    free_k1: bool,
 ) -> Option<DiscFit> {
     let Projection::Pinhole { distance_mm, focal_px } = camera.projection else { return None };
     let start = match scale_by {
@@ -703,21 +738,26 @@ fn fit_stage(
             0.5 * (hi - lo) * distance_mm / focal_px
         }
     };
-    let mut p = [camera.pitch_rad, camera.roll_rad, camera.camera_height_mm, start, camera.axis_offset_mm, 10.0];
+    let mut p =
+        [camera.pitch_rad, camera.roll_rad, camera.camera_height_mm, start, camera.axis_offset_mm, 10.0, camera.k1];
     if let Some(f) = &from {
         let s = match scale_by {
             Scale::Distance { .. } => f.distance_mm,
             Scale::Focal { .. } => f.focal_px,
             Scale::Radius => f.radius_mm,
         };
-        p = [f.pitch_rad, f.roll_rad, f.camera_height_mm, s, f.centre_x_mm, f.thickness_mm];
+        p = [f.pitch_rad, f.roll_rad, f.camera_height_mm, s, f.centre_x_mm, f.thickness_mm, f.k1];
     }
     if let Some(t) = thickness {
         p[5] = t;
     }
-    let free = |k: usize| k != 5 || thickness.is_none();
+    let free = |k: usize| match k {
+        5 => thickness.is_none(),
+        6 => free_k1,
+        _ => true,
+    };
     let residuals = |e: &DiscEdges, c: &Camera, sc: Scale, q: &[f64; NP]| residuals_by(e, c, sc, q, strict);
-    let steps = [1e-4, 1e-4, 0.05, start * 1e-4, 0.05, 0.05];
+    let steps = [1e-4, 1e-4, 0.05, start * 1e-4, 0.05, 0.05, 1e-4];
     let mut lambda = 1e-3;
     let robust = |r: &[f64]| {
         let mut v = r.to_vec();
@@ -793,8 +833,10 @@ fn fit_stage(
             lambda *= 10.0;
         }
         let mut a_reg = a;
-        if !free(5) {
-            a_reg[5][5] += 1.0;
+        for d in [5, 6] {
+            if !free(d) {
+                a_reg[d][d] += 1.0;
+            }
         }
         if let Some(inv) = invert(a_reg) {
             cov = inv;
@@ -808,7 +850,13 @@ fn fit_stage(
     let (cam, radius) = camera_with(camera, &p, scale_by)?;
     let Projection::Pinhole { focal_px: f, distance_mm: d } = cam.projection else { return None };
     if kept < MIN_POINTS
-        || !(p[0].abs() < 0.35 && p[1].abs() < 0.2 && p[2] > 0.0 && d > radius && radius > 0.0 && p[5] >= 0.0)
+        || !(p[0].abs() < 0.35
+            && p[1].abs() < 0.2
+            && p[2] > 0.0
+            && d > radius
+            && radius > 0.0
+            && p[5] >= 0.0
+            && p[6].abs() < MAX_K1)
     {
         return None;
     }
@@ -829,6 +877,8 @@ fn fit_stage(
         pitch_sigma_rad: (cov[0][0] * s2).max(0.0).sqrt(),
         roll_sigma_rad: (cov[1][1] * s2).max(0.0).sqrt(),
         scale_sigma: (cov[3][3] * s2).max(0.0).sqrt() / p[3].abs().max(1e-9),
+        k1: p[6],
+        k1_sigma: if free_k1 { (cov[6][6] * s2).max(0.0).sqrt() } else { 0.0 },
     })
 }
 
@@ -848,6 +898,95 @@ fn invert(a: [[f64; NP]; NP]) -> Option<[[f64; NP]; NP]> {
 /// The boundary points' distances to the outline of a disc of `radius` and
 /// `thickness` through `camera` (diagnostics and tests).
 pub fn distances(edges: &DiscEdges, camera: &Camera, radius: f64, thickness: f64) -> Vec<f64> {
-    let p = [camera.pitch_rad, camera.roll_rad, camera.camera_height_mm, radius, camera.axis_offset_mm, thickness];
+    let p = [
+        camera.pitch_rad,
+        camera.roll_rad,
+        camera.camera_height_mm,
+        radius,
+        camera.axis_offset_mm,
+        thickness,
+        camera.k1,
+    ];
     residuals(edges, camera, Scale::Radius, &p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A phone 650 mm from the axis, 6 degrees down, rolled, with barrel
+    /// distortion, looking at a 300 mm disc 15 mm thick.
+    fn truth() -> Camera {
+        let mut c = Camera::new(2000, 1500, Projection::Pinhole { focal_px: 1294.3, distance_mm: 650.0 }, 163.0);
+        c.pitch_rad = 6f64.to_radians();
+        c.roll_rad = (-1f64).to_radians();
+        c.k1 = -0.04;
+        c
+    }
+
+    /// The disc's outline as the edge finder reports it: the far top rim,
+    /// the near top and bottom rims, every 8 px, and the two sides.
+    fn edges(c: &Camera) -> DiscEdges {
+        let o = outline(c, 150.0, 15.0);
+        let every = |v: &[(f64, f64)]| v.iter().step_by(8).map(|p| [p.0, p.1]).collect::<Vec<_>>();
+        let mut side = Vec::new();
+        for s in &o.sides {
+            for t in [0.25, 0.5, 0.75] {
+                side.push([s[0].0 + t * (s[1].0 - s[0].0), s[0].1 + t * (s[1].1 - s[0].1)]);
+            }
+        }
+        DiscEdges { upper: every(&o.top_far), lower: every(&o.top_near), side, bottom: every(&o.bottom_near) }
+    }
+
+    fn start() -> Camera {
+        // The tape's distance, EXIF's focal length 1.8% short, a level
+        // start a few degrees off, no distortion.
+        let mut c = truth();
+        c.projection = Projection::Pinhole { focal_px: 1271.2, distance_mm: 650.0 };
+        c.pitch_rad = 3f64.to_radians();
+        c.roll_rad = 0.0;
+        c.camera_height_mm = 160.0;
+        c.k1 = 0.0;
+        c
+    }
+
+    #[test]
+    fn the_disc_gives_the_pose_the_focal_length_and_the_lens() {
+        let e = edges(&truth());
+        let f = fit(&e, &start(), Scale::Focal { radius_mm: 150.0 }, Some(15.0), true).expect("a fit");
+        assert!((f.pitch_rad.to_degrees() - 6.0).abs() < 0.02, "pitch {}", f.pitch_rad.to_degrees());
+        assert!((f.roll_rad.to_degrees() + 1.0).abs() < 0.02, "roll {}", f.roll_rad.to_degrees());
+        assert!((f.camera_height_mm - 163.0).abs() < 0.3, "height {}", f.camera_height_mm);
+        assert!((f.focal_px / 1294.3 - 1.0).abs() < 0.002, "focal {}", f.focal_px);
+        // The lens trades with the pose along a shallow valley: the rims
+        // alone give the barrel's sign and most of its size.
+        assert!((f.k1 + 0.04).abs() < 0.02, "k1 {} +- {}", f.k1, f.k1_sigma);
+    }
+
+    #[test]
+    fn without_the_lens_free_the_scale_absorbs_the_distortion() {
+        let e = edges(&truth());
+        let f = fit(&e, &start(), Scale::Focal { radius_mm: 150.0 }, Some(15.0), false).expect("a fit");
+        assert_eq!(f.k1, 0.0);
+        assert_eq!(f.k1_sigma, 0.0);
+        // What the free lens buys: the same rims, k1 held at zero, fit
+        // worse and give a focal length further off.
+        let free = fit(&e, &start(), Scale::Focal { radius_mm: 150.0 }, Some(15.0), true).expect("a fit");
+        assert!(free.residual_px < f.residual_px);
+        assert!((free.focal_px / 1294.3 - 1.0).abs() < (f.focal_px / 1294.3 - 1.0).abs());
+    }
+
+    #[test]
+    fn edges_that_are_not_a_disc_fit_badly_or_not_at_all() {
+        let mut e = edges(&truth());
+        // A cloth's folds: every far-rim point 0-40 px off, at random.
+        let mut s = 12345u64;
+        for p in e.upper.iter_mut().chain(&mut e.lower) {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            p[1] += ((s >> 33) % 40) as f64;
+        }
+        if let Some(f) = fit(&e, &start(), Scale::Focal { radius_mm: 150.0 }, Some(15.0), true) {
+            assert!(f.residual_px > 1.5, "residual {}", f.residual_px);
+        }
+    }
 }

@@ -53,9 +53,6 @@ const REF_FROM: usize = 3;
 const REF_TO: usize = 6;
 /// Smallest colour difference that makes a static pixel the model's.
 const MIN_MODEL_CONTRAST: f32 = 15.0;
-/// The least tolerance for taking a colour seen inside the model's region as
-/// the background seen between its views (colour distance).
-const ACCEPT_MIN: f32 = 6.0;
 /// Neighbouring background colours further apart than this (colour
 /// distance) make a static edge, where `difference` searches around.
 const STATIC_EDGE: f32 = 12.0;
@@ -502,24 +499,12 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
         model = fill_holes(&model, w, h);
     }
     // The background: the dense colour outside the model; inside it, the
-    // colour seen where a pixel was uncovered when it fits the surroundings,
+    // colour seen where a pixel was uncovered, followed in from outside;
     // else the surroundings' continuation.
     let outside: Vec<bool> = model.iter().map(|&m| !m).collect();
-    let fill = push_pull(&mode, &outside, w, h);
-    let mut known = outside.clone();
-    let min_support = (2.0 / n as f32).max(0.08);
-    // The background seen between the model's views matches its
-    // surroundings to within the noise and the fill's own error (a
-    // gradient or vignetting interpolated across the model); the model's
-    // own colours can come within MIN_MODEL_CONTRAST of it and must not
-    // pass for it.
-    let accept = (6.0 * noise).max(ACCEPT_MIN);
-    for p in 0..np {
-        if model[p] && support[p] >= min_support && dist(&mode[p * 3..p * 3 + 3], &fill[p * 3..p * 3 + 3]) < accept {
-            known[p] = true;
-        }
-    }
-    let fill = push_pull(&mode, &known, w, h);
+    let min_count = ((0.08 * n as f32).ceil() as usize).max(2);
+    let (colour, known) = uncovered(&samples, n, &mode, &outside, w, h, tol, (4.0 * noise).max(3.0), min_count);
+    let fill = push_pull(&colour, &known, w, h);
     if let Ok(dir) = std::env::var("TOMOLIMB_DUMP") {
         let img: Vec<u8> = known.iter().map(|&k| k as u8 * 255).collect();
         let _ = std::fs::write(format!("{dir}/known-{w}x{h}.raw"), img);
@@ -532,7 +517,7 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
     }
     let mut rgb = vec![0f32; np * 3];
     for p in 0..np {
-        let src = if known[p] { &mode } else { &fill };
+        let src = if known[p] { &colour } else { &fill };
         rgb[p * 3..p * 3 + 3].copy_from_slice(&src[p * 3..p * 3 + 3]);
     }
     // How the model stands out, and how busy the background is.
@@ -573,6 +558,112 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
         rgb,
         model: model.iter().map(|&m| m as u8).collect(),
     })
+}
+
+/// The background inside the model's region, where the photos saw it: grown
+/// in from `known` (the static background around the model) a ring of
+/// thumbnail pixels at a time. A pixel next to known ones takes, among its
+/// samples over the views, the densest cluster (within `tol`) of those that
+/// continue a known neighbour's colour (within `step`, or on the mix of two
+/// neighbours across an edge of the background, the turntable's rim), if it
+/// was seen in at least `min_count` views. The background is the same in
+/// every view where the model uncovers it, so the views that show it agree;
+/// the model's colours there change as it turns. Following the neighbours
+/// rather than a fill interpolated across the model keeps a sharp edge of
+/// the background sharp right up to the model's outline, where a wrong
+/// background would move the outline. Returns the colours and where known.
+#[allow(clippy::too_many_arguments, reason = "one pass over the learner's own arrays")]
+fn uncovered(
+    samples: &[f32],
+    n: usize,
+    mode: &[f32],
+    known: &[bool],
+    w: usize,
+    h: usize,
+    tol: f32,
+    step: f32,
+    min_count: usize,
+) -> (Vec<f32>, Vec<bool>) {
+    let mut colour = mode.to_vec();
+    let mut known = known.to_vec();
+    let mut near: Vec<[f32; 3]> = Vec::with_capacity(8);
+    let mut cand: Vec<usize> = Vec::with_capacity(n);
+    loop {
+        let mut add: Vec<(usize, [f32; 3])> = Vec::new();
+        for y in 0..h {
+            for x in 0..w {
+                let p = y * w + x;
+                if known[p] {
+                    continue;
+                }
+                near.clear();
+                for (dx, dy) in [(-1isize, -1isize), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)] {
+                    let (qx, qy) = (x as isize + dx, y as isize + dy);
+                    if qx < 0 || qy < 0 || qx >= w as isize || qy >= h as isize {
+                        continue;
+                    }
+                    let q = qy as usize * w + qx as usize;
+                    if known[q] {
+                        near.push([colour[q * 3], colour[q * 3 + 1], colour[q * 3 + 2]]);
+                    }
+                }
+                if near.is_empty() {
+                    continue;
+                }
+                let s = &samples[p * n * 3..(p + 1) * n * 3];
+                cand.clear();
+                for i in 0..n {
+                    let c = &s[i * 3..i * 3 + 3];
+                    let mut d = f32::INFINITY;
+                    for (a, na) in near.iter().enumerate() {
+                        d = d.min(dist(c, na));
+                        for nb in &near[a + 1..] {
+                            if dist(na, nb) > STATIC_EDGE {
+                                d = d.min(to_segment(c, na, nb));
+                            }
+                        }
+                    }
+                    if d < step {
+                        cand.push(i);
+                    }
+                }
+                if cand.len() < min_count {
+                    continue;
+                }
+                let (mut best, mut best_j) = (0usize, 0usize);
+                for &j in &cand {
+                    let sj = &s[j * 3..j * 3 + 3];
+                    let c = cand.iter().filter(|&&i| dist(&s[i * 3..i * 3 + 3], sj) < tol).count();
+                    if c > best {
+                        best = c;
+                        best_j = j;
+                    }
+                }
+                if best < min_count {
+                    continue;
+                }
+                let sj = [s[best_j * 3], s[best_j * 3 + 1], s[best_j * 3 + 2]];
+                let mut acc = [0f32; 3];
+                let mut m = 0f32;
+                for &i in &cand {
+                    if dist(&s[i * 3..i * 3 + 3], &sj) < tol {
+                        for c in 0..3 {
+                            acc[c] += s[i * 3 + c];
+                        }
+                        m += 1.0;
+                    }
+                }
+                add.push((p, [acc[0] / m, acc[1] / m, acc[2] / m]));
+            }
+        }
+        if add.is_empty() {
+            return (colour, known);
+        }
+        for (p, c) in add {
+            colour[p * 3..p * 3 + 3].copy_from_slice(&c);
+            known[p] = true;
+        }
+    }
 }
 
 /// The photo's difference from the background at working resolution, as a
@@ -659,4 +750,71 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A background with a sharp vertical edge (dark left, light right)
+    /// behind a model region that covers it; each view's model (a bright
+    /// band) sits elsewhere in the region, so every pixel is uncovered in
+    /// some views. The edge must come back sharp at its column, not
+    /// smeared across the region as a fill from the surroundings would.
+    #[test]
+    fn uncovered_background_keeps_its_edge_behind_the_model() {
+        let (w, h, n) = (24usize, 12usize, 12usize);
+        let edge = 12;
+        let bg = |x: usize| if x < edge { [60.0f32, 60.0, 60.0] } else { [200.0, 200.0, 190.0] };
+        let region = |x: usize, y: usize| (4..20).contains(&x) && (2..10).contains(&y);
+        let mut samples = vec![0f32; w * h * n * 3];
+        for y in 0..h {
+            for x in 0..w {
+                for k in 0..n {
+                    // The model covers a band 6 px wide that moves with the view.
+                    let lo = 4 + k;
+                    let c = if region(x, y) && (lo..lo + 6).contains(&x) { [235.0, 225.0, 210.0] } else { bg(x) };
+                    samples[((y * w + x) * n + k) * 3..((y * w + x) * n + k) * 3 + 3].copy_from_slice(&c);
+                }
+            }
+        }
+        // The per-pixel mode as the learner sees it: inside the region,
+        // the model's colour where it is there most often.
+        let mut mode = vec![0f32; w * h * 3];
+        let mut known = vec![false; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let p = y * w + x;
+                let c = if region(x, y) { [235.0, 225.0, 210.0] } else { bg(x) };
+                mode[p * 3..p * 3 + 3].copy_from_slice(&c);
+                known[p] = !region(x, y);
+            }
+        }
+        let (colour, got) = uncovered(&samples, n, &mode, &known, w, h, 8.0, 6.0, 2);
+        for y in 2..10 {
+            for x in 4..20 {
+                let p = y * w + x;
+                assert!(got[p], "({x}, {y}) was seen in views without the model and should be known");
+                let d = dist(&colour[p * 3..p * 3 + 3], &bg(x));
+                assert!(d < 1.0, "({x}, {y}): background {:?}, expected {:?}", &colour[p * 3..p * 3 + 3], bg(x));
+            }
+        }
+    }
+
+    /// A pixel the model never uncovers stays unknown (it is filled from
+    /// the surroundings later), whatever the model's colour there.
+    #[test]
+    fn never_uncovered_stays_unknown() {
+        let (w, h, n) = (9usize, 9usize, 6usize);
+        let mut samples = vec![100f32; w * h * n * 3];
+        let centre = 4 * w + 4;
+        for k in 0..n {
+            samples[(centre * n + k) * 3..(centre * n + k) * 3 + 3].copy_from_slice(&[230.0, 220.0, 200.0]);
+        }
+        let mode = vec![100f32; w * h * 3];
+        let mut known = vec![true; w * h];
+        known[centre] = false;
+        let (_, got) = uncovered(&samples, n, &mode, &known, w, h, 8.0, 6.0, 2);
+        assert!(!got[centre]);
+    }
 }
