@@ -69,7 +69,7 @@ function main() {
       license: 'CC-BY-SA-4.0',
     };
     writeFileSync(join(out, 'sample.json'), JSON.stringify(sample, null, 2) + '\n');
-    copyFileSync('/work/shared/data/openlimb/DATA-LICENSE', join(out, 'LICENSE'));
+    copyFileSync(join(openlimb, '../DATA-LICENSE'), join(out, 'LICENSE'));
     const bytes = truth.files.reduce((s, f) => s + statSync(join(out, f)).size, 0);
     const shown = args.map((a) => (a === stl ? '"$OPENLIMB/version-2025-04/Mean_Skin_Shape.stl"' : a)).join(' ');
     writeFileSync(join(out, 'README.md'), readme(sample, shown, bytes));

@@ -65,8 +65,9 @@ function estimates(name, report, truth) {
   const full = cam.photo_width / cam.working_width;
   const focalErr = cam.focal_px ? (100 * (cam.focal_px - cal.focal_px)) / cal.focal_px : NaN;
   const exifErr = (100 * (cal.focal_px_from_exif - cal.focal_px)) / cal.focal_px;
-  // Per-view angle errors, relative to view 0 and with the set's own
-  // direction (both are signed counter-clockwise in report and truth).
+  // Per-view angle errors, relative to view 0 (both are signed
+  // counter-clockwise in report and truth, so a clockwise set's are
+  // negative in both); the even steps go the set's own way.
   const sign = cal.direction === 'cw' ? -1 : 1;
   const trueAngles = cal.angles_deg ?? truth.photos?.map((p) => p.angle_deg) ?? [];
   const got = report.view_angles_deg ?? [];
@@ -76,8 +77,8 @@ function estimates(name, report, truth) {
     const wrap = (a) => ((((a + 180) % 360) + 360) % 360) - 180;
     const even = got.map((_, k) => sign * k * (360 / got.length));
     const rms = (xs) => Math.sqrt(xs.reduce((s, x) => s + x * x, 0) / xs.length);
-    angErr = rms(got.map((a, k) => wrap(a - sign * trueAngles[k])));
-    angBefore = rms(even.map((a, k) => wrap(a - sign * trueAngles[k])));
+    angErr = rms(got.map((a, k) => wrap(a - trueAngles[k])));
+    angBefore = rms(even.map((a, k) => wrap(a - trueAngles[k])));
   }
   void full;
   return [

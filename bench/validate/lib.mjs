@@ -9,7 +9,16 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), '../..');
-export const openlimb = '/work/shared/data/openlimb/version-2025-04';
+/**
+ * The OpenLimbTT shapes, looked for as testkit::openlimb does:
+ * $TOMOLIMB_OPENLIMB, ../shared/data/openlimb beside the repository (where CI
+ * puts the shared data), then the workplace's own copy.
+ */
+export const openlimb = (() => {
+  const candidates = [process.env.TOMOLIMB_OPENLIMB, join(root, '../shared/data/openlimb'), '/work/shared/data/openlimb'].filter(Boolean);
+  const found = candidates.find((d) => existsSync(join(d, 'version-2025-04')));
+  return join(found ?? candidates[candidates.length - 1], 'version-2025-04');
+})();
 const targetDir = process.env.CARGO_TARGET_DIR ? process.env.CARGO_TARGET_DIR : join(root, 'wasm-core/target');
 export const bins = {
   render: join(targetDir, 'release/tomolimb-render'),

@@ -11,6 +11,8 @@ import { join } from 'node:path';
 import { renderCached, runCli, compare, misses, clinicCalibration, levelsOf, bins, openlimb, root } from '../../bench/validate/lib.mjs';
 
 const haveData = existsSync(join(openlimb, 'Mean_Skin_Shape.stl'));
+// Under CI the shared data must be there: a missing prerequisite fails.
+const mustRun = process.env.CI === 'true';
 const cache = join(root, '.tomolimb-cache/validate-test');
 
 const CASE = {
@@ -21,8 +23,9 @@ const CASE = {
 
 let set: { dir: string; truth: any };
 
-describe.skipIf(!haveData)('validation subset (OpenLimbTT mean limb)', () => {
+describe.skipIf(!haveData && !mustRun)('validation subset (OpenLimbTT mean limb)', () => {
   beforeAll(() => {
+    if (!haveData) throw new Error(`${openlimb}/Mean_Skin_Shape.stl is missing: the OpenLimbTT shapes are needed (see ../shared/data/openlimb)`);
     if (!existsSync(bins.render)) throw new Error(`${bins.render} is missing: run npm test (it builds it)`);
     set = renderCached(CASE, { cache });
   });
@@ -58,4 +61,38 @@ describe.skipIf(!haveData)('validation subset (OpenLimbTT mean limb)', () => {
     expect(Math.abs(cmp.height)).toBeLessThan(5);
     expect(Math.abs(cmp.volume)).toBeLessThan(20);
   });
+});
+
+// The clinic table's first set (bench/validate/clinic.mjs): the mean limb on a
+// white turntable in front of a grey wall, the phone 4 degrees down and
+// rolled, barrel distortion, a hand-turned table, auto exposure; typed as a
+// clinic would (tape distance and height a few mm off, EXIF's focal length,
+// the turntable's diameter from the rig profile). Full size, as the table
+// renders it, so a run here is a row of that table.
+describe.skipIf(!haveData && !mustRun)('clinic subset (grey wall, turntable in view)', () => {
+  let clinic: { dir: string; truth: any };
+  let c: any;
+  beforeAll(async () => {
+    if (!haveData) throw new Error(`${openlimb}/Mean_Skin_Shape.stl is missing: the OpenLimbTT shapes are needed (see ../shared/data/openlimb)`);
+    if (!existsSync(bins.render)) throw new Error(`${bins.render} is missing: run npm test (it builds it)`);
+    // @ts-expect-error plain ES module without types
+    const { CLINIC_CASES, clinicRenderArgs } = await import('../../bench/validate/clinic-cases.mjs');
+    c = CLINIC_CASES.find((x: any) => x.name === 'clinic-grey-wall');
+    clinic = renderCached(c, { args: clinicRenderArgs(c) });
+  }, 600_000);
+
+  it('meets the hull targets, with the pose, the focal length and the lens from the turntable', async () => {
+    // @ts-expect-error plain ES module without types
+    const { clinicArgs } = await import('../../bench/validate/clinic.mjs');
+    const run = runCli(clinic.dir, join(cache, 'out-clinic'), clinicArgs(c, clinic, join(cache, 'rigs')));
+    expect(run.error).toBeUndefined();
+    const cam = run.report.camera;
+    expect(cam.pitch_source).toBe('from the turntable');
+    expect(cam.focal_source).toBe('from the turntable');
+    expect(Math.abs(cam.pitch_deg - clinic.truth.calibration.pitch_deg)).toBeLessThan(0.1);
+    expect(Math.abs(cam.focal_px / clinic.truth.calibration.focal_px - 1)).toBeLessThan(0.005);
+    expect(cam.k1).toBeLessThan(0);
+    const cmp = compare(run.report, clinic.truth);
+    expect(misses(cmp, run.report, clinic.truth)).toEqual([]);
+  }, 300_000);
 });

@@ -7,7 +7,7 @@ import { localCore } from './core.js';
 import { TomolimbError } from './errors.js';
 import { localRunner, type Runner, type TurntableData } from './operations.js';
 import { reportCsv } from './report.js';
-import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, Settings } from './types.js';
+import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, Settings, Thumbnail } from './types.js';
 
 
 export type Stage = 'read' | 'prepare' | 'reconstruct';
@@ -36,6 +36,39 @@ export interface Result extends Model {
   plan: DecodePlan;
   /** The background learned from the photos (unless a threshold was given). */
   background?: LearnedBackground;
+}
+
+/** Luma at or below which a frame's border is a dark cloth (as the core's background learner, DARK_LUMA). */
+const DARK_BORDER_LUMA = 45;
+/** The share of the frame's width and height that makes its border. */
+const BORDER = 0.06;
+
+/**
+ * Whether the photos' border is dark: a black cloth behind the model, where
+ * the first, grey pass is the segmentation. A model that looks the same from
+ * every side (a cylinder, a phantom) gives the learner nothing that moves, so
+ * learning from the photos cannot find it; on a dark cloth the grey pass can.
+ */
+export function darkBorder(thumbs: Thumbnail[]): boolean {
+  const lumas: number[] = [];
+  for (const t of thumbs) {
+    const bx = Math.max(1, Math.round(BORDER * t.width));
+    const by = Math.max(1, Math.round(BORDER * t.height));
+    for (let y = 0; y < t.height; y++) {
+      for (let x = 0; x < t.width; x++) {
+        if (x >= bx && x < t.width - bx && y >= by && y < t.height - by) continue;
+        const i = (y * t.width + x) * 3;
+        lumas.push(0.299 * t.data[i] + 0.587 * t.data[i + 1] + 0.114 * t.data[i + 2]);
+      }
+    }
+  }
+  if (!lumas.length) return false;
+  lumas.sort((a, b) => a - b);
+  // Half the border: a model cut by the frame (an error the grey pass
+  // names) can cover much of its sides. Only a failure of the learned
+  // background turns to the grey pass, so a dark wall taken for a cloth
+  // changes no more than which error is shown.
+  return lumas[Math.floor(lumas.length * 0.5)] <= DARK_BORDER_LUMA;
 }
 
 function checkAborted(signal?: AbortSignal) {
@@ -99,25 +132,45 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   // A threshold other than the default is the thesis's grey method: no learning.
   const learn = threshold === 'auto';
   let background: LearnedBackground | undefined;
-  if (learn) {
-    t = performance.now();
-    background = await (opts.model ?? here).call('learnBackground', { thumbs: first.map((f) => f.thumb), factor: first[0].thumb.factor, names: photos.map((p) => p.name) });
-    timings.learn_background = performance.now() - t;
-  }
-  if (!background || background.meta.dark) {
+  // On a dark cloth the grey pass stands when learning cannot: a model the
+  // same from every side is static, and the learner would take it for the
+  // background.
+  const dark = learn && darkBorder(first.map((f) => f.thumb));
+  const firstPass = () => {
     // The photos as the first pass segmented them; the first failure is the error.
     const failed = first.find((f) => !f.prepared);
     if (failed?.error) throw TomolimbError.fromWire(failed.error);
-    prepared = first.map((f) => f.prepared!);
+    return first.map((f) => f.prepared!);
+  };
+  if (learn) {
+    t = performance.now();
+    try {
+      background = await (opts.model ?? here).call('learnBackground', { thumbs: first.map((f) => f.thumb), factor: first[0].thumb.factor, names: photos.map((p) => p.name) });
+    } catch (e) {
+      if (!dark || opts.signal?.aborted) throw e;
+      background = undefined;
+    }
+    timings.learn_background = performance.now() - t;
+  }
+  if (!background || background.meta.dark) {
+    prepared = firstPass();
   } else {
     t = performance.now();
     const bg = background;
-    prepared = await lanes('prepare', async (i) =>
-      runner.call('prepareOn', { photo: await source(i), name: photos[i].name, plan, keepGrey: !!opts.keepGrey, background: bg, view: i }, photos[i].name),
-    );
+    try {
+      prepared = await lanes('prepare', async (i) =>
+        runner.call('prepareOn', { photo: await source(i), name: photos[i].name, plan, keepGrey: !!opts.keepGrey, background: bg, view: i }, photos[i].name),
+      );
+      timings.decode_segment_cpu += prepared.reduce((s, p) => s + p.ms.decode_segment, 0);
+      if (bg.edges) turntable = { edges: bg.edges, points: prepared.map((p) => p.discPoints ?? new Float64Array(0)) };
+    } catch (e) {
+      // Against a dark cloth where every photo's grey pass found the model,
+      // a background that lost it in some photo was learned wrong.
+      if (!dark || opts.signal?.aborted || !first.every((f) => f.prepared) || !(e instanceof TomolimbError) || e.kind !== 'input') throw e;
+      prepared = firstPass();
+      background = undefined;
+    }
     timings.segment_on_background = performance.now() - t;
-    timings.decode_segment_cpu += prepared.reduce((s, p) => s + p.ms.decode_segment, 0);
-    if (bg.edges) turntable = { edges: bg.edges, points: prepared.map((p) => p.discPoints ?? new Float64Array(0)) };
   }
   checkAborted(opts.signal);
 
