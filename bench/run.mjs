@@ -87,12 +87,12 @@ async function fbpRun() {
   const lib = await import(pathToFileURL(join(root, 'build/lib/index.js')).href);
   const core = await lib.loadWasm();
   const { SLICES, N, sinos, thetas } = thesisStack();
-  core.iradonStack(sinos.subarray(0, N * thetas.length), 1, N, thetas, 'ramp'); // warm up
+  core.iradonStack(sinos.subarray(0, N * thetas.length), 1, N, thetas, 'ramp', 'linear', true, 0); // warm up
   const times = [];
   let out;
   for (let i = 0; i < 3; i++) {
     const t0 = performance.now();
-    out = core.iradonStack(sinos, SLICES, N, thetas, 'ramp');
+    out = core.iradonStack(sinos, SLICES, N, thetas, 'ramp', 'linear', true, 0);
     times.push(performance.now() - t0);
   }
   const best1 = Math.min(...times);

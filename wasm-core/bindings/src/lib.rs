@@ -12,7 +12,7 @@ use recon::decode::{self, DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::grid::Grey;
 use recon::pipeline;
-use recon::radon::{self, Filter, Interpolation, IradonOptions};
+use recon::radon::{self, Filter, Interpolation, IradonOptions, PlanCache, PlanKey};
 use recon::segment::background::{BackgroundMeta, BackgroundModel};
 use recon::segment::{self, ThresholdMode};
 use recon::settings::{RawSettings, Settings};
@@ -20,6 +20,7 @@ use recon::silhouette::{self, Silhouette, SilhouetteMeta};
 use recon::ReconError;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
+use std::cell::RefCell;
 use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
@@ -493,7 +494,30 @@ pub fn radon(image: &[f64], size: usize, thetas_deg: &[f64], circle: bool) -> Re
     radon::radon(image, size, thetas_deg, circle).map(|(s, _)| s).map_err(fail)
 }
 
+fn iradon_options(
+    filter: &str,
+    interpolation: &str,
+    circle: bool,
+    output_size: usize,
+) -> Result<IradonOptions, JsValue> {
+    Ok(IradonOptions {
+        filter: Filter::parse(filter).map_err(fail)?,
+        interpolation: Interpolation::parse(interpolation).map_err(fail)?,
+        circle,
+        output_size: (output_size > 0).then_some(output_size),
+    })
+}
+
+// Plans prepared by their parameters and kept between calls: a library
+// caller's loop over slices pays for the filter, the FFT plans and the
+// tables once. A few of each, within a memory budget.
+thread_local! {
+    static IRADON_PLANS: RefCell<PlanCache<radon::IradonPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
+    static STACK_PLANS: RefCell<PlanCache<radon::FbpPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
+}
+
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
+/// Bit for bit the reference implementation (recon::radon::iradon).
 #[wasm_bindgen]
 pub fn iradon(
     sinogram: &[f64],
@@ -505,43 +529,73 @@ pub fn iradon(
     output_size: usize,
 ) -> Result<Vec<f64>, JsValue> {
     thetas_ok(thetas_deg)?;
-    let opts = IradonOptions {
-        filter: Filter::parse(filter).map_err(fail)?,
-        interpolation: Interpolation::parse(interpolation).map_err(fail)?,
-        circle,
-        output_size: (output_size > 0).then_some(output_size),
-    };
-    radon::iradon(sinogram, n_det, thetas_deg, &opts).map(|(img, _)| img).map_err(fail)
+    let opts = iradon_options(filter, interpolation, circle, output_size)?;
+    IRADON_PLANS.with_borrow_mut(|cache| {
+        let plan = cache
+            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::IradonPlan::new(n_det, thetas_deg, &opts))
+            .map_err(fail)?;
+        let o = plan.output_size();
+        let mut out = vec![0.0; o * o];
+        plan.reconstruct(sinogram, &mut out).map_err(fail)?;
+        Ok(out)
+    })
 }
 
 /// A stack of slices with one geometry (the thesis's 232 rows): sinograms
 /// n_slices x n_det x n_angles in, slices n_slices x size x size out, one
-/// filter and FFT plan for all. f32, like the reconstruction itself.
+/// filter and FFT plan for all (kept for the next call). f32, like the
+/// reconstruction itself: equal to `iradon` to f32 precision.
 #[wasm_bindgen(js_name = iradonStack)]
+#[allow(clippy::too_many_arguments)]
 pub fn iradon_stack(
     sinograms: &[f32],
     n_slices: usize,
     n_det: usize,
     thetas_deg: &[f64],
     filter: &str,
+    interpolation: &str,
+    circle: bool,
+    output_size: usize,
 ) -> Result<Vec<f32>, JsValue> {
     thetas_ok(thetas_deg)?;
-    let per = n_det.saturating_mul(thetas_deg.len());
-    if n_slices.checked_mul(per) != Some(sinograms.len()) {
-        return Err(fail(ReconError::parameter(
-            "sinograms",
-            format!("{} values do not make {n_slices} sinograms of {n_det} x {}", sinograms.len(), thetas_deg.len()),
-        )));
-    }
-    let opts = IradonOptions { filter: Filter::parse(filter).map_err(fail)?, ..IradonOptions::default() };
-    let mut plan = radon::FbpPlan::new(n_det, thetas_deg, &opts).map_err(fail)?;
-    let o = plan.output_size();
-    let mut out = vec![0f32; n_slices * o * o];
-    for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
-        plan.reconstruct(sino, slice).map_err(fail)?;
-    }
-    Ok(out)
+    let opts = iradon_options(filter, interpolation, circle, output_size)?;
+    STACK_PLANS.with_borrow_mut(|cache| {
+        // The plan first: it refuses an empty detector or no angles.
+        let plan = cache
+            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::FbpPlan::new(n_det, thetas_deg, &opts))
+            .map_err(fail)?;
+        let per = n_det * thetas_deg.len();
+        if n_slices.checked_mul(per) != Some(sinograms.len()) {
+            return Err(fail(ReconError::parameter(
+                "sinograms",
+                format!(
+                    "{} values do not make {n_slices} sinograms of {n_det} x {}",
+                    sinograms.len(),
+                    thetas_deg.len()
+                ),
+            )));
+        }
+        let o = plan.output_size();
+        let total = n_slices.checked_mul(o * o).filter(|&t| t <= MAX_STACK_VALUES).ok_or_else(|| {
+            fail(ReconError::parameter(
+                "sinograms",
+                format!(
+                    "{n_slices} slices of {o} x {o} are more than the {} million values one call may return",
+                    MAX_STACK_VALUES / 1_000_000
+                ),
+            ))
+        })?;
+        let mut out = vec![0f32; total];
+        for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
+            plan.reconstruct(sino, slice).map_err(fail)?;
+        }
+        Ok(out)
+    })
 }
+
+/// Values one iradonStack call may return (256 MB of f32): more is split
+/// into several calls (the library's iradonStack does, over its workers).
+const MAX_STACK_VALUES: usize = 64_000_000;
 
 /// scikit-image's threshold_otsu on 8-bit grey values.
 #[wasm_bindgen(js_name = otsuThreshold)]

@@ -15,11 +15,15 @@
 //! Node 20. The back-projection (about 311 million interpolations) is the
 //! cost; the FFTs are about 4% of it.
 
+mod cache;
+mod exact;
 mod filter;
 mod forward;
 mod iradon;
 mod plan;
 
+pub use cache::{PlanBytes, PlanCache, PlanKey};
+pub use exact::IradonPlan;
 pub use filter::fourier_filter;
 pub use forward::radon;
 pub use iradon::iradon;

@@ -458,3 +458,10 @@ fn mirror_only(mirror: &mut [f32], t0: f32, cos: f32, mirror_lines: &[[f32; 2]],
         jf += 1.0;
     }
 }
+
+impl super::cache::PlanBytes for FbpPlan {
+    fn bytes(&self) -> usize {
+        4 * (self.filter.capacity() + self.filtered.capacity() + self.columns.capacity())
+            + 8 * (self.scratch.capacity() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
+    }
+}
