@@ -107,6 +107,9 @@ Object.assign(globalThis, {
       return builder.last?.settings ?? null;
     },
     crashWorker: () => cores.photos.crash(),
+    get busyWorkers() {
+      return builder.busyWorkers;
+    },
     version: __APP_VERSION__,
   },
 });

@@ -259,6 +259,40 @@ await test('errors appear next to their cause, photos and settings are kept, and
   check(r.state === 'done', `rerun: ${r.text}`);
 });
 
+await test('a damaged photo ends the run: the error stays, the workers stop, the photo is marked, and a fixed set builds', async () => {
+  // The sample with view_011.jpg cut in half (its headers intact, so it fails while decoding, among the others).
+  const dir = mkdtempSync(join(tmpdir(), 'tomolimb-damaged-'));
+  const files = photoFiles.map((f) => {
+    const name = f.split('/').pop();
+    const bytes = readFileSync(f);
+    writeFileSync(join(dir, name), name === 'view_011.jpg' ? bytes.subarray(0, bytes.length >> 1) : bytes);
+    return join(dir, name);
+  });
+  await page.setInputFiles('[data-testid=photos]', files);
+  await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, files.length);
+  await fillCalibration(page);
+  const r = await buildAndWait(page, 60_000);
+  check(r.state === 'error', `expected an error, got ${r.state}: ${r.text}`);
+  check(/^view_011\.jpg: .*(truncated|damaged)/.test(r.text), `status: ${r.text}`);
+  check((await page.evaluate(() => window.tomolimb.busyWorkers)) === 0, 'workers still busy after the error');
+  const bar = await page.evaluate(() => document.getElementById('p-prepare').value);
+  // Longer than the remaining photos would take: nothing from the ended run arrives.
+  await page.waitForTimeout(4000);
+  const later = { state: await page.getAttribute('[data-testid=status]', 'data-state'), text: await page.textContent('[data-testid=status]') };
+  check(later.state === 'error' && later.text === r.text, `the status changed after the error: ${later.state}: ${later.text}`);
+  check((await page.evaluate(() => document.getElementById('p-prepare').value)) === bar, 'progress moved after the error');
+  const marked = await page.$$eval('#photo-list li', (els) => els.filter((e) => /truncated|damaged/.test(e.textContent)).map((e) => e.querySelector('.pname')?.textContent ?? ''));
+  check(marked.length === 1 && /view_011\.jpg/.test(marked[0]), `photos marked: ${JSON.stringify(marked)}`);
+  check(!(await page.isDisabled('[data-testid=reconstruct]')), 'Build is available again');
+  // Fixed without reloading: the good photo in its place, build again.
+  await page.setInputFiles('[data-testid=photos]', photoFiles);
+  await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length);
+  await fillCalibration(page);
+  const again = await buildAndWait(page);
+  check(again.state === 'done', `after fixing the photo: ${again.text}`);
+  rmSync(dir, { recursive: true, force: true });
+});
+
 await test('HEIC photos get a plain message', async () => {
   const heic = join(served, 'IMG_0001.HEIC');
   writeFileSync(heic, Buffer.from('not really a heic'));

@@ -71,15 +71,24 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   t = performance.now();
   const runner = opts.photos ?? here;
   const threshold = settings.threshold ?? 'auto';
+  // The first failure ends the stage: no lane takes another photo or
+  // reports progress after it (the caller stops the work in flight).
   const lanes = async <T>(stage: Stage, work: (i: number) => Promise<T>): Promise<T[]> => {
     const out: T[] = new Array(photos.length);
     let next = 0;
     let done = 0;
+    let failed = false;
     const lane = async () => {
-      while (next < photos.length) {
+      while (next < photos.length && !failed) {
         const i = next++;
         checkAborted(opts.signal);
-        out[i] = await work(i);
+        try {
+          out[i] = await work(i);
+        } catch (e) {
+          failed = true;
+          throw e;
+        }
+        if (failed || opts.signal?.aborted) return;
         done++;
         progress({ stage, done, total: photos.length });
       }

@@ -128,6 +128,8 @@ export class BuildController {
         keepGrey: false,
         signal: abort.signal,
         onProgress: (pr) => {
+          // Nothing from a run that has ended (an error, a cancel) reaches the page.
+          if (abort.signal.aborted || this.abort !== abort) return;
           const now = performance.now();
           started[pr.stage] ??= now;
           const bar = $<HTMLProgressElement>(`p-${pr.stage}`);
@@ -153,6 +155,8 @@ export class BuildController {
       step('inspector', () => this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid, result.overlays, settings));
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
+      // The first error ends the run: the work still in the workers is stopped.
+      this.stop(abort);
       if (err.kind === 'cancelled') setStatus('cancelled', CANCELLED);
       else {
         const place = this.p.form.place(err);
@@ -167,11 +171,24 @@ export class BuildController {
     }
   }
 
-  /** Stop at once: terminating the workers is the only way to stop a running WebAssembly call. */
+  /** Stop at once. */
   cancel() {
-    if (!this.abort) return;
-    this.abort.abort();
-    this.p.cores.photos.cancelAll();
-    this.p.cores.model.terminate();
+    if (this.abort) this.stop(this.abort);
+  }
+
+  /** Ends a run: terminating the workers is the only way to stop a running WebAssembly call. */
+  private stop(abort: AbortController) {
+    if (abort.signal.aborted) return;
+    abort.abort();
+    const { photos, model } = this.p.cores;
+    photos.cancelAll();
+    // The model worker keeps the last model for its slices: stopped only when working.
+    if (model.busy) model.terminate();
+  }
+
+  /** Workers with work in hand (tests: none once a run has ended). */
+  get busyWorkers(): number {
+    const { photos, model } = this.p.cores;
+    return photos.bridges.filter((b) => b.busy).length + (model.busy ? 1 : 0);
   }
 }
