@@ -2,9 +2,9 @@
 // `npm run bench`: figures, not pass/fail.
 //  1. The command line on 36 photos of 12 megapixels (the OpenLimbTT mean
 //     limb rendered by tomolimb-render): per-stage times, total, peak memory.
-//  2. The thesis-size FBP stack (232 slices, 309 detectors, 36 views over
-//     360 degrees) in tomolimb's WebAssembly core, next to scikit-image's
-//     iradon on the same stack in the same run when Python has scikit-image.
+//  2. The library's iradon, iradonStack and radon on the thesis-size stack
+//     (232 slices, 309 detectors, 36 views over 360 degrees), next to
+//     scikit-image's on the same data in the same run when Python has it.
 //  3. The browser run (bench/browser.mjs) when it exists.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
@@ -83,51 +83,74 @@ function thesisStack() {
   return { SLICES, N, VIEWS, sinos, thetas: Float64Array.from({ length: VIEWS }, (_, k) => (k * 360) / VIEWS) };
 }
 
+// The same off-axis discs as bench/skimage_fbp.py, for radon.
+function thesisDiscs(SLICES, N) {
+  const c = Math.floor(N / 2);
+  return Array.from({ length: SLICES }, (_, z) => {
+    const r = 40 + 60 * (z / SLICES);
+    const img = new Float64Array(N * N);
+    for (let i = 0; i < N; i++) for (let j = 0; j < N; j++) img[i * N + j] = (j - c - 18) ** 2 + (i - c + 11) ** 2 <= r * r ? 1 : 0;
+    return img;
+  });
+}
+
+const best = async (runs, f) => {
+  let b = Infinity;
+  for (let i = 0; i < runs; i++) {
+    const t0 = performance.now();
+    await f();
+    b = Math.min(b, performance.now() - t0);
+  }
+  return b;
+};
+
+// The library as a user calls it (import from 'tomolimb'), next to
+// scikit-image in the same run: iradon and radon one call per slice on one
+// thread, and iradonStack on one thread and spread over two workers.
 async function fbpRun() {
   const lib = await import(pathToFileURL(join(root, 'build/lib/index.js')).href);
-  const core = await lib.loadWasm();
-  const { SLICES, N, sinos, thetas } = thesisStack();
-  core.iradonStack(sinos.subarray(0, N * thetas.length), 1, N, thetas, 'ramp', 'linear', true, 0); // warm up
-  const times = [];
-  let out;
-  for (let i = 0; i < 3; i++) {
-    const t0 = performance.now();
-    out = core.iradonStack(sinos, SLICES, N, thetas, 'ramp', 'linear', true, 0);
-    times.push(performance.now() - t0);
-  }
-  const best1 = Math.min(...times);
-  // The app and the command line split slices over plain workers: two here.
-  const { Worker } = await import('node:worker_threads');
-  const workers = [0, 1].map(() => new Worker(join(root, 'bench/fbp-worker.mjs'), { workerData: { lib: join(root, 'build/lib/index.js') } }));
-  const per = N * thetas.length;
-  const half = Math.ceil(SLICES / 2);
-  const runSplit = () => {
-    const t0 = performance.now();
-    return Promise.all(workers.map((w, i) => new Promise((resolve) => {
-      const from = i * half, to = Math.min(SLICES, from + half);
-      w.once('message', resolve);
-      w.postMessage({ sinos: sinos.slice(from * per, to * per), slices: to - from, n: N, thetas });
-    }))).then(() => performance.now() - t0);
-  };
-  await runSplit(); // warm up
-  const split = [];
-  for (let i = 0; i < 3; i++) split.push(await runSplit());
-  await Promise.all(workers.map((w) => w.terminate()));
-  const best = Math.min(...split);
-  console.log('\n2. Thesis-size FBP stack: 232 slices x 309 detectors x 36 views over 360 degrees (ramp, linear, circle)');
-  console.log(`   tomolimb, WebAssembly, one thread (best of 3)     ${fmt(best1)}`);
-  console.log(`   tomolimb, WebAssembly, two workers (best of 3)    ${fmt(best)}`);
+  const { SLICES, N, VIEWS, sinos, thetas } = thesisStack();
+  const per = N * VIEWS;
+  const sinos64 = Array.from({ length: SLICES }, (_, z) => Float64Array.from(sinos.subarray(z * per, (z + 1) * per)));
+  const discs = thesisDiscs(SLICES, N);
+  const c = Math.floor(N / 2);
   let checksum = 0;
-  for (let i = 0; i < out.length; i++) checksum += out[i];
+  let radonChecksum = 0;
+  await lib.iradon(sinos64[0], N, thetas); // loads the core
+  const perCall = await best(2, async () => {
+    checksum = 0;
+    for (const s of sinos64) checksum += (await lib.iradon(s, N, thetas))[c * N + c];
+  });
+  const radonCalls = await best(2, async () => {
+    radonChecksum = 0;
+    for (const img of discs) for (const v of await lib.radon(img, N, thetas)) radonChecksum += v;
+  });
+  let out;
+  const stack1 = await best(3, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 0 })));
+  await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 }); // starts the two workers
+  const stack2 = await best(3, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 })));
+  lib.closeWorkers();
+  let stackChecksum = 0;
+  for (let z = 0; z < SLICES; z++) stackChecksum += out[z * N * N + c * N + c];
+  console.log(`\n2. The library on the thesis-size stack: ${SLICES} slices x ${N} detectors x ${VIEWS} views over 360 degrees (ramp, linear, circle), Node ${process.versions.node}`);
   const py = spawnSync('python3', [join(root, 'bench/skimage_fbp.py')], { encoding: 'utf8' });
-  if (py.status === 0) {
-    const sk = JSON.parse(py.stdout.trim().split('\n').pop());
-    console.log(`   scikit-image ${sk.skimage ?? ''} iradon loop (same run)        ${fmt(sk.seconds * 1000)}`);
-    console.log(`   speed-up ${(sk.seconds * 1000 / best1).toFixed(1)}x on one thread, ${(sk.seconds * 1000 / best).toFixed(1)}x with two workers (target 20x)`);
-  } else {
-    console.log('   scikit-image not available (pip install scikit-image to compare)');
+  const sk = py.status === 0 ? JSON.parse(py.stdout.trim().split('\n').pop()) : null;
+  const rows = [
+    ['iradon, one call per slice, one thread', perCall, sk?.seconds, 20],
+    ['iradonStack, one thread', stack1, sk?.seconds, null],
+    ['iradonStack, two workers', stack2, sk?.seconds, 40],
+    ['radon, one call per slice, one thread', radonCalls, sk?.radon_seconds, null],
+  ];
+  console.log(`   ${''.padEnd(42)} tomolimb   scikit-image ${sk?.skimage ?? ''}  speed-up`);
+  for (const [name, ms, skSec, target] of rows) {
+    const vs = skSec ? `${fmt(skSec * 1000).padStart(9)}   ${(skSec * 1000 / ms).toFixed(1).padStart(6)}x` : '        -';
+    const goal = skSec && target ? `  (target ${target}x: ${skSec * 1000 / ms >= target ? 'met' : `MISSED, ${(ms / (skSec * 1000 / target)).toFixed(1)}x too slow`})` : '';
+    console.log(`   ${name.padEnd(42)} ${fmt(ms).padStart(8)} ${vs}${goal}`);
   }
-  console.log(`   checksum of the stack ${(checksum / out.length).toExponential(6)}`);
+  console.log(`   per call: iradon ${(perCall / SLICES).toFixed(1)} ms, radon ${(radonCalls / SLICES).toFixed(1)} ms${sk ? ` (scikit-image ${(sk.seconds * 1000 / SLICES).toFixed(1)} ms, ${(sk.radon_seconds * 1000 / SLICES).toFixed(1)} ms)` : ''}`);
+  if (!sk) console.log('   scikit-image not available (pip install scikit-image to compare)');
+  // The same values as scikit-image: the centre pixel summed over the slices, and the sinograms' sum.
+  console.log(`   check: iradon centre sum ${checksum.toFixed(6)}${sk ? ` (scikit-image ${sk.checksum})` : ''}, iradonStack ${stackChecksum.toFixed(4)}, radon sum ${radonChecksum.toFixed(3)}${sk ? ` (scikit-image ${sk.radon_checksum})` : ''}`);
 }
 
 try {

@@ -1,13 +1,15 @@
 """Times scikit-image's iradon on the thesis stack: 232 binary sinograms of
 309 detectors x 36 views over 360 degrees (ramp, linear, circle=True), the
-same synthetic off-axis cylinder as wasm-core/recon/examples/fbp_stack.rs.
-Prints JSON on stdout: {"seconds": ..., ...}."""
+same synthetic off-axis cylinder as wasm-core/recon/examples/fbp_stack.rs,
+one call per slice; and its radon, one call per slice, on 232 off-axis
+discs of 309 x 309 (bench/run.mjs makes the same ones).
+Prints JSON on stdout: {"seconds": ..., "radon_seconds": ..., ...}."""
 import json
 import time
 
 import numpy as np
 import skimage
-from skimage.transform import iradon
+from skimage.transform import iradon, radon
 
 SLICES, N_DET, VIEWS = 232, 309, 36
 
@@ -21,6 +23,13 @@ def sinogram(z):
     return (np.abs(d - p[None, :]) <= r).astype(np.float64)
 
 
+def disc(z):
+    r = 40.0 + 60.0 * (z / SLICES)
+    c = N_DET // 2
+    i, j = np.mgrid[0:N_DET, 0:N_DET]
+    return (((j - c - 18.0) ** 2 + (i - c + 11.0) ** 2) <= r * r).astype(np.float64)
+
+
 def main():
     theta = np.arange(VIEWS) * 360.0 / VIEWS
     sinos = [sinogram(z) for z in range(SLICES)]
@@ -30,8 +39,15 @@ def main():
         rec = iradon(s, theta=theta, filter_name="ramp", interpolation="linear", circle=True)
         checksum += rec[N_DET // 2, N_DET // 2]
     seconds = time.perf_counter() - start
+    images = [disc(z) for z in range(SLICES)]
+    start = time.perf_counter()
+    radon_checksum = 0.0
+    for img in images:
+        radon_checksum += radon(img, theta=theta, circle=True).sum()
+    radon_seconds = time.perf_counter() - start
     print(json.dumps({"seconds": round(seconds, 3), "slices": SLICES, "n_det": N_DET,
                       "views": VIEWS, "checksum": round(checksum, 6),
+                      "radon_seconds": round(radon_seconds, 3), "radon_checksum": round(radon_checksum, 3),
                       "skimage": skimage.__version__}))
 
 

@@ -12,6 +12,7 @@ const wasm = join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm');
 const common = { bundle: true, format: 'esm', target: 'es2022', sourcemap: true, logLevel: 'warning' };
 
 await build({ ...common, entryPoints: [join(root, 'web/core/index.ts')], outfile: join(root, 'build/lib/index.js'), platform: 'neutral', external: ['node:*'] });
+await build({ ...common, entryPoints: [join(root, 'web/core/lib-worker.ts')], outfile: join(root, 'build/lib/worker.js'), platform: 'neutral', external: ['node:*'] });
 await build({ ...common, entryPoints: [join(root, 'cli/main.ts')], outfile: join(root, 'build/cli/main.js'), platform: 'node' });
 await build({ ...common, entryPoints: [join(root, 'cli/core-worker.ts')], outfile: join(root, 'build/cli/core-worker.js'), platform: 'node' });
 for (const dir of ['build/lib', 'build/cli']) {

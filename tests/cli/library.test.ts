@@ -5,7 +5,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { radon, iradon, otsuThreshold, TomolimbError } from '../../build/lib/index.js';
+import { radon, iradon, iradonStack, closeWorkers, otsuThreshold, TomolimbError } from '../../build/lib/index.js';
 
 const dir = join(import.meta.dirname, '../fixtures/skimage');
 const load = (name: string) => {
@@ -54,6 +54,40 @@ describe('library: radon and iradon match scikit-image', () => {
     const err = await iradon(load(c.input), Number(c.n_det), load(c.theta), { interpolation: 'quintic' as 'cubic' }).catch((e) => e);
     expect(err).toBeInstanceOf(TomolimbError);
     expect(String(err.message)).toMatch(/interpolation.*quintic.*linear, nearest or cubic/);
+  });
+
+  it('iradon gives the same bits on a repeated call and after other geometries', async () => {
+    const c = cases.find((c) => c.kind === 'iradon' && c.filter === 'ramp' && c.interpolation === 'linear')!;
+    const call = () => iradon(load(c.input), Number(c.n_det), load(c.theta), { circle: c.circle === '1' });
+    const a = await call();
+    for (const o of cases.filter((o) => o.kind === 'iradon').slice(0, 5)) await iradon(load(o.input), Number(o.n_det), load(o.theta), { filter: o.filter as 'ramp', interpolation: o.interpolation as 'linear' });
+    expect(Buffer.from((await call()).buffer).equals(Buffer.from(a.buffer))).toBe(true);
+  });
+
+  it('iradonStack equals iradon per slice to f32 precision, the same on workers as in this thread', async () => {
+    const c = cases.find((c) => c.kind === 'iradon' && c.filter === 'ramp' && c.interpolation === 'linear' && c.circle === '1')!;
+    const sino = load(c.input);
+    const theta = load(c.theta);
+    const nDet = Number(c.n_det);
+    const slices = 7;
+    // Slice z is the case's sinogram scaled by z + 1.
+    const stack = new Float32Array(slices * sino.length);
+    for (let z = 0; z < slices; z++) for (let i = 0; i < sino.length; i++) stack[z * sino.length + i] = sino[i] * (z + 1);
+    const here = await iradonStack(stack, slices, nDet, theta, { workers: 0 });
+    const spread = await iradonStack(stack, slices, nDet, theta, { workers: 2 });
+    expect(Buffer.from(spread.buffer).equals(Buffer.from(here.buffer))).toBe(true);
+    const one = await iradon(sino, nDet, theta);
+    expect(here.length).toBe(slices * one.length);
+    for (let z = 0; z < slices; z++) {
+      const want = one.map((v) => v * (z + 1));
+      expect(relErr(here.subarray(z * one.length, (z + 1) * one.length), want)).toBeLessThan(1e-5);
+    }
+    const bad = await iradonStack(stack.subarray(1), slices, nDet, theta, { workers: 2 }).catch((e) => e);
+    expect(bad).toBeInstanceOf(TomolimbError);
+    expect(String(bad.message)).toMatch(/values do not make 7 sinograms/);
+    const badFilter = await iradonStack(stack, slices, nDet, theta, { workers: 2, filter: 'sharp' as 'ramp' }).catch((e) => e);
+    expect(String(badFilter.message)).toMatch(/unknown filter "sharp"/);
+    closeWorkers();
   });
 
   // tests/fixtures/segment/otsu_cases.txt: "name threshold hist c0 .. c255"

@@ -489,6 +489,35 @@ await test('dist/tomolimb.html opened from file:// reconstructs the sample', asy
   await ctx.close();
 });
 
+await test('the library in the browser: iradonStack spread over two module Workers equals the page-thread result', async () => {
+  // build/lib served beside the app, on a page of its own (a fresh context: no service worker).
+  cpSync(join(root, 'build/lib'), join(served, 'lib'), { recursive: true });
+  writeFileSync(join(served, 'lib/blank.html'), '<!doctype html><link rel="icon" href="data:,"><title>library</title>');
+  const ctx = await browser.newContext();
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  try {
+    await p.goto(`${url}lib/blank.html`);
+    const r = await p.evaluate(async () => {
+      const lib = await import('./index.js');
+      const n = 64, views = 36, slices = 6;
+      const thetas = Float64Array.from({ length: views }, (_, k) => k * 10);
+      const sinos = new Float32Array(slices * n * views);
+      for (let z = 0; z < slices; z++) for (let d = 0; d < n; d++) for (let k = 0; k < views; k++) sinos[(z * n + d) * views + k] = Math.abs(d - 32 - 5 * Math.cos(k)) <= 10 + z ? 1 : 0;
+      const here = await lib.iradonStack(sinos, slices, n, thetas, { workers: 0 });
+      const spread = await lib.iradonStack(sinos, slices, n, thetas, { workers: 2 });
+      lib.closeWorkers();
+      let same = here.length === spread.length;
+      for (let i = 0; same && i < here.length; i++) same = here[i] === spread[i];
+      return { same, length: here.length, sum: here.reduce((a, b) => a + b, 0) };
+    });
+    check(r.same && r.length === 6 * 64 * 64 && r.sum > 0, `results: ${JSON.stringify(r)}`);
+  } finally {
+    await ctx.close();
+  }
+});
+
 await test('no request went to any other origin', async () => {
   check(foreign.length === 0, `${foreign.length} requests to other origins: ${foreign.slice(0, 5).join(', ')}`);
 });

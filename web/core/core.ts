@@ -142,6 +142,9 @@ export function createCore(b: Bindings): CoreOps {
       }
     },
 
+    iradonStack: ({ sinograms, nSlices, nDetectors, thetas, filter, interpolation, circle, outputSize }) =>
+      guard(() => b.iradonStack(sinograms, nSlices, nDetectors, thetas, filter, interpolation, circle, outputSize)),
+
     segment: ({ grey, width, height, name, threshold }) =>
       guard(() => {
         const s = b.segmentGrey(grey, width, height, name, threshold);

@@ -14,6 +14,7 @@ export type { CoreOps, OpName, OpArgs, OpResult, Runner } from './operations.js'
 export { reportCsv, summaryLine } from './report.js';
 export { naturalSort, naturalCompare, looksLikePhoto } from './order.js';
 export type * from './types.js';
+export { iradonStack, closeWorkers, type IradonStackOptions } from './stack.js';
 
 type NumArray = ArrayLike<number>;
 const f64 = (a: NumArray) => (a instanceof Float64Array ? a : Float64Array.from(a));

@@ -62,6 +62,19 @@ export interface ReconstructArgs {
   keep?: boolean;
 }
 
+export interface IradonStackArgs {
+  /** nSlices sinograms of nDetectors x thetas.length, one after the other. */
+  sinograms: Float32Array;
+  nSlices: number;
+  nDetectors: number;
+  thetas: Float64Array;
+  filter: string;
+  interpolation: string;
+  circle: boolean;
+  /** 0: scikit-image's default. */
+  outputSize: number;
+}
+
 export interface CoreOps {
   /** The settings and (when given) the photo count, before any photo is read. */
   check(a: { settings: Settings; photoCount?: number }): void;
@@ -83,6 +96,8 @@ export interface CoreOps {
   reconstruct(a: ReconstructArgs): Model;
   /** Horizontal slice `iy` of the kept reconstruction's field (nx x nz). */
   slice(a: { iy: number }): Float32Array;
+  /** Filtered back-projection of a stack of sinograms with one geometry (f32). */
+  iradonStack(a: IradonStackArgs): Float32Array;
 }
 
 export type OpName = keyof CoreOps;
@@ -123,6 +138,7 @@ export const OPERATIONS: { [K in OpName]: Moves<K> } = {
     result: (r) => [buffer(r.stl), buffer(r.positions), buffer(r.indices), buffer(r.normals)],
   },
   slice: { result: (r) => [buffer(r)] },
+  iradonStack: { args: (a) => [buffer(a.sinograms)], result: (r) => [buffer(r)] },
 };
 
 /** Runs operations somewhere: in this realm, or in a worker or a pool of them. */

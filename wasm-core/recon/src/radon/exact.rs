@@ -246,11 +246,16 @@ fn accumulate<const N: usize>(
         let mut sum = *acc;
         for q in 0..N {
             let t = ypr * c[q] - xs[q];
-            let k0 = t.floor();
+            // floor(t) without a call to floor (a library call on baseline
+            // x86-64): truncate, one down for negatives with a fraction.
+            // t is within the projection, far inside i32, so both are exact.
+            let mut ki = t as i32;
+            ki -= ((ki as f64) > t) as i32;
+            let k0 = ki as f64;
             let l = tables[q];
             // In range by construction; the clamp only keeps a bug from
             // becoming an out-of-bounds read.
-            let k = ((k0 as isize + half) as usize).min(l.len() - 1);
+            let k = ((ki as isize + half) as usize).min(l.len() - 1);
             let [v, d] = l[k];
             sum += d * (t - k0) + v;
         }
