@@ -293,6 +293,29 @@ await test('a damaged photo ends the run: the error stays, the workers stop, the
   rmSync(dir, { recursive: true, force: true });
 });
 
+await test('the thesis method: the sample builds, the 3D view gets at most 500,000 triangles (the STL all of them), the circumferences are explained', async () => {
+  await page.evaluate(() => (document.getElementById('method').closest('details').open = true));
+  await page.selectOption('#method', 'fbp');
+  try {
+    const r = await buildAndWait(page);
+    check(r.state === 'done', `fbp: ${r.text}`);
+    const rep = await page.evaluate(() => window.tomolimb.report);
+    check(rep.method === 'fbp', `method ${rep.method}`);
+    const model = await page.textContent('#summary');
+    const shown = /lighter copy of ([\d,]+)/.exec(model);
+    if (rep.mesh.triangles > 500_000) check(shown && Number(shown[1].replace(/,/g, '')) <= 500_000, `the view's mesh: ${model}`);
+    const stl = await download(page, 'download-stl');
+    check(new DataView(stl.buffer, stl.byteOffset).getUint32(80, true) === rep.mesh.triangles, 'the STL has every triangle of the model');
+    check(await page.isVisible('#levels-note'), 'the circumference note is shown');
+    check(/ragged/.test(await page.textContent('#levels-note')), 'the note explains the ragged outline');
+    console.log(`       fbp build ${((r.t1 - r.t0) / 1000).toFixed(2)} s, model ${rep.mesh.triangles.toLocaleString('en')} triangles, view ${shown ? shown[1] : 'the model'}`);
+  } finally {
+    await page.selectOption('#method', 'hull');
+  }
+  const back = await buildAndWait(page);
+  check(back.state === 'done' && !(await page.isVisible('#levels-note')), 'the default method shows no note');
+});
+
 await test('HEIC photos get a plain message', async () => {
   const heic = join(served, 'IMG_0001.HEIC');
   writeFileSync(heic, Buffer.from('not really a heic'));

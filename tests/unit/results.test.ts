@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { circumferencePlot, levelRows, niceTicks, reportCsvText, reportJson } from '../../web/app/results.js';
+import { circumferenceNote, circumferencePlot, levelRows, modelText, niceTicks, reportCsvText, reportJson } from '../../web/app/results.js';
 import { reportCsv } from '../../web/core/report.js';
 import type { Report } from '../../web/core/types.js';
 
@@ -58,6 +58,20 @@ describe('results', () => {
     }
     expect(p.points[0].y).toBeGreaterThan(p.points[2].y); // 20 mm is below 240 mm
     expect(p.path.startsWith('M')).toBe(true);
+  });
+
+  it("the thesis method's circumferences are explained; the default method's need no note", () => {
+    expect(circumferenceNote(report)).toBeNull();
+    const note = circumferenceNote({ ...report, method: 'fbp' } as Report);
+    expect(note).toMatch(/ragged/);
+    expect(note).toMatch(/longer than a tape/);
+  });
+
+  it('the model line says when the 3D view draws a lighter copy', () => {
+    const big = { ...report, mesh: { vertices: 3_600_000, triangles: 7_200_000, closed: true } } as Report;
+    expect(modelText(big)).toBe('7,200,000 triangles, closed');
+    expect(modelText(big, 7_200_000)).toBe('7,200,000 triangles, closed');
+    expect(modelText(big, 480_000)).toBe('7,200,000 triangles, closed (the 3D view draws a lighter copy of 480,000; the STL is the full model)');
   });
 
   it('nice ticks', () => {

@@ -109,8 +109,25 @@ export function pitchText(c: Report['camera']): string {
   return `${p} (${from})`;
 }
 
+/**
+ * What the table's circumferences are, when they are not what a tape reads:
+ * the thesis method's slices have ragged, streaky outlines whose perimeter
+ * is far longer than the limb's (areas and widths are not inflated so).
+ */
+export function circumferenceNote(rep: Report): string | null {
+  if (rep.method !== 'fbp') return null;
+  return 'Circumferences here are the perimeters of the Radon-transform slices\' outlines, which are ragged and streaky: they read longer than a tape around the limb, often by half or more. Areas, widths, length and volume are not inflated that way. For circumferences a tape would give, build with the default method (outline carving).';
+}
+
+/** The model line: its triangles, and how many the 3D view draws when it draws a lighter copy. */
+export function modelText(rep: Report, shownTriangles?: number): string {
+  const full = `${rep.mesh.triangles.toLocaleString('en')} triangles, ${rep.mesh.closed ? 'closed' : 'NOT closed'}`;
+  if (shownTriangles === undefined || shownTriangles >= rep.mesh.triangles) return full;
+  return `${full} (the 3D view draws a lighter copy of ${shownTriangles.toLocaleString('en')}; the STL is the full model)`;
+}
+
 /** The summary beside the table: label and value, in order. */
-export function summaryItems(rep: Report): [string, string][] {
+export function summaryItems(rep: Report, shownTriangles?: number): [string, string][] {
   return [
     ['Length (height)', `${rep.height_mm.toFixed(1)} mm`],
     ['Volume', `${rep.volume_ml.toFixed(0)} ml`],
@@ -121,6 +138,6 @@ export function summaryItems(rep: Report): [string, string][] {
     ...(Array.isArray(rep.view_angles_deg) && rep.view_angles_deg.length ? [['Turn', turnText(rep)] as [string, string]] : []),
     ['Method', rep.method === 'hull' ? 'outline carving' : 'Radon transform (thesis)'],
     ['Photo scale', `${rep.mm_per_px.toFixed(3)} mm per pixel at the axis`],
-    ['Model', `${rep.mesh.triangles.toLocaleString('en')} triangles, ${rep.mesh.closed ? 'closed' : 'NOT closed'}`],
+    ['Model', modelText(rep, shownTriangles)],
   ];
 }

@@ -1,7 +1,7 @@
 // The results on the page: the summary, the table of levels (hover and
 // focus light the ring in the 3D view, and back), the circumference plot,
 // the warnings, the 3D model, and the downloads (the command line's bytes).
-import { circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems } from '../app/results.js';
+import { circumferenceNote, circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems } from '../app/results.js';
 import type { Model, Report } from '../core/types.js';
 import { ModelView } from '../viewer/scene.js';
 import { $ } from './dom.js';
@@ -46,7 +46,7 @@ export class ResultsView {
     this.last = m;
     const rep = m.report;
     const list = document.createElement('dl');
-    for (const [k, v] of summaryItems(rep)) {
+    for (const [k, v] of summaryItems(rep, m.indices.length / 3)) {
       const d = document.createElement('div');
       const dt = document.createElement('dt');
       dt.textContent = k;
@@ -57,6 +57,9 @@ export class ResultsView {
     }
     $('summary').replaceChildren(list);
     this.showTable(rep);
+    const note = circumferenceNote(rep);
+    $('levels-note').textContent = note ?? '';
+    $('levels-note').hidden = !note;
     this.drawPlot(rep);
     const warn = $('warnings');
     warn.replaceChildren(...rep.warnings.map((w) => Object.assign(document.createElement('li'), { textContent: w })));

@@ -20,7 +20,7 @@ use recon::silhouette::{self, Silhouette, SilhouetteMeta};
 use recon::ReconError;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
-use std::cell::RefCell;
+use std::cell::{OnceCell, RefCell};
 use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
@@ -398,7 +398,7 @@ impl Job {
             turntable: self.turntable.as_ref().map(|(e, per)| recon::calibrate::turntable::combine(e, per)),
         };
         let out = pipeline::reconstruct_with(&self.sils, &info, &plan, &settings, &scene, &now).map_err(fail)?;
-        Ok(Reconstruction { out })
+        Ok(Reconstruction { out, view: OnceCell::new() })
     }
 }
 
@@ -429,17 +429,36 @@ pub struct SliceGrid {
 #[wasm_bindgen]
 pub struct Reconstruction {
     out: pipeline::Output,
+    /// The lighter copy drawn instead of a mesh above VIEW_TRIANGLES (made once).
+    view: OnceCell<Option<recon::grid::Mesh>>,
+}
+
+/// Triangles the 3D view is given at most (the thesis method's field meshes
+/// to millions); the STL and the measurements keep the full model.
+const VIEW_TRIANGLES: usize = 500_000;
+
+impl Reconstruction {
+    fn view(&self) -> &recon::grid::Mesh {
+        self.view
+            .get_or_init(|| match recon::mesh::for_view(&self.out.mesh, VIEW_TRIANGLES) {
+                std::borrow::Cow::Borrowed(_) => None,
+                std::borrow::Cow::Owned(m) => Some(m),
+            })
+            .as_ref()
+            .unwrap_or(&self.out.mesh)
+    }
 }
 
 #[wasm_bindgen]
 impl Reconstruction {
-    /// Vertex positions, x y z per vertex, mm.
+    /// Vertex positions of the mesh to draw, x y z per vertex, mm: the model,
+    /// or above 500,000 triangles a lighter copy of it (the STL is the full model).
     pub fn positions(&self) -> Vec<f32> {
-        self.out.mesh.positions.iter().flatten().copied().collect()
+        self.view().positions.iter().flatten().copied().collect()
     }
-    /// Triangle vertex indices, counter-clockwise seen from outside.
+    /// Triangle vertex indices of the mesh to draw, counter-clockwise seen from outside.
     pub fn indices(&self) -> Vec<u32> {
-        self.out.mesh.triangles.iter().flatten().copied().collect()
+        self.view().triangles.iter().flatten().copied().collect()
     }
     #[wasm_bindgen(unchecked_return_type = "Report")]
     pub fn report(&self) -> Result<JsValue, JsValue> {

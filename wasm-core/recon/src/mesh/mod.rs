@@ -11,8 +11,10 @@ mod decimate;
 mod extract;
 mod smooth;
 mod topology;
+mod view;
 
 pub use topology::{check_closed, largest_component};
+pub use view::for_view;
 
 use crate::grid::{Field, Mesh};
 
