@@ -114,7 +114,8 @@ mod tests {
         Mesh { positions, triangles }
     }
 
-    #[test]
+    #[cfg_attr(not(target_arch = "wasm32"), test)]
+    #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
     fn small_meshes_are_kept_and_big_ones_fit_the_budget() {
         let m = sphere(200); // 159,200 triangles
         assert!(matches!(for_view(&m, 200_000), Cow::Borrowed(_)));
