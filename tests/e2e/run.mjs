@@ -259,6 +259,63 @@ await test('errors appear next to their cause, photos and settings are kept, and
   check(r.state === 'done', `rerun: ${r.text}`);
 });
 
+await test('a damaged photo ends the run: the error stays, the workers stop, the photo is marked, and a fixed set builds', async () => {
+  // The sample with view_011.jpg cut in half (its headers intact, so it fails while decoding, among the others).
+  const dir = mkdtempSync(join(tmpdir(), 'tomolimb-damaged-'));
+  const files = photoFiles.map((f) => {
+    const name = f.split('/').pop();
+    const bytes = readFileSync(f);
+    writeFileSync(join(dir, name), name === 'view_011.jpg' ? bytes.subarray(0, bytes.length >> 1) : bytes);
+    return join(dir, name);
+  });
+  await page.setInputFiles('[data-testid=photos]', files);
+  await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, files.length);
+  await fillCalibration(page);
+  const r = await buildAndWait(page, 60_000);
+  check(r.state === 'error', `expected an error, got ${r.state}: ${r.text}`);
+  check(/^view_011\.jpg: .*(truncated|damaged)/.test(r.text), `status: ${r.text}`);
+  check((await page.evaluate(() => window.tomolimb.busyWorkers)) === 0, 'workers still busy after the error');
+  const bar = await page.evaluate(() => document.getElementById('p-prepare').value);
+  // Longer than the remaining photos would take: nothing from the ended run arrives.
+  await page.waitForTimeout(4000);
+  const later = { state: await page.getAttribute('[data-testid=status]', 'data-state'), text: await page.textContent('[data-testid=status]') };
+  check(later.state === 'error' && later.text === r.text, `the status changed after the error: ${later.state}: ${later.text}`);
+  check((await page.evaluate(() => document.getElementById('p-prepare').value)) === bar, 'progress moved after the error');
+  const marked = await page.$$eval('#photo-list li', (els) => els.filter((e) => /truncated|damaged/.test(e.textContent)).map((e) => e.querySelector('.pname')?.textContent ?? ''));
+  check(marked.length === 1 && /view_011\.jpg/.test(marked[0]), `photos marked: ${JSON.stringify(marked)}`);
+  check(!(await page.isDisabled('[data-testid=reconstruct]')), 'Build is available again');
+  // Fixed without reloading: the good photo in its place, build again.
+  await page.setInputFiles('[data-testid=photos]', photoFiles);
+  await page.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length);
+  await fillCalibration(page);
+  const again = await buildAndWait(page);
+  check(again.state === 'done', `after fixing the photo: ${again.text}`);
+  rmSync(dir, { recursive: true, force: true });
+});
+
+await test('the thesis method: the sample builds, the 3D view gets at most 500,000 triangles (the STL all of them), the circumferences are explained', async () => {
+  await page.evaluate(() => (document.getElementById('method').closest('details').open = true));
+  await page.selectOption('#method', 'fbp');
+  try {
+    const r = await buildAndWait(page);
+    check(r.state === 'done', `fbp: ${r.text}`);
+    const rep = await page.evaluate(() => window.tomolimb.report);
+    check(rep.method === 'fbp', `method ${rep.method}`);
+    const model = await page.textContent('#summary');
+    const shown = /lighter copy of ([\d,]+)/.exec(model);
+    if (rep.mesh.triangles > 500_000) check(shown && Number(shown[1].replace(/,/g, '')) <= 500_000, `the view's mesh: ${model}`);
+    const stl = await download(page, 'download-stl');
+    check(new DataView(stl.buffer, stl.byteOffset).getUint32(80, true) === rep.mesh.triangles, 'the STL has every triangle of the model');
+    check(await page.isVisible('#levels-note'), 'the circumference note is shown');
+    check(/ragged/.test(await page.textContent('#levels-note')), 'the note explains the ragged outline');
+    console.log(`       fbp build ${((r.t1 - r.t0) / 1000).toFixed(2)} s, model ${rep.mesh.triangles.toLocaleString('en')} triangles, view ${shown ? shown[1] : 'the model'}`);
+  } finally {
+    await page.selectOption('#method', 'hull');
+  }
+  const back = await buildAndWait(page);
+  check(back.state === 'done' && !(await page.isVisible('#levels-note')), 'the default method shows no note');
+});
+
 await test('HEIC photos get a plain message', async () => {
   const heic = join(served, 'IMG_0001.HEIC');
   writeFileSync(heic, Buffer.from('not really a heic'));
@@ -453,6 +510,35 @@ await test('dist/tomolimb.html opened from file:// reconstructs the sample', asy
   check(core.readStl(new Uint8Array(stl), 'model.stl').closed, 'STL from the one-file edition is not closed');
   if (shots) await p.screenshot({ path: join(shots, 'single-file.png'), fullPage: false });
   await ctx.close();
+});
+
+await test('the library in the browser: iradonStack spread over two module Workers equals the page-thread result', async () => {
+  // build/lib served beside the app, on a page of its own (a fresh context: no service worker).
+  cpSync(join(root, 'build/lib'), join(served, 'lib'), { recursive: true });
+  writeFileSync(join(served, 'lib/blank.html'), '<!doctype html><link rel="icon" href="data:,"><title>library</title>');
+  const ctx = await browser.newContext();
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  try {
+    await p.goto(`${url}lib/blank.html`);
+    const r = await p.evaluate(async () => {
+      const lib = await import('./index.js');
+      const n = 64, views = 36, slices = 6;
+      const thetas = Float64Array.from({ length: views }, (_, k) => k * 10);
+      const sinos = new Float32Array(slices * n * views);
+      for (let z = 0; z < slices; z++) for (let d = 0; d < n; d++) for (let k = 0; k < views; k++) sinos[(z * n + d) * views + k] = Math.abs(d - 32 - 5 * Math.cos(k)) <= 10 + z ? 1 : 0;
+      const here = await lib.iradonStack(sinos, slices, n, thetas, { workers: 0 });
+      const spread = await lib.iradonStack(sinos, slices, n, thetas, { workers: 2 });
+      lib.closeWorkers();
+      let same = here.length === spread.length;
+      for (let i = 0; same && i < here.length; i++) same = here[i] === spread[i];
+      return { same, length: here.length, sum: here.reduce((a, b) => a + b, 0) };
+    });
+    check(r.same && r.length === 6 * 64 * 64 && r.sum > 0, `results: ${JSON.stringify(r)}`);
+  } finally {
+    await ctx.close();
+  }
 });
 
 await test('no request went to any other origin', async () => {
