@@ -19,7 +19,7 @@ pub mod turntable;
 use crate::axis::{self, AxisEstimate};
 use crate::camera::{Camera, Direction, Projection, Turn};
 use crate::error::Result;
-use crate::method::hull::{self, Bounds, Carver};
+use crate::method::hull::{self, Bounds, Carver, HullOptions};
 use crate::pipeline::Scene;
 use crate::rectify::rectify;
 use crate::report::CameraReport;
@@ -180,6 +180,11 @@ fn turntable_pose(
     let _ = distance_mm;
     Some(f)
 }
+
+/// The share of the hull's volume the per-view angles must keep beyond even
+/// steps to be used (noise in the soft volume is a few hundredths of a
+/// percent).
+const ANGLES_MIN_GAIN: f64 = 0.0005;
 
 /// A disc outline that fits its edge points worse than this (robust
 /// scale, px) has followed something else: a cloth's folds, a shadow.
@@ -344,10 +349,24 @@ pub fn calibrate(
     if let Some(fit) = angles::estimate(&view.rect, Some(step)) {
         report_turn.sigma_deg =
             fit.sigma_rad.iter().map(|s| if s.is_finite() { s.to_degrees() } else { -1.0 }).collect();
-        if fit.significant {
-            for (k, a) in turn.angles_rad.iter_mut().enumerate() {
-                *a = sign * (k as f64 * step + fit.offsets_rad[k]);
-            }
+        let mut found = turn.clone();
+        for (k, a) in found.angles_rad.iter_mut().enumerate() {
+            *a = sign * (k as f64 * step + fit.offsets_rad[k]);
+        }
+        // The angles stand only if the photos agree better with them: the
+        // hull carved with the right angles keeps more (a wrong angle carves
+        // the model away where the views disagree). An evenly turned set of
+        // a nearly round limb can give offsets that pass the trajectories'
+        // own test and carve 1% of the volume away.
+        let agrees = fit.significant && {
+            let opts = HullOptions { voxel_mm: coarse };
+            let y_min = 0.25 * view.bounds.top_mm;
+            let v_even = hull::soft_volume_above(&hull::carve(&view.rect, &view.level, &turn, &opts)?, y_min);
+            let v_found = hull::soft_volume_above(&hull::carve(&view.rect, &view.level, &found, &opts)?, y_min);
+            v_found > v_even * (1.0 + ANGLES_MIN_GAIN)
+        };
+        if agrees {
+            turn = found;
             report_turn.source = "from the silhouettes";
             let far: Vec<String> = (0..n)
                 .filter(|&k| fit.offsets_rad[k].to_degrees().abs() > FAR_OFF_DEG)
