@@ -27,6 +27,7 @@ const SOURCES: Record<string, string> = {
   exif: "from the photos' EXIF (often up to 2% off)",
   none: 'none',
   auto: 'found from the photos',
+  assumed: 'assumed (the photos cannot tell)',
   'refined from the base': "corrected from the model's base in the photos",
   'estimated from the base': "found from the model's base in the photos",
   estimated: 'estimated roughly from the base (type the measured height)',

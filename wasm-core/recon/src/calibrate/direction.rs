@@ -23,7 +23,8 @@ pub const UNDECIDED: f64 = 0.004;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DirectionCheck {
     pub direction: Direction,
-    /// "user" or "auto".
+    /// "user", "auto" (decided by the photos) or "assumed" (counter-
+    /// clockwise, for want of evidence).
     pub source: &'static str,
     /// Coarse hull volumes, mm^3, turned counter-clockwise and clockwise.
     pub ccw_mm3: f64,
@@ -80,6 +81,7 @@ pub fn choose_direction(
             check.direction = check.preferred();
             if margin < UNDECIDED {
                 check.direction = Direction::Ccw;
+                check.source = "assumed";
                 warnings.push(format!(
                     "the photos cannot tell which way the turntable turned (both directions fit within {:.1}%); counter-clockwise seen from above is assumed: give the direction (--direction cw) if it turned clockwise",
                     100.0 * margin

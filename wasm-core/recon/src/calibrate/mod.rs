@@ -182,9 +182,9 @@ fn turntable_pose(
 }
 
 /// The share of the hull's volume the per-view angles must keep beyond even
-/// steps to be used (noise in the soft volume is a few hundredths of a
-/// percent).
-const ANGLES_MIN_GAIN: f64 = 0.0005;
+/// steps to be used: on the clinic sets, angles that kept less than this
+/// were further from the truth than even steps.
+const ANGLES_MIN_GAIN: f64 = 0.002;
 
 /// A disc outline that fits its edge points worse than this (robust
 /// scale, px) has followed something else: a cloth's folds, a shadow.

@@ -141,11 +141,14 @@ pub fn reconstruct_with(
             focal_px: camera_report.focal_px,
             focal_photo_width: camera_report.focal_px.map(|_| info.width as f64),
             focal_photo_height: camera_report.focal_px.map(|_| info.height as f64),
-            k1: Some(cal.photo_camera.k1),
-            k2: Some(cal.photo_camera.k2),
+            // What was measured, not what was assumed: a k1 of 0 or a
+            // direction kept only for want of evidence would hold the next
+            // run to it, where the photos could have found it.
+            k1: (camera_report.distortion_source != "none assumed").then_some(cal.photo_camera.k1),
+            k2: (camera_report.distortion_source != "none assumed").then_some(cal.photo_camera.k2),
             pitch_deg: None,
             roll_deg: None,
-            direction: Some(cal.direction.direction.name().to_string()),
+            direction: (cal.direction.source != "assumed").then(|| cal.direction.direction.name().to_string()),
             step_deg: (cal.turn_report.step_source != "one turn").then_some(cal.turn_report.step_deg),
             background: settings.rig.as_ref().and_then(|r| r.background.clone()),
         },
