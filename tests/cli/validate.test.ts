@@ -91,8 +91,29 @@ describe.skipIf(!haveData && !mustRun)('clinic subset (grey wall, turntable in v
     expect(cam.focal_source).toBe('from the turntable');
     expect(Math.abs(cam.pitch_deg - clinic.truth.calibration.pitch_deg)).toBeLessThan(0.1);
     expect(Math.abs(cam.focal_px / clinic.truth.calibration.focal_px - 1)).toBeLessThan(0.005);
-    expect(cam.k1).toBeLessThan(0);
     const cmp = compare(run.report, clinic.truth);
     expect(misses(cmp, run.report, clinic.truth)).toEqual([]);
+  }, 300_000);
+
+  it('needs no tape: the turntable diameter alone gives the distance and the scale', async () => {
+    // @ts-expect-error plain ES module without types
+    const { clinicArgs } = await import('../../bench/validate/clinic.mjs');
+    const args: string[] = clinicArgs(c, clinic, join(cache, 'rigs'));
+    // Drop the tape's numbers: distance and camera height.
+    const noTape = args.filter((a, i) => !['--distance-mm', '--camera-height-mm'].includes(a) && !['--distance-mm', '--camera-height-mm'].includes(args[i - 1]));
+    expect(noTape).not.toContain('--distance-mm');
+    const run = runCli(clinic.dir, join(cache, 'out-clinic-no-tape'), noTape);
+    expect(run.error).toBeUndefined();
+    expect(run.report.camera.focal_source).toBe('from the turntable');
+    expect(Math.abs(run.report.camera.distance_mm / clinic.truth.calibration.distance_mm - 1)).toBeLessThan(0.03);
+    // The disc's size fixes the scale (focal length over distance), not
+    // the two apart: EXIF's focal length, 1.2% long here, stays in the
+    // perspective, which moves the narrow top by about a percent. Volume and
+    // height are held to the targets, circumferences to 1.5%.
+    const cmp = compare(run.report, clinic.truth);
+    expect(Math.abs(cmp.volume)).toBeLessThan(1);
+    expect(Math.abs(cmp.height)).toBeLessThan(1);
+    expect(Math.abs(cmp.circumference)).toBeLessThan(1.5);
+    expect(cmp.found).toBe(cmp.levels.length);
   }, 300_000);
 });

@@ -9,6 +9,10 @@ use crate::report::CameraReport;
 use crate::settings::Settings;
 use crate::silhouette::Silhouette;
 
+/// Where the camera is assumed to stand until the turntable says, mm (a
+/// tripod's usual distance).
+pub const PROVISIONAL_DISTANCE_MM: f64 = 750.0;
+
 /// Build the camera from the calibration; estimates what can be estimated.
 pub fn initial_camera(
     sils: &[Silhouette],
@@ -51,7 +55,10 @@ pub fn initial_camera(
         working_width: w,
         working_height: h,
     };
-    let camera = match settings.distance_mm {
+    // Without the tape distance, the turntable's diameter gives it (the
+    // disc's fit moves the distance from this start; see calibrate).
+    let distance = settings.distance_mm.or(settings.turntable_diameter_mm.map(|_| PROVISIONAL_DISTANCE_MM));
+    let camera = match distance {
         Some(d) => {
             let f_full = focal_full.ok_or_else(|| {
                 ReconError::parameter(

@@ -316,6 +316,12 @@ pub fn calibrate(
             disc = Some(f);
         }
     }
+    if disc.is_none() && settings.distance_mm.is_none() && settings.turntable_diameter_mm.is_some() {
+        return Err(crate::error::ReconError::parameter(
+            "distance_mm",
+            "is needed: the turntable's edge could not be measured in the photos, so its diameter cannot give the distance (measure the distance with a tape, or keep the whole turntable in view against a plain background)",
+        ));
+    }
     let nominal = std::f64::consts::TAU / n.max(1) as f64;
     let mut step = settings.step_deg.map(f64::to_radians).unwrap_or(nominal);
     let mut view = View::new(photos, camera, &Turn::with_step(n, step, Direction::Ccw))?;

@@ -47,10 +47,19 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
             "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
         ));
     }
-    if settings.distance_mm.is_none() && settings.reference_height_mm.is_none() {
+    if settings.distance_mm.is_none() && settings.turntable_diameter_mm.is_some() && focal.is_none() {
+        return Err(ReconError::parameter(
+            "focal_px",
+            "is needed to measure the distance from the turntable's diameter: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels (or the tape distance)",
+        ));
+    }
+    if settings.distance_mm.is_none()
+        && settings.turntable_diameter_mm.is_none()
+        && settings.reference_height_mm.is_none()
+    {
         return Err(ReconError::parameter(
             "distance_mm",
-            "is needed (with the camera height and a focal length), or give --reference-height-mm, the measured height of the object, for the orthographic model",
+            "is needed (with the camera height and a focal length), or give the turntable's diameter with its edge in the photos, or --reference-height-mm, the measured height of the object, for the orthographic model",
         ));
     }
     let factor = match (settings.distance_mm, focal) {
