@@ -23,5 +23,7 @@ pub mod segment;
 pub mod settings;
 pub mod silhouette;
 pub mod stl;
+#[cfg(test)]
+mod test_shapes;
 
 pub use error::{ReconError, Result};

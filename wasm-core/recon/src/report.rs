@@ -8,11 +8,57 @@ use ts_rs::TS;
 
 #[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct Level {
+    /// Height above the turntable.
     pub height_mm: f64,
+    /// The outline's perimeter, concavities followed in.
     pub circumference_mm: f64,
     pub area_mm2: f64,
     pub width_a_mm: f64,
     pub width_b_mm: f64,
+    /// What a tape pulled round the section reads: the perimeter of its
+    /// convex hull (a tape bridges concavities).
+    pub tape_circumference_mm: f64,
+    /// With a reference level: the distance from it towards the distal end.
+    pub below_reference_mm: Option<f64>,
+    /// For the levels at tenths of the length from the reference to the
+    /// distal end: which tenth, in percent.
+    pub percent_of_length: Option<f64>,
+}
+
+/// The part of the model between two levels, from the reference towards
+/// the distal end (the last band ends at the distal end).
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
+pub struct Band {
+    pub from_below_reference_mm: f64,
+    pub to_below_reference_mm: f64,
+    pub volume_ml: f64,
+}
+
+/// Where the model was measured and what was found there: the levels, and
+/// with a reference level the clinic's length and volumes. It depends only
+/// on the mesh and the measuring settings, so the app measures again (a new
+/// reference, the other end distal) without building again and replaces
+/// this part of the report whole. Its fields sit in report.json's top level.
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
+pub struct Measurements {
+    pub levels: Vec<Level>,
+    /// Which end is distal: "top" (the model stood on its proximal cut) or
+    /// "bottom"; "given", or "from the shape" (the narrower end).
+    pub distal_end: &'static str,
+    pub distal_end_source: &'static str,
+    /// The reference landmark (MPT unless named otherwise), mm above the
+    /// turntable, when one was set.
+    pub reference_name: Option<String>,
+    pub reference_mm: Option<f64>,
+    /// The step between the levels below the reference, mm.
+    pub level_step_mm: Option<f64>,
+    /// The residual limb length: from the reference to the distal end.
+    pub length_mm: Option<f64>,
+    pub volume_below_reference_ml: Option<f64>,
+    /// The volume between consecutive levels below the reference.
+    pub bands: Vec<Band>,
+    /// The limb's side, as chosen ("left", "right", "none").
+    pub side: &'static str,
 }
 
 #[derive(Clone, Debug, Serialize, TS)]
@@ -73,7 +119,8 @@ pub struct Report {
     pub direction_source: &'static str,
     pub height_mm: f64,
     pub volume_ml: f64,
-    pub levels: Vec<Level>,
+    #[serde(flatten)]
+    pub measurements: Measurements,
     /// The turn angle of each view as used, degrees (counter-clockwise seen
     /// from above positive), in photo order, and where they came from.
     pub view_angles_deg: Vec<f64>,

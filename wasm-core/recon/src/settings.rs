@@ -76,6 +76,81 @@ pub struct RawSettings {
     pub turntable_thickness_mm: Option<f64>,
     /// A saved set-up (`--rig <file.json>`); values given here win over it.
     pub rig: Option<Rig>,
+    /// The reference level (the mid-patellar tendon, or another landmark),
+    /// mm above the turntable: levels then run from it towards the distal end.
+    pub reference_mm: Option<f64>,
+    /// The reference's name ("MPT" when not given).
+    pub reference_name: Option<String>,
+    /// The step between levels, 20, 30 or 40 mm (30 from a reference, 20
+    /// from the turntable, by default).
+    pub level_step_mm: Option<f64>,
+    /// Which end of the model is distal: "top" (it stood on its proximal
+    /// cut), "bottom", or "auto" (from the shape, the default).
+    pub distal_end: Option<String>,
+    /// The limb's side, for the AOP file: "left", "right" or "none".
+    pub side: Option<String>,
+    /// Spokes per AOP slice: 72 (every 5 degrees, the default) or 120.
+    pub aop_spokes: Option<f64>,
+    /// Millimetres between AOP slices: 3 (the default) or 5.
+    pub aop_slice_mm: Option<f64>,
+}
+
+/// Which end of the model is distal (the residual limb's end).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DistalEnd {
+    /// Highest above the turntable: the model stood on its proximal cut.
+    Top,
+    Bottom,
+}
+
+impl DistalEnd {
+    pub fn name(self) -> &'static str {
+        match self {
+            DistalEnd::Top => "top",
+            DistalEnd::Bottom => "bottom",
+        }
+    }
+}
+
+/// The limb's side as an AOP file states it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    Left,
+    Right,
+    None,
+}
+
+impl Side {
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+            Side::None => "none",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Side> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "left" => Some(Side::Left),
+            "right" => Some(Side::Right),
+            "none" => Some(Side::None),
+            _ => None,
+        }
+    }
+}
+
+/// Where and how the model is measured and exported: what can change
+/// without building it again (the app measures again on the kept model).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Measuring {
+    pub levels_mm: Option<Vec<f64>>,
+    pub reference_mm: Option<f64>,
+    pub reference_name: String,
+    pub level_step_mm: Option<f64>,
+    /// None: found from the shape.
+    pub distal_end: Option<DistalEnd>,
+    pub side: Side,
+    pub aop_spokes: usize,
+    pub aop_slice_mm: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -104,6 +179,7 @@ pub struct Settings {
     /// The rig's focal length, resolved for the photos' size by
     /// `decode::focal_full_px` (a focal given here wins over it).
     pub rig: Option<Rig>,
+    pub measuring: Measuring,
 }
 
 fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
@@ -167,7 +243,7 @@ impl Settings {
             other => return Err(ReconError::parameter("method", format!("must be hull or fbp, not '{other}'"))),
         };
         let threshold = ThresholdMode::parse(raw.threshold.as_deref().unwrap_or("auto"))?;
-        let levels = match raw.levels_mm {
+        let levels = match raw.levels_mm.take() {
             None => None,
             Some(v) => {
                 if let Some(bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
@@ -179,6 +255,7 @@ impl Settings {
                 Some(v)
             }
         };
+        let measuring = Measuring::from_raw(&raw, levels.clone())?;
         let filter = raw.filter.unwrap_or_else(|| "ramp".to_string());
         crate::radon::Filter::parse(&filter)?;
         Ok(Settings {
@@ -217,6 +294,98 @@ impl Settings {
                 "millimetres",
             )?,
             rig,
+            measuring,
         })
+    }
+}
+
+impl Measuring {
+    fn from_raw(raw: &RawSettings, levels_mm: Option<Vec<f64>>) -> Result<Self> {
+        let one_of = |key: &str, v: Option<f64>, allowed: &[f64], unit: &str| -> Result<Option<f64>> {
+            match v {
+                None => Ok(None),
+                Some(x) if allowed.contains(&x) => Ok(Some(x)),
+                Some(x) => {
+                    let list: Vec<String> = allowed.iter().map(|a| a.to_string()).collect();
+                    let (last, rest) = list.split_last().map_or(("", &[][..]), |(l, r)| (l.as_str(), r));
+                    Err(ReconError::parameter(key, format!("must be {} or {last}{unit}, not {x}", rest.join(", "))))
+                }
+            }
+        };
+        let reference_name = match raw.reference_name.as_deref().map(str::trim) {
+            None | Some("") => "MPT".to_string(),
+            Some(n) if n.chars().count() > 40 || n.chars().any(char::is_control) => {
+                return Err(ReconError::parameter(
+                    "reference_name",
+                    "must be a short name on one line (at most 40 characters), such as MPT",
+                ))
+            }
+            Some(n) => n.to_string(),
+        };
+        let distal_end = match raw.distal_end.as_deref().map(str::trim) {
+            None | Some("auto") => None,
+            Some("top") => Some(DistalEnd::Top),
+            Some("bottom") => Some(DistalEnd::Bottom),
+            Some(other) => {
+                return Err(ReconError::parameter("distal_end", format!("must be top, bottom or auto, not '{other}'")))
+            }
+        };
+        let side = match raw.side.as_deref() {
+            None => Side::None,
+            Some(s) => Side::parse(s).ok_or_else(|| {
+                ReconError::parameter("side", format!("must be left, right or none, not '{}'", s.trim()))
+            })?,
+        };
+        Ok(Measuring {
+            levels_mm,
+            reference_mm: positive("reference_mm", raw.reference_mm, "height in millimetres")?,
+            reference_name,
+            level_step_mm: one_of("level_step_mm", raw.level_step_mm, &[20.0, 30.0, 40.0], " mm")?,
+            distal_end,
+            side,
+            aop_spokes: one_of("aop_spokes", raw.aop_spokes, &[72.0, 120.0], " spokes")?.map_or(72, |n| n as usize),
+            aop_slice_mm: one_of("aop_slice_mm", raw.aop_slice_mm, &[3.0, 5.0], " mm")?.unwrap_or(3.0),
+        })
+    }
+
+    /// The measuring settings alone (the app measuring again, an export).
+    pub fn from_json(json: &str) -> Result<Self> {
+        let raw: RawSettings = serde_json::from_str(json)
+            .map_err(|e| ReconError::parameter("settings", format!("are not valid ({e})")))?;
+        Settings::from_raw(raw).map(|s| s.measuring)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn measuring(json: &str) -> Result<Measuring> {
+        Measuring::from_json(json)
+    }
+
+    #[test]
+    fn measuring_defaults_and_choices() {
+        let m = measuring("{}").unwrap();
+        assert_eq!((m.reference_mm, m.reference_name.as_str(), m.level_step_mm), (None, "MPT", None));
+        assert_eq!((m.distal_end, m.side, m.aop_spokes, m.aop_slice_mm), (None, Side::None, 72, 3.0));
+        let m = measuring(r#"{"reference_mm": 40, "reference_name": " TT ", "level_step_mm": 40, "distal_end": "bottom", "side": "LEFT", "aop_spokes": 120, "aop_slice_mm": 5}"#).unwrap();
+        assert_eq!((m.reference_mm, m.reference_name.as_str(), m.level_step_mm), (Some(40.0), "TT", Some(40.0)));
+        assert_eq!(
+            (m.distal_end, m.side, m.aop_spokes, m.aop_slice_mm),
+            (Some(DistalEnd::Bottom), Side::Left, 120, 5.0)
+        );
+    }
+
+    #[test]
+    fn measuring_errors_name_the_setting() {
+        let e = |json: &str| measuring(json).unwrap_err().to_string();
+        assert_eq!(e(r#"{"level_step_mm": 25}"#), "level_step_mm: must be 20, 30 or 40 mm, not 25");
+        assert_eq!(e(r#"{"aop_spokes": 36}"#), "aop_spokes: must be 72 or 120 spokes, not 36");
+        assert_eq!(e(r#"{"aop_slice_mm": 1}"#), "aop_slice_mm: must be 3 or 5 mm, not 1");
+        assert_eq!(e(r#"{"side": "up"}"#), "side: must be left, right or none, not 'up'");
+        assert_eq!(e(r#"{"distal_end": "tip"}"#), "distal_end: must be top, bottom or auto, not 'tip'");
+        assert_eq!(e(r#"{"reference_mm": -3}"#), "reference_mm: must be a positive height in millimetres, not -3");
+        assert!(e(r#"{"reference_name": "a\nb"}"#).starts_with("reference_name: must be a short name"));
     }
 }

@@ -222,7 +222,7 @@ fn main() {
         if y > tip {
             continue;
         }
-        match r.levels.iter().find(|m| (m.height_mm - y).abs() < 1e-6) {
+        match r.measurements.levels.iter().find(|m| (m.height_mm - y).abs() < 1e-6) {
             Some(m) => println!(
                 "  {y:5.0} mm: circ {:+.2}%  area {:+.2}%",
                 pct(m.circumference_mm, l["circumference_mm"].as_f64().unwrap()),

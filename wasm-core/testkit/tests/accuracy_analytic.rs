@@ -63,7 +63,7 @@ fn run(solid: &Solid, cam_h: f64, method: &str, levels: &[f64], direction: Direc
         "  {method}: axis offset {:.2} mm tilt {:.3} deg, voxel {:.2} mm, timings {:?}",
         out.report.axis.offset_mm, out.report.axis.tilt_deg, out.report.voxel_mm, out.report.timings_ms
     );
-    for l in &out.report.levels {
+    for l in &out.report.measurements.levels {
         eprintln!(
             "    level {:.0}: circ {:.2} area {:.0} a {:.2} b {:.2}",
             l.height_mm, l.circumference_mm, l.area_mm2, l.width_a_mm, l.width_b_mm
@@ -88,7 +88,7 @@ struct Errors {
 fn errors(out: &Output, volume: f64, height: f64, circ: &dyn Fn(f64) -> f64) -> Errors {
     let r = &out.report;
     let mut circ_max: f64 = 0.0;
-    for l in &r.levels {
+    for l in &r.measurements.levels {
         circ_max = circ_max.max(pct(l.circumference_mm, circ(l.height_mm)).abs());
     }
     Errors { volume: pct(r.volume_ml * 1000.0, volume), height: pct(r.height_mm, height), circ_max }
@@ -144,7 +144,7 @@ fn ellipsoid_hull_within_one_percent() {
     let e = errors(&out, vol, 2.0 * ry, &circ);
     check_hull("ellipsoid", &e);
     // Widths: a along x, b along z.
-    let mid = out.report.levels.iter().find(|l| l.height_mm == 140.0).expect("mid level");
+    let mid = out.report.measurements.levels.iter().find(|l| l.height_mm == 140.0).expect("mid level");
     assert!(pct(mid.width_a_mm, 2.0 * rx).abs() < 1.5, "width_a {}", mid.width_a_mm);
     assert!(pct(mid.width_b_mm, 2.0 * rz).abs() < 1.5, "width_b {}", mid.width_b_mm);
 }
@@ -171,7 +171,7 @@ fn flat_top_above_the_camera_is_flagged_and_not_measured() {
     let out = run(&solid, 150.0, "hull", &[100.0, 200.0, 296.0, 305.0], Direction::Ccw, false);
     let w = out.report.warnings.join(" | ");
     assert!(w.contains("top of the object looks flat"), "{w}");
-    let measured: Vec<f64> = out.report.levels.iter().map(|l| l.height_mm).collect();
+    let measured: Vec<f64> = out.report.measurements.levels.iter().map(|l| l.height_mm).collect();
     // 296 mm is below the rim (300 mm) and seen from the side; 305 mm is in the roof.
     assert_eq!(measured, vec![100.0, 200.0, 296.0], "{w}");
     // A rounded top is seen and raises no such warning.

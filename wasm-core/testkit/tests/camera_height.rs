@@ -82,7 +82,7 @@ fn a_typed_height_a_little_off_is_corrected_from_the_base() {
         assert_eq!(c.camera_height_source, "refined from the base");
         assert_eq!(c.camera_height_given_mm, Some(typed));
         assert_eq!(w.contains("as typed; "), (typed - TRUE_H).abs() > 3.0, "{w}");
-        for l in &out.report.levels {
+        for l in &out.report.measurements.levels {
             let e = 100.0 * (l.circumference_mm / circ(l.height_mm) - 1.0);
             assert!(e.abs() < 0.5, "typed {typed}: circumference at {} mm off by {e:+.2}%", l.height_mm);
         }

@@ -80,14 +80,14 @@ fn a_pitched_camera_is_found_from_the_base_and_measures_as_a_level_one() {
         assert!((c.pitch_deg - pitch).abs() < 0.3, "pitch {pitch}: found {}", c.pitch_deg);
         assert!((c.camera_height_mm - TRUE_H).abs() < 4.0, "pitch {pitch}: camera {}", c.camera_height_mm);
 
-        for l in &out.report.levels {
+        for l in &out.report.measurements.levels {
             let e = 100.0 * (l.circumference_mm / circ(l.height_mm) - 1.0);
             eprintln!("  {} mm: circumference {e:+.2}%", l.height_mm);
             assert!(e.abs() < 0.5, "pitch {pitch}: circumference at {} mm off by {e:+.2}%", l.height_mm);
         }
         // Given, the pitch is used as it is and only the height is fitted.
         let given = run(&sils, TRUE_H + 2.0, Some(pitch), &[20.0, 120.0, 230.0]);
-        for l in &given.report.levels {
+        for l in &given.report.measurements.levels {
             let e = 100.0 * (l.circumference_mm / circ(l.height_mm) - 1.0);
             eprintln!("  given pitch: {} mm: circumference {e:+.2}%", l.height_mm);
             assert!(e.abs() < 0.5, "pitch {pitch} given: circumference at {} mm off by {e:+.2}%", l.height_mm);

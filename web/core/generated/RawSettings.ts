@@ -59,4 +59,35 @@ turntable_thickness_mm?: number,
 /**
  * A saved set-up (`--rig <file.json>`); values given here win over it.
  */
-rig?: Rig, };
+rig?: Rig, 
+/**
+ * The reference level (the mid-patellar tendon, or another landmark),
+ * mm above the turntable: levels then run from it towards the distal end.
+ */
+reference_mm?: number, 
+/**
+ * The reference's name ("MPT" when not given).
+ */
+reference_name?: string, 
+/**
+ * The step between levels, 20, 30 or 40 mm (30 from a reference, 20
+ * from the turntable, by default).
+ */
+level_step_mm?: number, 
+/**
+ * Which end of the model is distal: "top" (it stood on its proximal
+ * cut), "bottom", or "auto" (from the shape, the default).
+ */
+distal_end?: string, 
+/**
+ * The limb's side, for the AOP file: "left", "right" or "none".
+ */
+side?: string, 
+/**
+ * Spokes per AOP slice: 72 (every 5 degrees, the default) or 120.
+ */
+aop_spokes?: number, 
+/**
+ * Millimetres between AOP slices: 3 (the default) or 5.
+ */
+aop_slice_mm?: number, };

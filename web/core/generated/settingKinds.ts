@@ -23,4 +23,11 @@ export const SETTING_KINDS = {
   turntable_diameter_mm: 'number',
   turntable_thickness_mm: 'number',
   rig: 'object',
+  reference_mm: 'number',
+  reference_name: 'text',
+  level_step_mm: 'number',
+  distal_end: 'text',
+  side: 'text',
+  aop_spokes: 'number',
+  aop_slice_mm: 'number',
 } as const;

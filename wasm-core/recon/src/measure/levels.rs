@@ -11,16 +11,31 @@ use crate::report::Level;
 /// stop there, and levels asked for there carry a warning.
 pub const TIP_MM: f64 = 10.0;
 
-/// Default measurement levels: every 20 mm from the base, up to TIP_MM
-/// below the top.
-pub fn default_levels(height_mm: f64) -> Vec<f64> {
+/// Default measurement levels: every `step` mm (20 unless chosen) from the
+/// base, up to TIP_MM below the top.
+pub fn default_levels(height_mm: f64, step: f64) -> Vec<f64> {
     let mut v = Vec::new();
-    let mut y = 20.0;
-    while y <= height_mm - TIP_MM {
-        v.push(y);
-        y += 20.0;
+    let mut k = 1.0;
+    while k * step <= height_mm - TIP_MM {
+        v.push(k * step);
+        k += 1.0;
     }
     v
+}
+
+/// A level to measure: its height above the turntable and, with a
+/// reference, where it lies below it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planned {
+    pub height_mm: f64,
+    pub below_reference_mm: Option<f64>,
+    pub percent_of_length: Option<f64>,
+}
+
+impl Planned {
+    pub fn at(height_mm: f64) -> Self {
+        Planned { height_mm, below_reference_mm: None, percent_of_length: None }
+    }
 }
 
 /// A flat distal end above the camera is never seen: every photo looks at
@@ -78,25 +93,24 @@ pub struct Measured {
     pub outlines: Vec<Vec<[f64; 2]>>,
 }
 
-/// Measure `mesh` (of height `height` above y = 0) at `levels_mm`, or at
-/// the default levels; levels above the model, in a part no photo sees, or
-/// near the tip are warned about.
+/// Measure `mesh` (of height `height` above y = 0) at the planned levels;
+/// levels above the model, in a part no photo sees, or near the tip are
+/// warned about. `unseen_above` is `flat_top`'s answer.
 pub fn measure_levels(
     mesh: &Mesh,
-    camera: &Camera,
     height: f64,
-    levels_mm: Option<&[f64]>,
+    planned: &[Planned],
+    unseen_above: Option<f64>,
     warnings: &mut Vec<String>,
 ) -> Measured {
-    let unseen_above = flat_top(mesh, camera, height, warnings);
-    let levels_asked = levels_mm.map(<[f64]>::to_vec).unwrap_or_else(|| default_levels(height));
     let mut levels = Vec::new();
     let mut outlines = Vec::new();
     let mut above = Vec::new();
     let mut unseen = Vec::new();
-    for &y in &levels_asked {
+    for p in planned {
+        let y = p.height_mm;
         if unseen_above.is_some_and(|u| y > u) {
-            unseen.push(format!("{y}"));
+            unseen.push(format!("{}", round_mm(y)));
             continue;
         }
         match measure::section(mesh, y) {
@@ -107,10 +121,13 @@ pub fn measure_levels(
                     area_mm2: s.area_mm2,
                     width_a_mm: s.width_a_mm,
                     width_b_mm: s.width_b_mm,
+                    tape_circumference_mm: s.tape_circumference_mm,
+                    below_reference_mm: p.below_reference_mm,
+                    percent_of_length: p.percent_of_length,
                 });
                 outlines.push(s.outline);
             }
-            _ => above.push(format!("{y}")),
+            _ => above.push(format!("{}", round_mm(y))),
         }
     }
     if !above.is_empty() {
@@ -120,7 +137,7 @@ pub fn measure_levels(
         ));
     }
     let near_tip: Vec<String> =
-        levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", l.height_mm)).collect();
+        levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", round_mm(l.height_mm))).collect();
     if !near_tip.is_empty() {
         warnings.push(format!(
             "levels {} mm are within {TIP_MM:.0} mm of the tip, where the photos cannot resolve the rounded end well: expect errors of a few percent there",
@@ -132,4 +149,10 @@ pub fn measure_levels(
             .push(format!("levels {} mm are in the top part no photo sees and were not measured", unseen.join(", ")));
     }
     Measured { levels, outlines }
+}
+
+/// Heights in warnings, to a tenth of a millimetre (levels at tenths of a
+/// length are not whole millimetres).
+fn round_mm(y: f64) -> f64 {
+    (y * 10.0).round() / 10.0
 }

@@ -1,6 +1,7 @@
 //! Horizontal sections of a mesh: the plane y = level cut into closed loops.
 
-use super::p64;
+use super::polygon::{contains as inside_poly, signed_area};
+use super::{p64, tape};
 use crate::grid::Mesh;
 use std::collections::HashMap;
 
@@ -10,6 +11,9 @@ use std::collections::HashMap;
 pub struct Section {
     pub height_mm: f64,
     pub circumference_mm: f64,
+    /// What a tape pulled round it reads: the perimeter of the outer
+    /// contour's convex hull.
+    pub tape_circumference_mm: f64,
     pub area_mm2: f64,
     /// Extent along x of the outer contour.
     pub width_a_mm: f64,
@@ -26,7 +30,7 @@ pub struct Section {
 /// contour minus the holes inside it (plus islands inside holes).
 pub fn section(mesh: &Mesh, level_mm: f64) -> Option<Section> {
     let loops = loops(mesh, level_mm);
-    let areas: Vec<f64> = loops.iter().map(|l| shoelace(l)).collect();
+    let areas: Vec<f64> = loops.iter().map(|l| signed_area(l)).collect();
     let outer = (0..loops.len()).max_by(|&a, &b| areas[a].abs().total_cmp(&areas[b].abs()))?;
     let o = &loops[outer];
     if areas[outer] == 0.0 {
@@ -53,6 +57,7 @@ pub fn section(mesh: &Mesh, level_mm: f64) -> Option<Section> {
     Some(Section {
         height_mm: level_mm,
         circumference_mm: perim,
+        tape_circumference_mm: tape::tape_length(o),
         area_mm2: area,
         width_a_mm: ext(0),
         width_b_mm: ext(1),
@@ -62,7 +67,7 @@ pub fn section(mesh: &Mesh, level_mm: f64) -> Option<Section> {
 
 /// Chain the triangle/plane segments into loops of (x, z) points. Open chains
 /// (from open meshes) are returned too and treated as closed polygons.
-fn loops(mesh: &Mesh, level: f64) -> Vec<Vec<[f64; 2]>> {
+pub(crate) fn loops(mesh: &Mesh, level: f64) -> Vec<Vec<[f64; 2]>> {
     let mut ids: HashMap<(u32, u32), usize> = HashMap::new();
     let mut pts: Vec<[f64; 2]> = Vec::new();
     let mut segs: Vec<[usize; 2]> = Vec::new();
@@ -119,30 +124,10 @@ fn loops(mesh: &Mesh, level: f64) -> Vec<Vec<[f64; 2]>> {
     out
 }
 
-fn shoelace(l: &[[f64; 2]]) -> f64 {
-    let n = l.len();
-    let (ox, oz) = (l[0][0], l[0][1]);
-    0.5 * (0..n)
-        .map(|i| {
-            let (p, q) = (l[i], l[(i + 1) % n]);
-            (p[0] - ox) * (q[1] - oz) - (q[0] - ox) * (p[1] - oz)
-        })
-        .sum::<f64>()
-}
-
 fn dist(a: &[f64; 2], b: &[f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
-/// Even-odd point in polygon.
 fn inside(p: &[f64; 2], poly: &[[f64; 2]]) -> bool {
-    let mut c = false;
-    let n = poly.len();
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + n - 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]) {
-            c = !c;
-        }
-    }
-    c
+    inside_poly(poly, *p)
 }

@@ -8,15 +8,17 @@
 //! this stage receives their small silhouettes.
 
 mod inputs;
+mod remeasure;
 
 pub use inputs::{check_photo_count, check_same_size, ACCURATE_VIEWS, MIN_VIEWS};
+pub use remeasure::{remeasure, Remeasure};
 
 use crate::calibrate::{self, initial};
 use crate::decode::{DecodePlan, PhotoInfo};
 use crate::diagnostics;
 use crate::error::Result;
 use crate::grid::{Field, Mesh};
-use crate::measure::{self, levels};
+use crate::measure::{self, clinic, levels};
 use crate::mesh::{self, Smoothing};
 use crate::method::hull::{self, HullOptions};
 use crate::report::{AxisReport, MeshReport, Report};
@@ -32,6 +34,8 @@ pub struct Output {
     pub field: Field,
     /// Lines to draw on the photos (base line, turntable rim).
     pub overlays: crate::overlay::Overlays,
+    /// For measuring again (`remeasure`).
+    pub again: Remeasure,
 }
 
 /// Run the reconstruction. `now` is a millisecond clock (the WebAssembly
@@ -96,7 +100,9 @@ pub fn reconstruct_with(
 
     let height = measure::height_mm(&mesh, 0.0);
     let volume = measure::volume_mm3(&mesh);
-    let measured = levels::measure_levels(&mesh, &camera, height, settings.levels_mm.as_deref(), &mut warnings);
+    let unseen_above = levels::flat_top(&mesh, &camera, height, &mut warnings);
+    let measured = clinic::measure(&mesh, height, volume, unseen_above, &settings.measuring)?;
+    warnings.extend(measured.warnings.iter().cloned());
     lap("measure", &mut timings);
 
     let scale = plan.scale(info.width, info.height);
@@ -108,7 +114,7 @@ pub fn reconstruct_with(
         direction_source: cal.direction.source,
         height_mm: height,
         volume_ml: volume / 1000.0,
-        levels: measured.levels,
+        measurements: measured.measurements,
         view_angles_deg: turn.degrees(),
         view_angles_source: cal.turn_report.source,
         view_angle_sigma_deg: cal.turn_report.sigma_deg.clone(),
@@ -158,5 +164,6 @@ pub fn reconstruct_with(
         timings_ms: timings,
     };
     let overlays = crate::overlay::overlays(&cal, scale);
-    Ok(Output { mesh, report, outlines: measured.outlines, field, overlays })
+    let again = Remeasure::new(unseen_above, volume, measured.warnings);
+    Ok(Output { mesh, report, outlines: measured.outlines, field, overlays, again })
 }

@@ -1,0 +1,40 @@
+//! Measuring the kept model again with other measuring settings: a
+//! reference set by clicking the model, the other end distal. Only the
+//! measurements, the outlines and the level warnings change; the rest of
+//! the report is the build's.
+
+use super::Output;
+use crate::error::Result;
+use crate::measure::clinic;
+use crate::settings::Measuring;
+
+/// What measuring the kept model again needs besides the mesh.
+pub struct Remeasure {
+    unseen_above: Option<f64>,
+    volume_mm3: f64,
+    /// The warnings the last measurement added to the report's.
+    level_warnings: Vec<String>,
+}
+
+impl Remeasure {
+    pub(super) fn new(unseen_above: Option<f64>, volume_mm3: f64, level_warnings: Vec<String>) -> Self {
+        Remeasure { unseen_above, volume_mm3, level_warnings }
+    }
+}
+
+/// Measure the model again with other measuring settings (a reference set
+/// by clicking the model, the other end distal), replacing the report's
+/// measurements, the outlines and the level warnings, in place.
+pub fn remeasure(out: &mut Output, measuring: &Measuring) -> Result<()> {
+    let height = out.report.height_mm;
+    let m = clinic::measure(&out.mesh, height, out.again.volume_mm3, out.again.unseen_above, measuring)?;
+    let w = &mut out.report.warnings;
+    let at = w.iter().position(|x| out.again.level_warnings.contains(x)).unwrap_or(w.len());
+    w.retain(|x| !out.again.level_warnings.contains(x));
+    let at = at.min(w.len());
+    w.splice(at..at, m.warnings.iter().cloned());
+    out.report.measurements = m.measurements;
+    out.outlines = m.outlines;
+    out.again.level_warnings = m.warnings;
+    Ok(())
+}
