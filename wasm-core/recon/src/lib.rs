@@ -2,6 +2,7 @@
 //! data with physical units attached; see README.md in this folder for the
 //! map of modules and the conventions.
 
+pub mod aop;
 pub mod axis;
 pub mod calibrate;
 pub mod camera;
