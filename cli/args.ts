@@ -11,7 +11,9 @@ const HAND_WRITTEN_USAGE = `usage: tomolimb reconstruct <photo files or one fold
     [--method hull|fbp] [--voxel-mm V] [--levels-mm a,b,c] [--threshold otsu|auto|0-255]
     [--working-width W] [--filter ramp|shepp-logan|cosine|hamming|hann|none] [--smoothing N] [--progress] [--quiet]
     [--rig FILE.json] [--save-rig FILE.json] [--turntable-diameter-mm D] [--turntable-thickness-mm T]
-    [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]`;
+    [--pitch-deg P] [--roll-deg R] [--k1 K] [--k2 K] [--step-deg S]
+    [--reference-mm H] [--reference-name NAME] [--level-step-mm 20|30|40] [--distal-end top|bottom|auto]
+    [--aop] [--side left|right|none] [--aop-spokes 72|120] [--aop-slice-mm 3|5]`;
 
 const SETUP_HELP = `The set-up (measured once per room; each flag optional):
   --distance-mm D            tape-measured, lens to the turntable's centre (axis), mm
@@ -28,7 +30,19 @@ const SETUP_HELP = `The set-up (measured once per room; each flag optional):
   --step-deg S               the turn between photos, degrees, if not 360 / the number of photos
   --direction ccw|cw|auto    the turn seen from above (auto: found from the photos, the default)
   --rig FILE.json            a saved set-up: fills in any of the above the run does not give
-  --save-rig FILE.json       after a good build, save the set-up as the photos measured it, for --rig`;
+  --save-rig FILE.json       after a good build, save the set-up as the photos measured it, for --rig
+
+Measuring (each optional):
+  --reference-mm H           the mid-patellar tendon (or another landmark), mm above the turntable: levels
+                             then run from it to the distal end, by distance below it, with the limb's length
+  --reference-name NAME      the landmark's name (MPT when not given)
+  --level-step-mm S          20, 30 or 40 mm between levels (30 from a reference, 20 from the turntable)
+  --distal-end top|bottom|auto  which end is the limb's end (auto: the narrower; a model usually stands on
+                             its proximal cut, distal end up)
+  --aop                      also write <dir>/model.aop (AAOP1, cylindrical) for CAD/CAM
+  --side left|right|none     the limb's side, written in the AOP file (none by default)
+  --aop-spokes 72|120        spokes per AOP slice (72 by default)
+  --aop-slice-mm 3|5         mm between AOP slices (3 by default)`;
 
 export class UsageError extends Error {}
 
@@ -44,6 +58,8 @@ export interface Parsed {
   files: Partial<Record<SettingKey, string>>;
   /** Where to save the set-up after a good build (`--save-rig`). */
   saveRig?: string;
+  /** Also write model.aop (`--aop`). */
+  aop: boolean;
 }
 
 const KEYS = Object.keys(SETTING_KINDS) as SettingKey[];
@@ -101,6 +117,7 @@ export function parseArgs(argv: string[]): Parsed {
   let progressLines = false;
   let stats = false;
   let saveRig: string | undefined;
+  let aop = false;
   const files: Partial<Record<SettingKey, string>> = {};
   for (let i = 1; i < argv.length; i++) {
     const a = argv[i];
@@ -122,6 +139,11 @@ export function parseArgs(argv: string[]): Parsed {
       progressLines = true;
       continue;
     }
+    if (flag === '--aop') {
+      if (eq > 0) throw new UsageError('--aop: takes no value (it writes model.aop beside model.stl)');
+      aop = true;
+      continue;
+    }
     if (flag === '--help') throw new UsageError('help');
     const key = FLAG_KEYS.get(flag);
     if (flag !== '--out' && flag !== '--save-rig' && !key) throw new UsageError(`unknown option ${flag}`);
@@ -139,5 +161,5 @@ export function parseArgs(argv: string[]): Parsed {
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
   if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
-  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats, files, saveRig };
+  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats, files, saveRig, aop };
 }

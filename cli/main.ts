@@ -1,7 +1,7 @@
 // tomolimb's command line:
 //   tomolimb reconstruct <photo files or one folder> --out <dir> [flags]
-// Writes <dir>/model.stl, report.json and report.csv, and with --save-rig
-// the set-up (each written to a temporary name, then renamed, so nothing is
+// Writes <dir>/model.stl, report.json and report.csv, with --aop model.aop
+// (AAOP1, for CAD/CAM), and with --save-rig the set-up (each written to a temporary name, then renamed, so nothing is
 // ever half-written), prints one summary line on stdout; progress and
 // warnings go to stderr.
 // Exit codes: 0 done, 2 usage error, 3 unusable input, 1 internal error.
@@ -14,6 +14,7 @@ import { naturalSort, looksLikePhoto } from '../web/core/order.js';
 import { TomolimbError } from '../web/core/errors.js';
 import { WorkerPool } from '../web/core/pool.js';
 import { localCore } from '../web/core/core.js';
+import { localRunner } from '../web/core/operations.js';
 import { rigText, savedRig } from '../web/core/rig.js';
 import type { PhotoInput, SettingKey } from '../web/core/types.js';
 import { nodeWorker } from './node-worker.js';
@@ -101,6 +102,8 @@ export async function main(argv: string[]): Promise<number> {
     const t0 = performance.now();
     const result = await reconstruct(photos, settings, {
       photos: pool,
+      // The model stays in this thread's core for the AOP export.
+      keepModel: parsed.aop,
       onProgress: ({ stage, done, total }) => {
         const label = { read: 'reading headers', prepare: 'decoding and segmenting', reconstruct: 'reconstructing' }[stage];
         if (tty) {
@@ -114,15 +117,28 @@ export async function main(argv: string[]): Promise<number> {
     });
     if (tty) progress('\n');
     result.report.timings_ms.total = performance.now() - t0;
+    // A model the AOP cannot describe (a spoke that misses it) still gets
+    // its STL and report; the error follows them.
+    let aop: string | undefined;
+    let aopError: unknown;
+    if (parsed.aop) {
+      try {
+        aop = await localRunner(core).call('aop', { settings });
+      } catch (e) {
+        aopError = e;
+      }
+    }
     await writeAtomically([
       [join(out, 'model.stl'), result.stl],
       [join(out, 'report.json'), JSON.stringify(result.report, null, 2) + '\n'],
       [join(out, 'report.csv'), result.csv],
+      ...(aop !== undefined ? ([[join(out, 'model.aop'), aop]] as [string, string][]) : []),
       ...(parsed.saveRig ? ([[parsed.saveRig, rigText(savedRig(result.report.rig))]] as [string, string][]) : []),
     ]);
     for (const w of result.report.warnings) process.stderr.write(`tomolimb: warning: ${w}\n`);
     if (parsed.saveRig) progress(`tomolimb: the set-up is saved in ${parsed.saveRig} (use it with --rig)\n`);
     process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
+    if (aopError) throw aopError;
     if (parsed.stats) {
       const u = process.resourceUsage();
       process.stderr.write(`tomolimb-stats: ${JSON.stringify({ max_rss_mb: u.maxRSS / 1024, user_s: u.userCPUTime / 1e6, system_s: u.systemCPUTime / 1e6 })}\n`);

@@ -63,8 +63,58 @@ describe('tomolimb reconstruct', () => {
 
     const csv = readFileSync(join(out, 'report.csv'), 'utf8').trim().split('\n');
     expect(csv[0]).toMatch(/^height_mm,/);
-    expect(csv).toContain('level_mm,circumference_mm,area_mm2,width_a_mm,width_b_mm');
+    expect(csv).toContain('level_mm,tape_circumference_mm,outline_circumference_mm,area_mm2,width_a_mm,width_b_mm');
     expect(csv.filter((l) => /^\d/.test(l))).toHaveLength(3);
+  });
+
+  it('measures from a reference level towards the distal end and writes an AOP file that reads back', async () => {
+    const out = tempDir('ref');
+    const c = set.truth.calibration;
+    // Otsu: a cylinder looks the same in every view, so the background learned from what never changes would take it in.
+    const r = tomolimb(['reconstruct', set.dir, '--out', out, '--distance-mm', String(c.distance_mm), '--camera-height-mm', String(c.camera_height_mm), '--threshold', 'otsu', '--reference-mm', '60', '--distal-end', 'top', '--aop', '--side', 'left']);
+    expect(r.stderr).not.toMatch(/Error|at .*\.js/);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/MPT to distal end [\d.]+ mm/);
+    const report = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
+    expect([report.reference_name, report.reference_mm, report.level_step_mm, report.distal_end, report.distal_end_source, report.side]).toEqual(['MPT', 60, 30, 'top', 'given', 'left']);
+    expect(Math.abs(report.length_mm - (report.height_mm - 60))).toBeLessThan(1e-6);
+    // Every 30 mm from the reference to 10 mm short of the end, and each tenth of the length.
+    const below = report.levels.map((l: { below_reference_mm: number }) => l.below_reference_mm);
+    for (const d of [0, 30, 60, 90, 120]) expect(below).toContain(d);
+    expect(report.levels.filter((l: { percent_of_length: number | null }) => l.percent_of_length !== null)).toHaveLength(9);
+    // (Against the truth these are the segmentation's errors; the rendered limb's are in testkit's clinic_limb.)
+    for (const l of report.levels) {
+      expect(Math.abs(l.height_mm - 60 - l.below_reference_mm)).toBeLessThan(1e-6);
+      // A round section: the tape reads the outline.
+      expect(Math.abs(pct(l.tape_circumference_mm, l.circumference_mm))).toBeLessThan(0.5);
+    }
+    // Below the reference the model is a cylinder of the levels' area, up to its carved top.
+    const mid = report.levels.filter((l: { height_mm: number }) => l.height_mm < 180);
+    const area = mid.reduce((s: number, l: { area_mm2: number }) => s + l.area_mm2, 0) / mid.length;
+    expect(Math.abs(pct(report.volume_below_reference_ml, (area * report.length_mm) / 1000))).toBeLessThan(2);
+    const bandSum = report.bands.reduce((s: number, b: { volume_ml: number }) => s + b.volume_ml, 0);
+    expect(Math.abs(bandSum - report.volume_below_reference_ml)).toBeLessThan(1e-6 * report.volume_below_reference_ml);
+    const csv = readFileSync(join(out, 'report.csv'), 'utf8');
+    expect(csv).toContain('reference_mm,60.0');
+    expect(csv).toContain('level_mm,below_reference_mm,percent_of_length,tape_circumference_mm,outline_circumference_mm,area_mm2,width_a_mm,width_b_mm');
+
+    // The AOP: the samples' layout, and a closed cylinder of the model's radius when read back.
+    const aop = readFileSync(join(out, 'model.aop'), 'latin1');
+    const lines = aop.split('\r\n');
+    expect(lines[0]).toBe('AAOP1');
+    const end = lines.indexOf('END COMMENTS');
+    expect(lines.slice(end + 1, end + 6)).toEqual(['CYLINDRICAL', 'LEFT', '0', '72', '5']);
+    expect(lines.some((l) => l.startsWith('reference MPT: 60.0 mm above the turntable'))).toBe(true);
+    const core = await loadWasm();
+    const mesh = core.readAop(new TextEncoder().encode(aop), 'model.aop');
+    expect(mesh.closed).toBe(true);
+    const ys = mesh.positions().filter((_: number, i: number) => i % 3 === 1);
+    const length = Math.max(...ys) - Math.min(...ys);
+    // The same sections, on 72 spokes: the 72-gon's area is 0.13% under the circle's.
+    const polygon = (72 / (2 * Math.PI)) * Math.sin((2 * Math.PI) / 72);
+    expect(Math.abs(pct(mesh.volumeMl, (area * length * polygon) / 1000))).toBeLessThan(1);
+    expect(length).toBeGreaterThan(report.height_mm - 15);
+    mesh.free();
   });
 
   it('reproduces the thesis method with fbp and reports its larger error', () => {

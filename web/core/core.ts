@@ -200,6 +200,21 @@ export function createCore(b: Bindings): CoreOps {
       const rec = kept;
       return guard(() => rec.slice(iy));
     },
+
+    remeasure({ settings }) {
+      if (!kept) throw new TomolimbError('internal', 'no model has been built yet');
+      const rec = kept;
+      return guard(() => {
+        rec.remeasure(settings);
+        return { report: rec.report(), outlines: rec.outlines() };
+      });
+    },
+
+    aop({ settings }) {
+      if (!kept) throw new TomolimbError('internal', 'no model has been built yet');
+      const rec = kept;
+      return guard(() => rec.aop(settings));
+    },
   };
 }
 

@@ -3,7 +3,7 @@
 // implementation (core.ts) runs behind this list in the app's workers, the
 // command line's workers and in-process in the library, so the sequence of
 // core calls is written once (after Squoosh's worker bridge).
-import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, PhotoInfo, PhotoSource, Prepared, Settings, SilhouetteMeta, Thumbnail } from './types.js';
+import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, Outlines, PhotoInfo, PhotoSource, Prepared, Report, Settings, SilhouetteMeta, Thumbnail } from './types.js';
 
 export interface PrepareArgs {
   photo: PhotoSource;
@@ -98,6 +98,16 @@ export interface CoreOps {
   slice(a: { iy: number }): Float32Array;
   /** Filtered back-projection of a stack of sinograms with one geometry (f32). */
   iradonStack(a: IradonStackArgs): Float32Array;
+  /** Measure the kept model again with other measuring settings (a reference level, the distal end, the step). */
+  remeasure(a: { settings: Settings }): Remeasured;
+  /** The kept model as an AOP file (AAOP1) for CAD/CAM, as the settings ask (side, spokes, slice spacing). */
+  aop(a: { settings: Settings }): string;
+}
+
+/** The kept model's measurements again: the report with its levels replaced, and their outlines. */
+export interface Remeasured {
+  report: Report;
+  outlines: Outlines;
 }
 
 export type OpName = keyof CoreOps;
@@ -139,6 +149,8 @@ export const OPERATIONS: { [K in OpName]: Moves<K> } = {
   },
   slice: { result: (r) => [buffer(r)] },
   iradonStack: { args: (a) => [buffer(a.sinograms)], result: (r) => [buffer(r)] },
+  remeasure: {},
+  aop: {},
 };
 
 /** Runs operations somewhere: in this realm, or in a worker or a pool of them. */

@@ -472,6 +472,26 @@ impl Reconstruction {
     pub fn outlines(&self) -> Result<JsValue, JsValue> {
         to_js(&self.out.outlines, "outlines")
     }
+    /// Measure the model again with other measuring settings (a reference
+    /// level clicked on the model, the other end distal, another step):
+    /// `report()` and `outlines()` give the new measurements after it.
+    pub fn remeasure(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "RawSettings")] settings: JsValue,
+    ) -> Result<(), JsValue> {
+        let settings = settings_from_js(settings)?;
+        pipeline::remeasure(&mut self.out, &settings.measuring).map_err(fail)
+    }
+    /// The model as an AOP file (AAOP1, cylindrical) for CAD/CAM, with the
+    /// settings' side, spokes and slice spacing and the measurements'
+    /// distal end.
+    pub fn aop(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "RawSettings")] settings: JsValue,
+    ) -> Result<String, JsValue> {
+        let settings = settings_from_js(settings)?;
+        pipeline::aop_file(&self.out, &settings.measuring).map_err(fail)
+    }
     /// Lines to draw on the photos: the base line and the turntable's rim,
     /// in photo pixels.
     #[wasm_bindgen(unchecked_return_type = "Overlays")]
@@ -627,6 +647,17 @@ pub fn otsu_threshold(grey: &[u8]) -> f64 {
 #[wasm_bindgen(js_name = readStl)]
 pub fn read_stl(bytes: &[u8], name: &str) -> Result<StlMesh, JsValue> {
     let mesh = recon::stl::read(bytes, name).map_err(fail)?;
+    let closed = recon::mesh::check_closed(&mesh).is_ok();
+    let volume_ml = recon::measure::volume_mm3(&mesh) / 1000.0;
+    Ok(StlMesh { mesh, closed, volume_ml })
+}
+
+/// An AOP file (from a CAD/CAM system or a scanner) as a closed mesh in
+/// tomolimb's frame: y up, the distal end at y = 0.
+#[wasm_bindgen(js_name = readAop)]
+pub fn read_aop(bytes: &[u8], name: &str) -> Result<StlMesh, JsValue> {
+    let a = recon::aop::read(bytes, name).map_err(fail)?;
+    let mesh = recon::aop::to_mesh(&a);
     let closed = recon::mesh::check_closed(&mesh).is_ok();
     let volume_ml = recon::measure::volume_mm3(&mesh) / 1000.0;
     Ok(StlMesh { mesh, closed, volume_ml })

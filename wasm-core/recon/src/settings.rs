@@ -359,6 +359,8 @@ impl Measuring {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn measuring(json: &str) -> Result<Measuring> {
         Measuring::from_json(json)

@@ -1,8 +1,13 @@
-//! The AOP reader on files made elsewhere (shared/data/ampscan, beside the
-//! repository as in CI, or TOMOLIMB_SHARED): a CAD/CAM system's file with
-//! old-Mac line endings and landmarks, and two written by ampscan from STL
-//! scans, whose slices must agree with the scans' own sections. Skips with a
-//! note when the data is absent, and fails under CI=true.
+//! The AOP reader on files made elsewhere (shared/data/ampscan): a CAD/CAM
+//! system's file with old-Mac line endings and landmarks, and two written
+//! by ampscan from STL scans, whose slices must agree with the scans' own
+//! sections. The data is looked for in `$TOMOLIMB_SHARED`, in `shared/`
+//! beside the repository (as CI lays it out) and in `/work/shared` (which a
+//! worktree elsewhere also sees); missing, it is a skip with a note, and a
+//! failure under CI=true. Native only: the scans are 1.5 MB of third-party
+//! data outside the repository, which WebAssembly has no files to read from
+//! (the reader's own tests in src/aop run there).
+#![cfg(not(target_arch = "wasm32"))]
 
 use recon::aop;
 use recon::grid::Mesh;
@@ -11,18 +16,23 @@ use recon::settings::Side;
 use std::path::PathBuf;
 
 fn data(name: &str) -> Option<Vec<u8>> {
-    let dir = std::env::var_os("TOMOLIMB_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared")));
-    let p = dir.join("data/ampscan").join(name);
-    match std::fs::read(&p) {
-        Ok(b) => Some(b),
-        Err(_) if std::env::var("CI").as_deref() == Ok("true") => panic!("{} is missing, and CI=true", p.display()),
-        Err(_) => {
-            eprintln!("note: {} not found; skipping (set TOMOLIMB_SHARED to the shared folder)", p.display());
-            None
-        }
+    let mut dirs: Vec<PathBuf> = std::env::var_os("TOMOLIMB_SHARED").map(PathBuf::from).into_iter().collect();
+    // CARGO_MANIFEST_DIR is wasm-core/recon: the repository root is two up.
+    dirs.push(PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared")));
+    dirs.push(PathBuf::from("/work/shared"));
+    let paths: Vec<PathBuf> = dirs.iter().map(|d| d.join("data/ampscan").join(name)).collect();
+    if let Some(b) = paths.iter().find_map(|p| std::fs::read(p).ok()) {
+        return Some(b);
     }
+    let looked: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!("{name} not found (looked in {}); CI must run the AOP sample tests", looked.join(", "));
+    }
+    eprintln!(
+        "note: {name} not found (looked in {}); skipping (set TOMOLIMB_SHARED to the shared folder)",
+        looked.join(", ")
+    );
+    None
 }
 
 #[test]

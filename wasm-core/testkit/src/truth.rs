@@ -10,6 +10,9 @@ use recon::error::{ReconError, Result};
 pub struct LevelTruth {
     pub height_mm: f64,
     pub circumference_mm: f64,
+    /// What a tape pulled round the section reads: the perimeter of its
+    /// convex hull (the circumference itself for the convex analytic solids).
+    pub tape_circumference_mm: f64,
     pub area_mm2: f64,
     pub width_a_mm: f64,
     pub width_b_mm: f64,
@@ -46,6 +49,7 @@ pub fn truth(solid: &Solid, levels_mm: &[f64]) -> Result<Truth> {
     let circle = |y: f64, r: f64| LevelTruth {
         height_mm: y,
         circumference_mm: std::f64::consts::TAU * r,
+        tape_circumference_mm: std::f64::consts::TAU * r,
         area_mm2: std::f64::consts::PI * r * r,
         width_a_mm: 2.0 * r,
         width_b_mm: 2.0 * r,
@@ -74,6 +78,7 @@ pub fn truth(solid: &Solid, levels_mm: &[f64]) -> Result<Truth> {
                     LevelTruth {
                         height_mm: y,
                         circumference_mm: ellipse_perimeter(a, b),
+                        tape_circumference_mm: ellipse_perimeter(a, b),
                         area_mm2: pi * a * b,
                         width_a_mm: 2.0 * a,
                         width_b_mm: 2.0 * b,
@@ -98,11 +103,13 @@ pub fn truth(solid: &Solid, levels_mm: &[f64]) -> Result<Truth> {
 }
 
 /// A plane section of the closed mesh at height y, via `recon::measure`
-/// (circumference: perimeter of the outer contour; area: outer minus holes).
+/// (circumference: perimeter of the outer contour; tape: that of its convex
+/// hull; area: outer minus holes).
 fn mesh_level(mesh: &recon::grid::Mesh, y: f64) -> Option<LevelTruth> {
     recon::measure::section(mesh, y).map(|s| LevelTruth {
         height_mm: s.height_mm,
         circumference_mm: s.circumference_mm,
+        tape_circumference_mm: s.tape_circumference_mm,
         area_mm2: s.area_mm2,
         width_a_mm: s.width_a_mm,
         width_b_mm: s.width_b_mm,

@@ -111,9 +111,10 @@ pub fn json(info: &SetInfo<'_>) -> String {
         .iter()
         .map(|l| {
             format!(
-                "    {{\"height_mm\": {}, \"circumference_mm\": {}, \"area_mm2\": {}, \"width_a_mm\": {}, \"width_b_mm\": {}}}",
+                "    {{\"height_mm\": {}, \"circumference_mm\": {}, \"tape_circumference_mm\": {}, \"area_mm2\": {}, \"width_a_mm\": {}, \"width_b_mm\": {}}}",
                 jnum(l.height_mm),
                 jnum(l.circumference_mm),
+                jnum(l.tape_circumference_mm),
                 jnum(l.area_mm2),
                 jnum(l.width_a_mm),
                 jnum(l.width_b_mm)

@@ -4,6 +4,8 @@ use crate::measure;
 use crate::settings::DistalEnd;
 use crate::test_shapes::{tube, tube_at};
 use std::f64::consts::{PI, TAU};
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
 
 /// A small file: 4 spokes 90 degrees apart, 3 slices 10 mm apart, one
 /// landmark; `eol` ends its lines.

@@ -164,6 +164,8 @@ mod tests {
     use crate::settings::Side;
     use crate::test_shapes::revolution;
     use std::f64::consts::PI;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     const R: f64 = 50.0;
     const H: f64 = 200.0;

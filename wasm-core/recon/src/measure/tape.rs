@@ -49,6 +49,8 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 mod tests {
     use super::*;
     use std::f64::consts::{PI, TAU};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn circle(c: [f64; 2], r: f64, n: usize) -> Vec<[f64; 2]> {
         (0..n).map(|k| TAU * k as f64 / n as f64).map(|t| [c[0] + r * t.cos(), c[1] + r * t.sin()]).collect()

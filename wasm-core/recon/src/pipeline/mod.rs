@@ -11,7 +11,7 @@ mod inputs;
 mod remeasure;
 
 pub use inputs::{check_photo_count, check_same_size, ACCURATE_VIEWS, MIN_VIEWS};
-pub use remeasure::{remeasure, Remeasure};
+pub use remeasure::{aop_file, remeasure, Remeasure};
 
 use crate::calibrate::{self, initial};
 use crate::decode::{DecodePlan, PhotoInfo};

@@ -4,9 +4,10 @@
 //! the report is the build's.
 
 use super::Output;
+use crate::aop::{self, ExportOptions};
 use crate::error::Result;
 use crate::measure::clinic;
-use crate::settings::Measuring;
+use crate::settings::{DistalEnd, Measuring};
 
 /// What measuring the kept model again needs besides the mesh.
 pub struct Remeasure {
@@ -37,4 +38,22 @@ pub fn remeasure(out: &mut Output, measuring: &Measuring) -> Result<()> {
     out.outlines = m.outlines;
     out.again.level_warnings = m.warnings;
     Ok(())
+}
+
+/// The model as an AOP file, as `measuring` asks (spokes, slice spacing,
+/// side), with the distal end the report's measurements found or were
+/// given, and the reference level said in its comments.
+pub fn aop_file(out: &Output, measuring: &Measuring) -> Result<String> {
+    let m = &out.report.measurements;
+    let distal = if m.distal_end == DistalEnd::Bottom.name() { DistalEnd::Bottom } else { DistalEnd::Top };
+    let opts = ExportOptions {
+        spokes: measuring.aop_spokes,
+        slice_mm: measuring.aop_slice_mm,
+        side: measuring.side,
+        distal,
+        reference: m
+            .reference_mm
+            .map(|r| (m.reference_name.clone().unwrap_or_else(|| measuring.reference_name.clone()), r)),
+    };
+    Ok(aop::write(&aop::from_mesh(&out.mesh, &opts)?.aop))
 }
