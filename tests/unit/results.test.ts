@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { circumferenceNote, circumferencePlot, levelRows, modelText, niceTicks, reportCsvText, reportJson } from '../../web/app/results.js';
+import { circumferenceNote, circumferencePlot, levelRows, modelText, niceTicks, referenceItems, reportCsvText, reportJson } from '../../web/app/results.js';
 import { reportCsv } from '../../web/core/report.js';
 import type { Report } from '../../web/core/types.js';
 
@@ -30,7 +30,24 @@ const report = {
 
 describe('results', () => {
   it('table rows: mm with units in the header, area in cm²', () => {
-    expect(levelRows(report)[0]).toEqual({ height: '20', circumference: '388.3', area: '116.2', widthA: '122.1', widthB: '125.4' });
+    expect(levelRows(report)[0]).toEqual({ height: '20', below: '–', tape: '–', circumference: '388.3', area: '116.2', widthA: '122.1', widthB: '125.4' });
+    const fromRef = {
+      ...report,
+      reference_mm: 20,
+      reference_name: 'MPT',
+      length_mm: 225.31,
+      volume_below_reference_ml: 1830.4,
+      distal_end: 'top',
+      distal_end_source: 'from the shape',
+      levels: [{ ...report.levels[1], height_mm: 42.531, tape_circumference_mm: 322.04, below_reference_mm: 22.531, percent_of_length: 10 }],
+    } as unknown as Report;
+    expect(levelRows(fromRef)[0]).toMatchObject({ height: '42.5', below: '22.5 (10%)', tape: '322.0', circumference: '324.7' });
+    expect(referenceItems(fromRef)).toEqual([
+      ['Reference (MPT)', '20.0 mm above the turntable'],
+      ['Residual limb length (MPT to distal end)', '225.3 mm'],
+      ['Volume below MPT', '1830 ml'],
+      ['Distal end', 'at the top (the model stood on its proximal cut), found from the shape'],
+    ]);
   });
 
   it('report.json is written exactly as the command line writes it', () => {
@@ -43,8 +60,8 @@ describe('results', () => {
     const csv = reportCsvText(report);
     expect(csv).toBe(reportCsv(report));
     expect(csv.split('\n')[0]).toBe('height_mm,245.3');
-    expect(csv.split('\n')[3]).toBe('level_mm,circumference_mm,area_mm2,width_a_mm,width_b_mm');
-    expect(csv.split('\n')[4]).toBe('20.0,388.3,11620,122.1,125.4');
+    expect(csv.split('\n')[3]).toBe('level_mm,tape_circumference_mm,outline_circumference_mm,area_mm2,width_a_mm,width_b_mm');
+    expect(csv.split('\n')[4]).toBe('20.0,,388.3,11620,122.1,125.4');
   });
 
   it('plot: one point per level, height upwards, inside the plot area', () => {

@@ -7,6 +7,11 @@ import { turnText } from './camera-check.js';
 
 export interface Row {
   height: string;
+  /** The distance below the reference level, towards the distal end ('–' without one). */
+  below: string;
+  /** What a tape pulled round reads (the convex hull's perimeter). */
+  tape: string;
+  /** The outline's perimeter, concavities followed in. */
   circumference: string;
   area: string;
   widthA: string;
@@ -15,9 +20,15 @@ export interface Row {
 
 const f = (v: number, d: number) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 
+const g = (v: number | null | undefined, d: number) => (typeof v === 'number' ? f(v, d) : '–');
+
 export function levelRows(r: Report): Row[] {
+  // Levels at tenths of a length are not whole millimetres.
+  const d = (v: number) => (Math.abs(v - Math.round(v)) < 0.05 ? 0 : 1);
   return r.levels.map((l) => ({
-    height: f(l.height_mm, 0),
+    height: f(l.height_mm, d(l.height_mm)),
+    below: typeof l.below_reference_mm === 'number' ? f(l.below_reference_mm, d(l.below_reference_mm)) + (typeof l.percent_of_length === 'number' ? ` (${l.percent_of_length.toFixed(0)}%)` : '') : '–',
+    tape: g(l.tape_circumference_mm, 1),
     circumference: f(l.circumference_mm, 1),
     area: f(l.area_mm2 / 100, 1),
     widthA: f(l.width_a_mm, 1),
@@ -54,7 +65,10 @@ export interface Plot {
   right: number;
   bottom: number;
   points: { x: number; y: number; level: number }[];
+  /** The outline's circumference through the points. */
   path: string;
+  /** The tape's circumference (empty for older reports without it). */
+  tapePath: string;
   xTicks: { v: number; x: number }[];
   yTicks: { v: number; y: number }[];
 }
@@ -63,7 +77,8 @@ export interface Plot {
 export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
   const left = 48, right = width - 12, top = 12, bottom = height - 40;
   const ls = r.levels.filter((l) => Number.isFinite(l.circumference_mm));
-  const cs = ls.map((l) => l.circumference_mm);
+  const tapes = ls.filter((l) => typeof l.tape_circumference_mm === 'number' && Number.isFinite(l.tape_circumference_mm));
+  const cs = [...ls.map((l) => l.circumference_mm), ...tapes.map((l) => l.tape_circumference_mm)];
   let cLo = Math.min(...cs), cHi = Math.max(...cs);
   if (!ls.length) {
     cLo = 0;
@@ -76,7 +91,11 @@ export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
   const xs = (c: number) => left + ((c - cLo) / (cHi - cLo)) * (right - left);
   const ys = (h: number) => bottom - (h / hHi) * (bottom - top);
   const points = ls.map((l) => ({ x: xs(l.circumference_mm), y: ys(l.height_mm), level: r.levels.indexOf(l) }));
-  const path = points.map((p, i) => `${i ? 'L' : 'M'}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(' ');
+  // Levels from a reference come in order down the limb, not by height.
+  const line = (pts: { x: number; y: number }[]) =>
+    [...pts].sort((a, b) => b.y - a.y).map((p, i) => `${i ? 'L' : 'M'}${p.x.toFixed(1)},${p.y.toFixed(1)}`).join(' ');
+  const path = line(points);
+  const tapePath = line(tapes.map((l) => ({ x: xs(l.tape_circumference_mm), y: ys(l.height_mm) })));
   return {
     width,
     height,
@@ -86,6 +105,7 @@ export function circumferencePlot(r: Report, width = 360, height = 260): Plot {
     bottom,
     points,
     path,
+    tapePath,
     xTicks: niceTicks(cLo, cHi, 4).map((v) => ({ v, x: xs(v) })),
     yTicks: niceTicks(0, hHi, 5).map((v) => ({ v, y: ys(v) })),
   };
@@ -131,6 +151,7 @@ export function summaryItems(rep: Report, shownTriangles?: number): [string, str
   return [
     ['Length (height)', `${rep.height_mm.toFixed(1)} mm`],
     ['Volume', `${rep.volume_ml.toFixed(0)} ml`],
+    ...referenceItems(rep),
     ['Views', `${rep.views}, turning ${rep.direction === 'ccw' ? 'anticlockwise' : 'clockwise'}${rep.direction_source === 'auto' ? ' (found from the photos)' : ''}`],
     ['Camera height', cameraHeightText(rep.camera)],
     // Older reports (and the orthographic camera) have no pitch to speak of.
@@ -140,4 +161,20 @@ export function summaryItems(rep: Report, shownTriangles?: number): [string, str
     ['Photo scale', `${rep.mm_per_px.toFixed(3)} mm per pixel at the axis`],
     ['Model', modelText(rep, shownTriangles)],
   ];
+}
+
+/** With a reference level: where it is, the residual limb length and the volume below it; and which end is distal. */
+export function referenceItems(rep: Report): [string, string][] {
+  const out: [string, string][] = [];
+  if (typeof rep.reference_mm === 'number') {
+    const name = rep.reference_name ?? 'MPT';
+    out.push([`Reference (${name})`, `${rep.reference_mm.toFixed(1)} mm above the turntable`]);
+    if (typeof rep.length_mm === 'number') out.push([`Residual limb length (${name} to distal end)`, `${rep.length_mm.toFixed(1)} mm`]);
+    if (typeof rep.volume_below_reference_ml === 'number') out.push([`Volume below ${name}`, `${rep.volume_below_reference_ml.toFixed(0)} ml`]);
+  }
+  if (rep.distal_end) {
+    const where = rep.distal_end === 'top' ? 'at the top (the model stood on its proximal cut)' : 'at the bottom (the model stood on its distal end)';
+    out.push(['Distal end', `${where}${rep.distal_end_source === 'from the shape' ? ', found from the shape' : ''}`]);
+  }
+  return out;
 }

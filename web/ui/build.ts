@@ -141,6 +141,8 @@ export class BuildController {
       });
       result.report.timings_ms.total = performance.now() - t0;
       this.last = { result, names, files: list.items.map((p) => p.file), threshold: settings.threshold ?? 'auto', settings };
+      // The model worker keeps the model: the AOP is made from it when asked.
+      this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.rigs.offerSave(result.report.rig);
       setStatus('done', doneStatus(result.report, (performance.now() - t0) / 1000));

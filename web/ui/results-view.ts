@@ -13,11 +13,27 @@ export class ResultsView {
   private view: ModelView | null = null;
   private viewFailed = false;
   private last: Model | null = null;
+  /** The last model as an AOP file, made by the core that keeps it (set by the build). */
+  aopSource: (() => Promise<string>) | null = null;
 
   constructor() {
     $('dl-stl').addEventListener('click', () => this.last && save('model.stl', this.last.stl as Uint8Array<ArrayBuffer>, 'model/stl'));
     $('dl-report').addEventListener('click', () => this.last && save('report.json', reportJson(this.last.report), 'application/json'));
     $('dl-csv').addEventListener('click', () => this.last && save('report.csv', reportCsvText(this.last.report), 'text/csv'));
+    $('dl-aop').addEventListener('click', () => void this.saveAop());
+  }
+
+  /** "Save for CAD/CAM": the AOP file, or one sentence on why the model cannot be one. */
+  private async saveAop() {
+    const source = this.aopSource;
+    const msg = $('aop-msg');
+    if (!source) return;
+    msg.textContent = '';
+    try {
+      save('model.aop', await source(), 'application/octet-stream');
+    } catch (e) {
+      msg.textContent = (e as Error).message;
+    }
   }
 
   /** Set up the 3D view (WebGL) before any model exists, while the page is idle. */
@@ -65,6 +81,8 @@ export class ResultsView {
     warn.replaceChildren(...rep.warnings.map((w) => Object.assign(document.createElement('li'), { textContent: w })));
     warn.hidden = rep.warnings.length === 0;
     for (const id of ['dl-stl', 'dl-report', 'dl-csv']) $<HTMLButtonElement>(id).disabled = false;
+    $<HTMLButtonElement>('dl-aop').disabled = !this.aopSource;
+    $('aop-msg').textContent = '';
   }
 
   /** The 3D model, with a ring per level. */
@@ -86,7 +104,7 @@ export class ResultsView {
       ...levelRows(rep).map((row, i) => {
         const tr = document.createElement('tr');
         tr.tabIndex = 0;
-        for (const v of [row.height, row.circumference, row.area, row.widthA, row.widthB]) {
+        for (const v of [row.height, row.below, row.tape, row.circumference, row.area, row.widthA, row.widthB]) {
           const td = document.createElement(tr.children.length ? 'td' : 'th');
           if (!tr.children.length) td.setAttribute('scope', 'row');
           td.textContent = v;
@@ -138,10 +156,13 @@ export class ResultsView {
       kids.push(el('line', { x1: p.left, x2: p.right, y1: t.y, y2: t.y, class: 'gridline' }));
       kids.push(el('text', { x: p.left - 6, y: t.y + 4, 'text-anchor': 'end', class: 'tick' }, String(t.v)));
     }
+    if (p.tapePath) kids.push(el('path', { d: p.tapePath, class: 'curve tape' }));
     kids.push(el('path', { d: p.path, class: 'curve' }));
     for (const pt of p.points) {
       const c = el('circle', { cx: pt.x, cy: pt.y, r: 4, class: 'pt' });
-      c.appendChild(el('title', {}, `${rep.levels[pt.level].height_mm} mm: ${rep.levels[pt.level].circumference_mm.toFixed(1)} mm`));
+      const l = rep.levels[pt.level];
+      const tape = typeof l.tape_circumference_mm === 'number' ? `tape ${l.tape_circumference_mm.toFixed(1)} mm, ` : '';
+      c.appendChild(el('title', {}, `${l.height_mm.toFixed(1)} mm: ${tape}outline ${l.circumference_mm.toFixed(1)} mm`));
       kids.push(c);
     }
     kids.push(el('text', { x: (p.left + p.right) / 2, y: p.height - 6, 'text-anchor': 'middle', class: 'axis-label' }, 'circumference (mm)'));
