@@ -77,6 +77,7 @@ const inspector: Inspector = new Inspector({
 });
 
 const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });
+results.onHeight = (h) => builder.setReference(h);
 
 $('load-sample').addEventListener('click', () => {
   if (!builder.running) void loadSample(photos, form);

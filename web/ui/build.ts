@@ -3,8 +3,10 @@
 // model worker, shows progress per stage, and puts each error where it
 // belongs (a field, a photo, the photo set) as well as in the status line.
 import { reconstruct, type Result, type Stage } from '../core/pipeline.js';
+import { reportCsv } from '../core/report.js';
+import { MEASURING_KEYS, withMeasuring } from '../app/measuring.js';
 import { TomolimbError } from '../core/errors.js';
-import type { PhotoInput, Settings } from '../core/types.js';
+import type { PhotoInput, Settings, SettingKey } from '../core/types.js';
 import { CANCELLED, NO_PHOTOS, STAGES, doneStatus, stageStatus, stageText } from '../app/progress.js';
 import type { Cores } from './cores.js';
 import type { CalibrationForm } from './calibration-form.js';
@@ -55,6 +57,44 @@ export class BuildController {
       void this.build();
     });
     $('cancel').addEventListener('click', () => this.cancel());
+    // A measuring field changed after a build: measure the kept model again.
+    for (const el of document.querySelectorAll<HTMLInputElement | HTMLSelectElement>('[data-setting]')) {
+      if (MEASURING_KEYS.includes(el.dataset.setting as SettingKey)) el.addEventListener('change', () => void this.remeasure());
+    }
+  }
+
+  /** Measure the last model again with the form's measuring settings (a reference typed or clicked on the model). */
+  async remeasure() {
+    const built = this.last;
+    if (!built || this.running) return;
+    this.clearErrors();
+    const form = await this.settings();
+    if (!form) return;
+    const settings = withMeasuring(built.settings, form);
+    const { model } = this.p.cores;
+    try {
+      const again = await model.call('remeasure', { settings });
+      const report = { ...again.report, timings_ms: built.result.report.timings_ms };
+      const result: Result = { ...built.result, report, outlines: again.outlines, csv: reportCsv(report) };
+      this.last = { ...built, result, settings };
+      this.p.results.aopSource = () => model.call('aop', { settings });
+      this.p.results.show(result);
+      this.p.results.showModel(result);
+      setStatus('done', `Measured again: ${report.levels.length} levels${typeof report.reference_mm === 'number' ? ` from ${report.reference_name ?? 'MPT'} at ${report.reference_mm.toFixed(1)} mm` : ''}.`);
+    } catch (e) {
+      const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
+      const place = this.p.form.place(err);
+      if (place.field && place.field !== 'photos') this.p.form.showError(place.field, place.text);
+      setStatus('error', place.text);
+    }
+  }
+
+  /** The reference level set by a click on the model (shift+click in the 3D view). */
+  setReference(heightMm: number) {
+    const field = this.p.form.fields.find((f) => f.key === 'reference_mm');
+    if (!field || !this.last) return;
+    this.p.form.fill({ [field.id]: String(Math.round(heightMm * 10) / 10) });
+    void this.remeasure();
   }
 
   get running() {

@@ -15,6 +15,8 @@ export class ResultsView {
   private last: Model | null = null;
   /** The last model as an AOP file, made by the core that keeps it (set by the build). */
   aopSource: (() => Promise<string>) | null = null;
+  /** Called with the height a shift+click on the model points at (the reference level). */
+  onHeight: ((heightMm: number) => void) | null = null;
 
   constructor() {
     $('dl-stl').addEventListener('click', () => this.last && save('model.stl', this.last.stl as Uint8Array<ArrayBuffer>, 'model/stl'));
@@ -51,6 +53,7 @@ export class ResultsView {
     if (this.view || this.viewFailed) return;
     try {
       this.view = new ModelView($('viewer'), (level, clicked) => this.highlightRow(level, clicked));
+      this.view.onHeight = (h) => this.onHeight?.(h);
     } catch {
       this.viewFailed = true;
       $('viewer').innerHTML = '<p class="empty">The 3D view needs WebGL, which this browser has turned off. The measurements and files are not affected.</p>';

@@ -30,6 +30,9 @@ export class ModelView {
   private selected: number | null = null;
   private frame = 0;
 
+  /** A shift+click on the model: the height above the turntable it was clicked at (the reference level). */
+  onHeight: ((heightMm: number) => void) | null = null;
+
   constructor(private container: HTMLElement, private onPick: (level: number | null, clicked: boolean) => void) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
@@ -177,10 +180,15 @@ export class ModelView {
   }
 
   private pick(e: PointerEvent | MouseEvent, clicked: boolean) {
-    if (!this.rings.length) return;
     const rect = this.renderer.domElement.getBoundingClientRect();
     const p = new THREE.Vector2(((e.clientX - rect.left) / rect.width) * 2 - 1, -((e.clientY - rect.top) / rect.height) * 2 + 1);
     this.raycaster.setFromCamera(p, this.camera);
+    if (clicked && e.shiftKey && this.model && this.onHeight) {
+      const onModel = this.raycaster.intersectObject(this.model, false)[0];
+      if (onModel) this.onHeight(onModel.point.y);
+      return;
+    }
+    if (!this.rings.length) return;
     const hit = this.raycaster.intersectObjects(this.rings, false)[0];
     const level = hit ? (hit.object.userData.level as number) : null;
     if (clicked) {
