@@ -652,6 +652,21 @@ pub fn read_stl(bytes: &[u8], name: &str) -> Result<StlMesh, JsValue> {
     Ok(StlMesh { mesh, closed, volume_ml })
 }
 
+/// Compare an earlier model `a` with a later one `b` (each an STL or AOP
+/// file's bytes, named by its file name): compare.json's text.
+#[wasm_bindgen(js_name = compareModels)]
+pub fn compare_models(
+    a: &[u8],
+    a_name: &str,
+    b: &[u8],
+    b_name: &str,
+    levels_mm: Option<Vec<f64>>,
+) -> Result<String, JsValue> {
+    let ma = recon::compare::read_model(a, a_name).map_err(fail)?;
+    let mb = recon::compare::read_model(b, b_name).map_err(fail)?;
+    recon::compare::compare_json(&ma, &mb, levels_mm.as_deref()).map_err(fail)
+}
+
 /// An AOP file (from a CAD/CAM system or a scanner) as a closed mesh in
 /// tomolimb's frame: y up, the distal end at y = 0.
 #[wasm_bindgen(js_name = readAop)]

@@ -6,6 +6,7 @@ pub mod aop;
 pub mod axis;
 pub mod calibrate;
 pub mod camera;
+pub mod compare;
 pub mod decode;
 pub mod diagnostics;
 pub mod error;
