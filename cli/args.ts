@@ -44,7 +44,44 @@ Measuring (each optional):
   --aop-spokes 72|120        spokes per AOP slice (72 by default)
   --aop-slice-mm 3|5         mm between AOP slices (3 by default)`;
 
+export const COMPARE_USAGE = `usage: tomolimb compare <a> <b> --out <dir> [--levels-mm a,b,c]
+  a, b: each an output folder of tomolimb reconstruct (its model.stl), an STL or an AOP file;
+  a is the earlier scan, b the later: every change is b minus a (positive: it grew).
+  Writes <dir>/compare.json.`;
+
 export class UsageError extends Error {}
+
+export interface ParsedCompare {
+  a: string;
+  b: string;
+  out: string;
+  levels?: number[];
+}
+
+/** `tomolimb compare <a> <b> --out <dir> [--levels-mm a,b,c]`. */
+export function parseCompare(argv: string[]): ParsedCompare {
+  const inputs: string[] = [];
+  let out: string | undefined;
+  let levels: number[] | undefined;
+  for (let i = 1; i < argv.length; i++) {
+    const a = argv[i];
+    if (!a.startsWith('--')) {
+      inputs.push(a);
+      continue;
+    }
+    const eq = a.indexOf('=');
+    const flag = eq > 0 ? a.slice(0, eq) : a;
+    if (flag === '--help') throw new UsageError('help');
+    if (flag !== '--out' && flag !== '--levels-mm') throw new UsageError(`unknown option ${flag} (compare takes --out and --levels-mm)`);
+    const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
+    if (value === undefined) throw new UsageError(`${flag}: needs a value`);
+    if (flag === '--out') out = value;
+    else levels = settingValue(flag, 'numbers', value) as number[];
+  }
+  if (inputs.length !== 2) throw new UsageError(`compare: give two models, the earlier and the later (${inputs.length} given)`);
+  if (!out) throw new UsageError('--out: give the folder to write compare.json to');
+  return { a: inputs[0], b: inputs[1], out, levels };
+}
 
 export interface Parsed {
   inputs: string[];
@@ -108,6 +145,7 @@ function settingValue(flag: string, kind: Exclude<Kind, 'object'>, value: string
 export function parseArgs(argv: string[]): Parsed {
   if (argv[0] === '--help' || argv[0] === 'help') throw new UsageError('help');
   if (argv[0] !== 'reconstruct') {
+    if (argv[0] === 'compare') throw new UsageError('compare is parsed by parseCompare');
     throw new UsageError(argv.length === 0 ? 'no command given' : `unknown command '${argv[0]}'`);
   }
   const inputs: string[] = [];

@@ -18,7 +18,9 @@ import { localRunner } from '../web/core/operations.js';
 import { rigText, savedRig } from '../web/core/rig.js';
 import type { PhotoInput, SettingKey } from '../web/core/types.js';
 import { nodeWorker } from './node-worker.js';
-import { flagFor, parseArgs, UsageError, USAGE, type Parsed } from './args.js';
+import { COMPARE_USAGE, flagFor, parseArgs, parseCompare, UsageError, USAGE, type Parsed } from './args.js';
+import { loadWasm } from '../web/core/wasm.js';
+import { fromCore } from '../web/core/errors.js';
 import { readSettingFiles } from './setting-files.js';
 
 /** The photos named on the command line: files, or every photo in one folder. */
@@ -65,14 +67,74 @@ async function writeAtomically(files: [path: string, data: Uint8Array | string][
   }
 }
 
+/** A model to compare: a file, or a reconstruct output folder's model.stl. */
+async function readModel(path: string): Promise<{ name: string; bytes: Uint8Array }> {
+  let st;
+  try {
+    st = await stat(path);
+  } catch {
+    throw new TomolimbError('input', `${path}: no such file or folder`);
+  }
+  const file = st.isDirectory() ? join(path, 'model.stl') : path;
+  try {
+    return { name: basename(file), bytes: new Uint8Array(await readFile(file)) };
+  } catch (e) {
+    throw new TomolimbError('input', `${file}: cannot be read (${(e as Error).message})`);
+  }
+}
+
+/** `tomolimb compare <a> <b> --out <dir>`: compare.json, and one summary line. */
+async function compare(argv: string[]): Promise<number> {
+  let p;
+  try {
+    p = parseCompare(argv);
+  } catch (e) {
+    if (e instanceof UsageError) {
+      if (e.message === 'help') {
+        process.stdout.write(COMPARE_USAGE + '\n');
+        return 0;
+      }
+      process.stderr.write(`tomolimb: ${e.message} (tomolimb compare --help)\n`);
+      return 2;
+    }
+    throw e;
+  }
+  try {
+    const [a, b] = [await readModel(p.a), await readModel(p.b)];
+    const core = await loadWasm();
+    let json: string;
+    try {
+      json = core.compareModels(a.bytes, a.name, b.bytes, b.name, p.levels ? Float64Array.from(p.levels) : undefined);
+    } catch (e) {
+      throw fromCore(e);
+    }
+    await writeAtomically([[join(p.out, 'compare.json'), json + '\n']]);
+    const c = JSON.parse(json);
+    const sign = (v: number, d: number) => `${v >= 0 ? '+' : ''}${v.toFixed(d)}`;
+    const r = c.radial_difference;
+    process.stdout.write(
+      `tomolimb: ${b.name} against ${a.name}: volume ${sign(c.volume_change_ml, 1)} ml (${sign(c.volume_change_pct, 2)}%), radial difference ${sign(r.mean_mm, 2)} mm (${sign(r.min_mm, 2)} to ${sign(r.max_mm, 2)}) -> ${join(p.out, 'compare.json')}\n`,
+    );
+    return 0;
+  } catch (e) {
+    if (e instanceof TomolimbError) {
+      process.stderr.write(`tomolimb: ${e.describe(flagFor)}\n`);
+      return e.kind === 'usage' ? 2 : e.kind === 'internal' ? 1 : 3;
+    }
+    process.stderr.write(`tomolimb: internal error: ${(e as Error).message ?? e}\n`);
+    return 1;
+  }
+}
+
 export async function main(argv: string[]): Promise<number> {
+  if (argv[0] === 'compare') return compare(argv);
   let parsed: Parsed;
   try {
     parsed = parseArgs(argv);
   } catch (e) {
     if (e instanceof UsageError) {
       if (e.message === 'help') {
-        process.stdout.write(USAGE + '\n');
+        process.stdout.write(USAGE + '\n\n' + COMPARE_USAGE + '\n');
         return 0;
       }
       process.stderr.write(`tomolimb: ${e.message} (tomolimb reconstruct --help lists the options)\n`);

@@ -117,6 +117,46 @@ describe('tomolimb reconstruct', () => {
     mesh.free();
   });
 
+  it('compares a scan with a later one grown by 2 mm (tomolimb compare)', () => {
+    const c = set.truth.calibration;
+    const build = (dir: string, name: string) => {
+      const out = tempDir(name);
+      // Otsu, as above: a cylinder looks the same in every view.
+      const r = tomolimb(['reconstruct', dir, '--out', out, '--distance-mm', String(c.distance_mm), '--camera-height-mm', String(c.camera_height_mm), '--threshold', 'otsu']);
+      expect(r.status, r.stderr).toBe(0);
+      return out;
+    };
+    const grown = render([
+      '--shape', 'cylinder:r=47,h=200', '--views', '36', '--distance-mm', '700', '--focal-35mm', '60',
+      '--width', '300', '--height', '900', '--camera-height-mm', '200', '--axis-offset-mm', '5',
+      '--noise', '2', '--format', 'jpg', '--quality', '95',
+    ]);
+    const [a, b] = [build(set.dir, 'before'), build(grown.dir, 'after')];
+    const out = tempDir('compare');
+    const r = tomolimb(['compare', a, join(b, 'model.stl'), '--out', out]);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/^tomolimb: model\.stl against model\.stl: volume \+[\d.]+ ml \(\+[\d.]+%\), radial difference \+[\d.]+ mm/);
+    const cmp = JSON.parse(readFileSync(join(out, 'compare.json'), 'utf8'));
+    for (const key of ['volume_a_ml', 'volume_b_ml', 'volume_change_ml', 'volume_change_pct', 'levels', 'radial_difference']) expect(cmp).toHaveProperty(key);
+    // The same segmentation's errors on both: the change is the cylinders'.
+    expect(Math.abs(cmp.radial_difference.mean_mm - 2)).toBeLessThan(0.25);
+    expect(Math.abs(cmp.volume_change_pct - 100 * (47 ** 2 / 45 ** 2 - 1))).toBeLessThan(1);
+    for (const l of cmp.levels) {
+      expect(Object.keys(l)).toEqual(expect.arrayContaining(['height_mm', 'tape_circumference_change_mm', 'area_change_mm2']));
+      expect(Math.abs(l.tape_circumference_change_mm - 4 * Math.PI)).toBeLessThan(2);
+    }
+    // A model compared with itself has not changed.
+    const self = tomolimb(['compare', a, a, '--out', out]);
+    expect(self.status, self.stderr).toBe(0);
+    expect(JSON.parse(readFileSync(join(out, 'compare.json'), 'utf8')).volume_change_ml).toBe(0);
+    // Usage and unreadable models: one line, exit 2 and 3.
+    const usage = tomolimb(['compare', a, '--out', out]);
+    expect([usage.status, usage.stderr.trim().split('\n').length]).toEqual([2, 1]);
+    const bad = tomolimb(['compare', a, join(a, 'report.json'), '--out', out]);
+    expect(bad.status).toBe(3);
+    expect(bad.stderr).toMatch(/^tomolimb: report\.json: /);
+  });
+
   it('reproduces the thesis method with fbp and reports its larger error', () => {
     const out = tempDir('fbp');
     const c = set.truth.calibration;

@@ -49,6 +49,7 @@ pub struct Comparison {
     /// from above positive) and shifted (x, z) to fit `a`.
     pub rotation_deg: f64,
     pub shift_mm: [f64; 2],
+    #[serde(rename = "radial_difference")]
     pub radial: Radial,
     pub levels: Vec<LevelChange>,
 }
