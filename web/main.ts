@@ -78,6 +78,9 @@ const inspector: Inspector = new Inspector({
 
 const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });
 results.onHeight = (h) => builder.setReference(h);
+// The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
+window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
+document.getElementById('print')?.addEventListener('click', () => window.print());
 
 $('load-sample').addEventListener('click', () => {
   if (!builder.running) void loadSample(photos, form);

@@ -45,6 +45,16 @@ export class ResultsView {
     performance.measure('tomolimb:view-setup', { start: t, end: performance.now() });
   }
 
+  /** Fill the printed page's header and pictures (just before printing). */
+  preparePrint(version: string) {
+    const name = $<HTMLInputElement>('case-name').value.trim();
+    $('print-case').textContent = name || 'Case not named';
+    $('print-date').textContent = new Date().toLocaleString();
+    $('print-version').textContent = `tomolimb ${version}`;
+    const pics = this.view?.snapshots() ?? [];
+    $('print-views').replaceChildren(...pics.map((src, i) => Object.assign(document.createElement('img'), { src, alt: ['front', 'side', 'from above'][i] })));
+  }
+
   get hasView() {
     return !!this.view;
   }
@@ -83,7 +93,7 @@ export class ResultsView {
     const warn = $('warnings');
     warn.replaceChildren(...rep.warnings.map((w) => Object.assign(document.createElement('li'), { textContent: w })));
     warn.hidden = rep.warnings.length === 0;
-    for (const id of ['dl-stl', 'dl-report', 'dl-csv']) $<HTMLButtonElement>(id).disabled = false;
+    for (const id of ['dl-stl', 'dl-report', 'dl-csv', 'print']) $<HTMLButtonElement>(id).disabled = false;
     $<HTMLButtonElement>('dl-aop').disabled = !this.aopSource;
     $('aop-msg').textContent = '';
   }

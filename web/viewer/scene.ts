@@ -158,6 +158,37 @@ export class ModelView {
     this.render();
   }
 
+  /**
+   * Pictures of the model from the front, the side and above at an angle
+   * (PNG data URLs, for the printed report), drawn now in this canvas; the
+   * view as the user left it is restored.
+   */
+  snapshots(): string[] {
+    if (!this.model) return [];
+    const bb = this.model.geometry.boundingBox!;
+    const h = Math.max(bb.max.y, 20);
+    const r = Math.max(Math.abs(bb.min.x), Math.abs(bb.max.x), Math.abs(bb.min.z), Math.abs(bb.max.z), 20);
+    const dist = Math.max(h, 2 * r) * 2.4;
+    const saved = { position: this.camera.position.clone(), target: this.controls.target.clone() };
+    const views = [
+      new THREE.Vector3(0, h / 2, dist),
+      new THREE.Vector3(dist, h / 2, 0),
+      new THREE.Vector3(dist * 0.5, h / 2 + dist * 0.7, dist * 0.5),
+    ];
+    const out: string[] = [];
+    for (const v of views) {
+      this.camera.position.copy(v);
+      this.camera.lookAt(0, h / 2, 0);
+      this.renderer.render(this.scene, this.camera);
+      out.push(this.renderer.domElement.toDataURL('image/png'));
+    }
+    this.camera.position.copy(saved.position);
+    this.controls.target.copy(saved.target);
+    this.controls.update();
+    this.renderer.render(this.scene, this.camera);
+    return out;
+  }
+
   private paint() {
     for (const r of this.rings) {
       const i = r.userData.level as number;

@@ -225,6 +225,32 @@ fn a_whole_reconstruction_through_the_boundary() {
     assert_eq!(report["camera"]["distance_mm"], Value::Null);
     let grid = back(rec.slice_grid().expect("grid"));
     assert_eq!(rec.slice(0).len() as u64, grid["nx"].as_u64().expect("nx") * grid["nz"].as_u64().expect("nz"));
+    // Measured again from a reference level, without building again: the
+    // levels from it towards the distal end (the top of a prism is as
+    // narrow as its base: the top, by default), the length and volumes.
+    let mut rec = rec;
+    rec.remeasure(js(json!({ "reference_height_mm": 140, "views": 12, "voxel_mm": 1, "reference_mm": 20, "distal_end": "top", "side": "right" })))
+        .expect("remeasure");
+    let report = back(rec.report().expect("report"));
+    assert_eq!((report["reference_mm"].as_f64(), report["distal_end"].as_str()), (Some(20.0), Some("top")));
+    let length = report["length_mm"].as_f64().expect("length");
+    assert!((length - (report["height_mm"].as_f64().expect("height") - 20.0)).abs() < 1e-9);
+    assert_eq!(report["levels"][0]["below_reference_mm"].as_f64(), Some(0.0));
+    assert!(report["levels"][0]["tape_circumference_mm"].as_f64().is_some());
+    // A reference above the model is a usage error naming the setting.
+    assert_error(rec.remeasure(js(json!({ "reference_mm": 500 }))).err().expect("too high"), "usage", Some("reference_mm"), None);
+    // As AOP and back.
+    let aop = rec.aop(js(json!({ "side": "right", "aop_spokes": 120 }))).expect("aop");
+    assert!(aop.starts_with("AAOP1\r\n"), "{aop}");
+    assert!(aop.contains("\r\nRIGHT\r\n0\r\n120\r\n3\r\n"), "{aop}");
+    let back_in = read_aop(aop.as_bytes(), "model.aop").expect("read back");
+    assert!(back_in.closed());
+    assert!(((back_in.volume_ml() * 1000.0 - want) / want).abs() < 0.05, "{} ml", back_in.volume_ml());
+    assert_error(read_aop(b"AAOP2\n", "bad.aop").err().expect("bad aop"), "input", None, None);
+    // Compared with itself: nothing changed.
+    let cmp: Value = serde_json::from_str(&compare_models(&stl, "a.stl", &stl, "b.stl", None).expect("compare")).expect("json");
+    assert_eq!(cmp["volume_change_ml"].as_f64(), Some(0.0));
+    assert_error(compare_models(&stl, "a.stl", b"nothing", "b.stl", None).err().expect("bad stl"), "input", None, None);
     // Parameter errors are marked as usage errors, by the setting's key.
     assert_error(
         job.reconstruct(info.clone(), plan(), js(json!({ "reference_height_mm": -1 }))).err().expect("bad height"),
