@@ -238,7 +238,12 @@ fn a_whole_reconstruction_through_the_boundary() {
     assert_eq!(report["levels"][0]["below_reference_mm"].as_f64(), Some(0.0));
     assert!(report["levels"][0]["tape_circumference_mm"].as_f64().is_some());
     // A reference above the model is a usage error naming the setting.
-    assert_error(rec.remeasure(js(json!({ "reference_mm": 500 }))).err().expect("too high"), "usage", Some("reference_mm"), None);
+    assert_error(
+        rec.remeasure(js(json!({ "reference_mm": 500 }))).err().expect("too high"),
+        "usage",
+        Some("reference_mm"),
+        None,
+    );
     // As AOP and back.
     let aop = rec.aop(js(json!({ "side": "right", "aop_spokes": 120 }))).expect("aop");
     assert!(aop.starts_with("AAOP1\r\n"), "{aop}");
@@ -248,7 +253,8 @@ fn a_whole_reconstruction_through_the_boundary() {
     assert!(((back_in.volume_ml() * 1000.0 - want) / want).abs() < 0.05, "{} ml", back_in.volume_ml());
     assert_error(read_aop(b"AAOP2\n", "bad.aop").err().expect("bad aop"), "input", None, None);
     // Compared with itself: nothing changed.
-    let cmp: Value = serde_json::from_str(&compare_models(&stl, "a.stl", &stl, "b.stl", None).expect("compare")).expect("json");
+    let cmp: Value =
+        serde_json::from_str(&compare_models(&stl, "a.stl", &stl, "b.stl", None).expect("compare")).expect("json");
     assert_eq!(cmp["volume_change_ml"].as_f64(), Some(0.0));
     assert_error(compare_models(&stl, "a.stl", b"nothing", "b.stl", None).err().expect("bad stl"), "input", None, None);
     // Parameter errors are marked as usage errors, by the setting's key.

@@ -100,6 +100,24 @@ fn ampscans_slices_agree_with_the_scans_sections() {
             assert!(da.abs() < 0.03, "{aop_name} slice {k} at {h:.1} mm: area {:+.2}%", 100.0 * da);
         }
         assert!(n >= 70, "{n} slices compared");
+        // For the record: the same comparison at the heights as written.
+        let (mut same_p, mut same_a) = (0.0f64, 0.0f64);
+        for k in 0..a.slices() {
+            let h = a.slice_heights_mm[k];
+            if h < 0.1 * length || h > 0.9 * length {
+                continue;
+            }
+            let outline = a.slice_outline(k);
+            if let Some(cut) = measure::section(&scan, h) {
+                same_p = same_p.max((polygon::perimeter(&outline) / cut.circumference_mm - 1.0).abs());
+                same_a = same_a.max((polygon::signed_area(&outline) / cut.area_mm2 - 1.0).abs());
+            }
+        }
+        eprintln!(
+            "{aop_name}: at the heights as written, perimeters within {:.2}%, areas within {:.2}%",
+            100.0 * same_p,
+            100.0 * same_a
+        );
         eprintln!(
             "{aop_name} against {stl_name}: {n} slices from 10% to 90% of {length:.1} mm, each a slice up, perimeters within {:.2}%, areas within {:.2}%",
             100.0 * worst_p,
