@@ -251,12 +251,18 @@ fn a_whole_reconstruction_through_the_boundary() {
     let back_in = read_aop(aop.as_bytes(), "model.aop").expect("read back");
     assert!(back_in.closed());
     assert!(((back_in.volume_ml() * 1000.0 - want) / want).abs() < 0.05, "{} ml", back_in.volume_ml());
-    assert_error(read_aop(b"AAOP2\n", "bad.aop").err().expect("bad aop"), "input", None, None);
+    // A file's error names the file (as a photo's does).
+    assert_error(read_aop(b"AAOP2\n", "bad.aop").err().expect("bad aop"), "input", None, Some("bad.aop"));
     // Compared with itself: nothing changed.
     let cmp: Value =
         serde_json::from_str(&compare_models(&stl, "a.stl", &stl, "b.stl", None).expect("compare")).expect("json");
     assert_eq!(cmp["volume_change_ml"].as_f64(), Some(0.0));
-    assert_error(compare_models(&stl, "a.stl", b"nothing", "b.stl", None).err().expect("bad stl"), "input", None, None);
+    assert_error(
+        compare_models(&stl, "a.stl", b"nothing", "b.stl", None).err().expect("bad stl"),
+        "input",
+        None,
+        Some("b.stl"),
+    );
     // Parameter errors are marked as usage errors, by the setting's key.
     assert_error(
         job.reconstruct(info.clone(), plan(), js(json!({ "reference_height_mm": -1 }))).err().expect("bad height"),
