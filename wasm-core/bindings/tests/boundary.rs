@@ -84,7 +84,7 @@ fn radon_then_iradon_recovers_a_disk() {
     nan[3] = f64::NAN;
     assert_error(radon(&img, n, &nan, true).expect_err("NaN angle"), "usage", Some("thetas"), None);
     assert_error(
-        iradon_stack(&[0.0; 5], 2, n, &thetas, "ramp").expect_err("short stack"),
+        iradon_stack(&[0.0; 5], 2, n, &thetas, "ramp", "linear", true, 0).expect_err("short stack"),
         "usage",
         Some("sinograms"),
         None,
