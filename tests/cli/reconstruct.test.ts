@@ -180,7 +180,11 @@ describe('tomolimb reconstruct', () => {
     expect(r.status, r.stderr).toBe(0);
     const report = JSON.parse(readFileSync(join(out, 'report.json'), 'utf8'));
     expect(report.camera.model).toBe('orthographic');
-    expect(report.direction_source).toBe('auto');
+    // An ellipsoid looks the same turned either way: the direction is
+    // assumed, and the report says so.
+    expect(report.direction_source).toBe('assumed');
+    expect(report.warnings.join('\n')).toMatch(/cannot tell which way the turntable turned/);
+    expect(report.warnings.join('\n')).toMatch(/orthographic/);
     expect(Math.abs(pct(report.height_mm, mid.truth.height_mm))).toBeLessThan(1);
     // Parallel rays misjudge a perspective photo: a few percent, not more.
     expect(Math.abs(pct(report.volume_ml, mid.truth.volume_ml))).toBeLessThan(5);

@@ -111,6 +111,9 @@ pub fn initial_camera(
             let mmpp = r / px;
             report.model = "orthographic";
             report.camera_height_source = "from the base row";
+            warnings.push(
+                "no camera distance: the 2017 thesis's orthographic camera is used, scaled by the reference height, and a real camera's perspective puts its figures several percent off (on a limb 75 cm away, volume by up to 20%); type the tape distance, or the turntable's diameter with its edge in the photos, for the pinhole camera".to_string(),
+            );
             Camera {
                 width: w,
                 height: h,
