@@ -222,7 +222,9 @@ await test('STL download parses as a closed mesh of the reported volume; CSV dow
   m.free();
   const csv = (await download(page, 'download-csv')).toString('utf8');
   check(csv.startsWith(`height_mm,${hostedReport.height_mm.toFixed(1)}`), 'CSV does not start with the height');
-  check(csv.trim().split('\n').length === 4 + hostedReport.levels.length, 'CSV has the wrong number of rows');
+  // height, volume, the distal end (when found), a blank line, the header, a row per level (no reference set here).
+  const rows = 4 + (hostedReport.distal_end ? 1 : 0) + hostedReport.levels.length;
+  check(csv.trim().split('\n').length === rows, `CSV has ${csv.trim().split('\n').length} rows, not ${rows}`);
 });
 
 await test('the 3D view, the table, the plot and the inspector show the model', async () => {

@@ -50,25 +50,36 @@ const BORDER = 0.06;
  * learning from the photos cannot find it; on a dark cloth the grey pass can.
  */
 export function darkBorder(thumbs: Thumbnail[]): boolean {
-  const lumas: number[] = [];
+  // A histogram, not a sort: this runs on the main thread between stages.
+  const hist = new Uint32Array(256);
+  let total = 0;
   for (const t of thumbs) {
     const bx = Math.max(1, Math.round(BORDER * t.width));
     const by = Math.max(1, Math.round(BORDER * t.height));
     for (let y = 0; y < t.height; y++) {
+      const band = y < by || y >= t.height - by;
       for (let x = 0; x < t.width; x++) {
-        if (x >= bx && x < t.width - bx && y >= by && y < t.height - by) continue;
+        if (!band && x >= bx && x < t.width - bx) {
+          x = t.width - bx - 1;
+          continue;
+        }
         const i = (y * t.width + x) * 3;
-        lumas.push(0.299 * t.data[i] + 0.587 * t.data[i + 1] + 0.114 * t.data[i + 2]);
+        hist[Math.min(255, Math.round(0.299 * t.data[i] + 0.587 * t.data[i + 1] + 0.114 * t.data[i + 2]))]++;
+        total++;
       }
     }
   }
-  if (!lumas.length) return false;
-  lumas.sort((a, b) => a - b);
+  if (!total) return false;
   // Half the border: a model cut by the frame (an error the grey pass
   // names) can cover much of its sides. Only a failure of the learned
   // background turns to the grey pass, so a dark wall taken for a cloth
   // changes no more than which error is shown.
-  return lumas[Math.floor(lumas.length * 0.5)] <= DARK_BORDER_LUMA;
+  let seen = 0;
+  for (let v = 0; v < 256; v++) {
+    seen += hist[v];
+    if (seen > total * 0.5) return v <= DARK_BORDER_LUMA;
+  }
+  return false;
 }
 
 function checkAborted(signal?: AbortSignal) {
@@ -144,7 +155,7 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   // On a dark cloth the grey pass stands when learning cannot: a model the
   // same from every side is static, and the learner would take it for the
   // background.
-  const dark = learn && darkBorder(first.map((f) => f.thumb));
+  const dark = () => learn && darkBorder(first.map((f) => f.thumb));
   const firstPass = () => {
     // The photos as the first pass segmented them; the first failure is the error.
     const failed = first.find((f) => !f.prepared);
@@ -156,7 +167,7 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
     try {
       background = await (opts.model ?? here).call('learnBackground', { thumbs: first.map((f) => f.thumb), factor: first[0].thumb.factor, names: photos.map((p) => p.name) });
     } catch (e) {
-      if (!dark || opts.signal?.aborted) throw e;
+      if (opts.signal?.aborted || !dark()) throw e;
       background = undefined;
     }
     timings.learn_background = performance.now() - t;
@@ -175,7 +186,7 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
     } catch (e) {
       // Against a dark cloth where every photo's grey pass found the model,
       // a background that lost it in some photo was learned wrong.
-      if (!dark || opts.signal?.aborted || !first.every((f) => f.prepared) || !(e instanceof TomolimbError) || e.kind !== 'input') throw e;
+      if (opts.signal?.aborted || !first.every((f) => f.prepared) || !(e instanceof TomolimbError) || e.kind !== 'input' || !dark()) throw e;
       prepared = firstPass();
       background = undefined;
     }
