@@ -111,9 +111,8 @@ async function compare(argv: string[]): Promise<number> {
     await writeAtomically([[join(p.out, 'compare.json'), json + '\n']]);
     const c = JSON.parse(json);
     const sign = (v: number, d: number) => `${v >= 0 ? '+' : ''}${v.toFixed(d)}`;
-    const r = c.radial_difference;
     process.stdout.write(
-      `tomolimb: ${b.name} against ${a.name}: volume ${sign(c.volume_change_ml, 1)} ml (${sign(c.volume_change_pct, 2)}%), radial difference ${sign(r.mean_mm, 2)} mm (${sign(r.min_mm, 2)} to ${sign(r.max_mm, 2)}) -> ${join(p.out, 'compare.json')}\n`,
+      `tomolimb: ${b.name} against ${a.name}: volume ${sign(c.volume_change_ml, 1)} ml (${sign(c.volume_change_pct, 2)}%), radial difference ${sign(c.mean_mm, 2)} mm (${sign(c.min_mm, 2)} to ${sign(c.max_mm, 2)}) -> ${join(p.out, 'compare.json')}\n`,
     );
     return 0;
   } catch (e) {

@@ -137,9 +137,9 @@ describe('tomolimb reconstruct', () => {
     expect(r.status, r.stderr).toBe(0);
     expect(r.stdout).toMatch(/^tomolimb: model\.stl against model\.stl: volume \+[\d.]+ ml \(\+[\d.]+%\), radial difference \+[\d.]+ mm/);
     const cmp = JSON.parse(readFileSync(join(out, 'compare.json'), 'utf8'));
-    for (const key of ['volume_a_ml', 'volume_b_ml', 'volume_change_ml', 'volume_change_pct', 'levels', 'radial_difference']) expect(cmp).toHaveProperty(key);
+    for (const key of ['volume_a_ml', 'volume_b_ml', 'volume_change_ml', 'volume_change_pct', 'levels', 'mean_mm', 'min_mm', 'max_mm']) expect(cmp).toHaveProperty(key);
     // The same segmentation's errors on both: the change is the cylinders'.
-    expect(Math.abs(cmp.radial_difference.mean_mm - 2)).toBeLessThan(0.25);
+    expect(Math.abs(cmp.mean_mm - 2)).toBeLessThan(0.25);
     expect(Math.abs(cmp.volume_change_pct - 100 * (47 ** 2 / 45 ** 2 - 1))).toBeLessThan(1);
     for (const l of cmp.levels) {
       expect(Object.keys(l)).toEqual(expect.arrayContaining(['height_mm', 'tape_circumference_change_mm', 'area_change_mm2']));

@@ -33,7 +33,9 @@ pub struct Radial {
     pub max_mm: f64,
     /// The heights they were sampled at: from a tenth to nine tenths of the
     /// shorter model's height (the ends are where scans differ by trimming).
+    #[serde(rename = "radial_from_mm")]
     pub from_mm: f64,
+    #[serde(rename = "radial_to_mm")]
     pub to_mm: f64,
 }
 
@@ -49,7 +51,9 @@ pub struct Comparison {
     /// from above positive) and shifted (x, z) to fit `a`.
     pub rotation_deg: f64,
     pub shift_mm: [f64; 2],
-    #[serde(rename = "radial_difference")]
+    /// At the top level of compare.json, as DESIGN.md names them: `mean_mm`,
+    /// `min_mm`, `max_mm`, `radial_from_mm`, `radial_to_mm`.
+    #[serde(flatten)]
     pub radial: Radial,
     pub levels: Vec<LevelChange>,
 }
