@@ -14,6 +14,7 @@
 use crate::camera::{Camera, Turn};
 use crate::error::Result;
 use crate::method::hull::{self, HullOptions};
+use crate::segment::background::fill_holes;
 use crate::silhouette::Silhouette;
 
 /// Voxel of the hull used, mm: fine enough to follow the model's edge to a
@@ -104,38 +105,4 @@ pub fn clean(
         out.push(c);
     }
     Ok((out, cut))
-}
-
-/// Fill the holes of a mask (false regions not 4-connected to the border).
-fn fill_holes(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
-    let mut outside = vec![false; w * h];
-    let mut stack: Vec<usize> = Vec::new();
-    for x in 0..w {
-        stack.push(x);
-        stack.push((h - 1) * w + x);
-    }
-    for y in 0..h {
-        stack.push(y * w);
-        stack.push(y * w + w - 1);
-    }
-    while let Some(p) = stack.pop() {
-        if mask[p] || outside[p] {
-            continue;
-        }
-        outside[p] = true;
-        let (x, y) = (p % w, p / w);
-        if x > 0 {
-            stack.push(p - 1);
-        }
-        if x + 1 < w {
-            stack.push(p + 1);
-        }
-        if y > 0 {
-            stack.push(p - w);
-        }
-        if y + 1 < h {
-            stack.push(p + w);
-        }
-    }
-    outside.iter().map(|&o| !o).collect()
 }

@@ -273,7 +273,7 @@ fn largest_component(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
 }
 
 /// Fill the holes of a mask (background not 4-connected to the border).
-fn fill_holes(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
+pub(crate) fn fill_holes(mask: &[bool], w: usize, h: usize) -> Vec<bool> {
     let mut outside = vec![false; w * h];
     let mut stack: Vec<usize> = Vec::new();
     for x in 0..w {
