@@ -1,0 +1,6 @@
+// Every section of the app's messages, registered once. Import this module
+// (for its effect) before calling t(): web/main.ts and the tests do.
+import { register } from './index.js';
+import common from './messages/common.js';
+
+for (const section of [common]) register(section);

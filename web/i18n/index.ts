@@ -1,0 +1,118 @@
+// The app's words in each language: one catalogue per language, made of
+// sections (web/i18n/messages/*.ts, one per part of the app) registered in
+// catalogue.ts. A message is plain text with {name} placeholders; numbers
+// passed as values are formatted for the language (decimal comma in French
+// and Spanish). Plurals are two keys, `<key>.one` and `<key>.other`, chosen by
+// Intl.PluralRules (Malay uses `.other` only, but keeps both keys so that every
+// language has the same keys: tests/unit/i18n.test.ts checks that).
+
+export const LANGUAGES = ['en', 'ms', 'fr', 'es'] as const;
+export type Language = (typeof LANGUAGES)[number];
+
+/** Each language's name in itself, for the language switch. */
+export const LANGUAGE_NAMES: Record<Language, string> = {
+  en: 'English',
+  ms: 'Bahasa Melayu',
+  fr: 'Français',
+  es: 'Español',
+};
+
+export type Messages = Record<string, string>;
+/** One part of the app's messages, in every language. */
+export type Section = Record<Language, Messages>;
+export type Values = Record<string, string | number>;
+
+const catalogue: Record<Language, Messages> = { en: {}, ms: {}, fr: {}, es: {} };
+const sections: Section[] = [];
+let current: Language = 'en';
+const listeners = new Set<(lang: Language) => void>();
+
+/** Adds a section to every language's catalogue; a key given twice is a bug. */
+export function register(section: Section): void {
+  for (const lang of LANGUAGES) {
+    for (const [k, v] of Object.entries(section[lang])) {
+      if (lang === 'en' && k in catalogue.en) throw new Error(`i18n: the key ${k} is registered twice`);
+      catalogue[lang][k] = v;
+    }
+  }
+  sections.push(section);
+}
+
+/** Every registered section (for the catalogue's tests). */
+export function registeredSections(): readonly Section[] {
+  return sections;
+}
+
+export function isLanguage(x: unknown): x is Language {
+  return typeof x === 'string' && (LANGUAGES as readonly string[]).includes(x);
+}
+
+/** The language to start in: the one chosen before, else the browser's first supported one, else English. */
+export function pickLanguage(stored: string | null | undefined, preferred: readonly string[]): Language {
+  if (isLanguage(stored)) return stored;
+  for (const p of preferred) {
+    const base = p.toLowerCase().split('-')[0];
+    if (isLanguage(base)) return base;
+  }
+  return 'en';
+}
+
+export function language(): Language {
+  return current;
+}
+
+/** Switches the language and tells whoever listens (the page re-renders its words). */
+export function setLanguage(lang: Language): void {
+  if (lang === current) return;
+  current = lang;
+  for (const f of listeners) f(lang);
+}
+
+export function onLanguageChange(f: (lang: Language) => void): () => void {
+  listeners.add(f);
+  return () => listeners.delete(f);
+}
+
+const numberFormats = new Map<string, Intl.NumberFormat>();
+
+/** A number in the current language, with exactly `digits` decimals (or up to 2 when not given). */
+export function num(x: number, digits?: number, lang: Language = current): string {
+  const key = `${lang}:${digits ?? 'auto'}`;
+  let f = numberFormats.get(key);
+  if (!f) {
+    f = new Intl.NumberFormat(lang, digits === undefined ? { maximumFractionDigits: 2 } : { minimumFractionDigits: digits, maximumFractionDigits: digits });
+    numberFormats.set(key, f);
+  }
+  return f.format(x);
+}
+
+/** The names of a message's placeholders, sorted. */
+export function placeholders(message: string): string[] {
+  return [...new Set([...message.matchAll(/\{(\w+)\}/g)].map((m) => m[1]))].sort();
+}
+
+function fill(message: string, values: Values | undefined, lang: Language): string {
+  if (!values) return message;
+  return message.replace(/\{(\w+)\}/g, (whole, name: string) => {
+    const v = values[name];
+    if (v === undefined) return whole;
+    return typeof v === 'number' ? num(v, undefined, lang) : v;
+  });
+}
+
+/** The message `key` in the current language (English if this language lacks it, the key itself if none has it). */
+export function t(key: string, values?: Values, lang: Language = current): string {
+  const m = catalogue[lang][key] ?? catalogue.en[key];
+  return m === undefined ? key : fill(m, values, lang);
+}
+
+/** The plural message `key` for `count`: `<key>.one` or `<key>.other`, with {count} among its values. */
+export function tn(key: string, count: number, values?: Values, lang: Language = current): string {
+  const form = new Intl.PluralRules(lang).select(count) === 'one' ? 'one' : 'other';
+  return t(`${key}.${form}`, { count, ...values }, lang);
+}
+
+/** Whether `key` is in the English catalogue. */
+export function has(key: string): boolean {
+  return key in catalogue.en;
+}
