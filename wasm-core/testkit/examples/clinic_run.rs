@@ -48,6 +48,7 @@ fn main() {
         model.meta.texture,
         model.meta.noise
     );
+    eprintln!("shadow zone from row {:?}, turntable colour {:?}", model.meta.shadow_from_row, model.meta.turntable_rgb);
     let mut scene = recon::pipeline::Scene::default();
     if let Some(edges) = recon::calibrate::turntable::find_edges(&model) {
         eprintln!("disc edges: {} upper, {} lower, {} side", edges.upper.len(), edges.lower.len(), edges.side.len());

@@ -331,12 +331,20 @@ fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; 
     Some(x)
 }
 
-/// The disc's boundary in the learned background: its upper and lower
-/// edges away from the model, located to a fraction of a thumbnail pixel
-/// (where the colour crosses halfway between disc and wall), in working
-/// pixels. None when nothing disc-like stands out of the wall below the
-/// model.
-pub fn find_edges(model: &BackgroundModel) -> Option<DiscEdges> {
+/// The disc in the learned background, and what finding it took.
+struct Region {
+    /// Colour distance of the background from the wall behind it.
+    diff: Vec<f32>,
+    /// Within MODEL_CLEARANCE of where the model stands.
+    near_model: Vec<bool>,
+    /// The disc: the largest region next to the model's base that stands
+    /// out of the wall.
+    disc: Vec<bool>,
+    /// The first row of the zone the disc is looked for in.
+    zone_top: usize,
+}
+
+fn disc_region(model: &BackgroundModel) -> Option<Region> {
     let (w, h) = (model.meta.width, model.meta.height);
     let wall = wall_model(model)?;
     let diff: Vec<f32> = (0..w * h)
@@ -359,11 +367,53 @@ pub fn find_edges(model: &BackgroundModel) -> Option<DiscEdges> {
     let model_rows: Vec<usize> = (0..w * h).filter(|&p| model.model[p] != 0).map(|p| p / w).collect();
     let bottom = *model_rows.iter().max()?;
     let top = *model_rows.iter().min()?;
-    let disc: Vec<bool> = (0..w * h)
-        .map(|p| model.model[p] == 0 && diff[p] > DISC_CONTRAST && p / w + (bottom - top) / 3 >= bottom)
-        .collect();
+    let zone_top = bottom - (bottom - top) / 3;
+    let disc: Vec<bool> =
+        (0..w * h).map(|p| model.model[p] == 0 && diff[p] > DISC_CONTRAST && p / w >= zone_top).collect();
     // The disc is the largest such region next to the model's base.
     let disc = largest_touching(&disc, &near_model, w, h)?;
+    Some(Region { diff, near_model, disc, zone_top })
+}
+
+/// The first thumbnail row of the turntable's zone (the model's lowest third
+/// and below) when a turntable is in view, where the model's shadow falls,
+/// and the turntable's top colour: the median, per channel, of the few rows
+/// just in front of the model's base, which no view hides (the disc region
+/// found here may take in folds of a cloth behind it).
+pub(crate) fn shadow_zone(model: &BackgroundModel) -> Option<(usize, [f32; 3])> {
+    let r = disc_region(model)?;
+    let (w, h) = (model.meta.width, model.meta.height);
+    let bottom = (0..w * h).filter(|&p| model.model[p] != 0).map(|p| p / w).max()?;
+    let cols: Vec<usize> = (0..w).filter(|&x| model.model[bottom * w + x] != 0).collect();
+    let (c0, c1) = (*cols.first()?, *cols.last()?);
+    let q = (c1 - c0) / 4;
+    let mut colour = [0f32; 3];
+    for (c, out) in colour.iter_mut().enumerate() {
+        let mut v: Vec<f64> = Vec::new();
+        for y in bottom + 2..(bottom + 5).min(h) {
+            for x in c0 + q..=c1 - q {
+                let p = y * w + x;
+                if r.disc[p] {
+                    v.push(model.rgb[p * 3 + c] as f64);
+                }
+            }
+        }
+        if v.len() < 3 {
+            return None;
+        }
+        *out = crate::axis::median(&mut v) as f32;
+    }
+    Some((r.zone_top, colour))
+}
+
+/// The disc's boundary in the learned background: its upper and lower
+/// edges away from the model, located to a fraction of a thumbnail pixel
+/// (where the colour crosses halfway between disc and wall), in working
+/// pixels. None when nothing disc-like stands out of the wall below the
+/// model.
+pub fn find_edges(model: &BackgroundModel) -> Option<DiscEdges> {
+    let (w, h) = (model.meta.width, model.meta.height);
+    let Region { diff, near_model, disc, .. } = disc_region(model)?;
     let factor = model.meta.factor.max(1) as f64;
     let mut edges = DiscEdges::default();
     let col = |x: usize, y: usize| &model.rgb[(y * w + x) * 3..(y * w + x) * 3 + 3];

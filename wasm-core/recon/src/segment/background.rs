@@ -59,6 +59,15 @@ const STATIC_EDGE: f32 = 12.0;
 /// A background darker than this (luma) everywhere outside the model, with
 /// nothing bright in it, is the black cloth the grey segmentation expects.
 const DARK_LUMA: f32 = 45.0;
+/// A background colour is saturated enough for its shadow to be told from a
+/// neutral or differently coloured model when (max - min) / max reaches this.
+const SHADOW_MIN_SATURATION: f32 = 0.2;
+/// A shadow darkens the background to between these shares of its colour.
+const SHADOW_DEPTH: (f32, f32) = (0.1, 0.97);
+/// A pixel within this distance of the darkened background colour (colour
+/// distance units, and as a share of the pixel's own brightness, whichever is
+/// larger) is that colour in shadow.
+const SHADOW_TOL: (f32, f32) = (8.0, 0.08);
 
 /// What was learned about the background, without its pixels.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, TS)]
@@ -79,6 +88,17 @@ pub struct BackgroundMeta {
     /// background has texture comparable to the model's contrast.
     pub model_contrast: f32,
     pub texture: f32,
+    /// The first thumbnail row of the turntable's zone (the model's lowest
+    /// third and below), when a turntable is in view: there, a pixel that is
+    /// the background's own colour darkened is the model's shadow on the
+    /// turntable, not the model (see `shadow_distance`).
+    #[serde(default)]
+    pub shadow_from_row: Option<usize>,
+    /// The turntable's colour (its median over the top, normalised): the
+    /// shadow's colour darkened, where the learned background blurs the
+    /// turntable's far rim with the wall.
+    #[serde(default)]
+    pub turntable_rgb: Option<[f32; 3]>,
 }
 
 /// The learned background: its colour at every thumbnail pixel (RGB,
@@ -99,6 +119,46 @@ pub fn thumb_factor(width: usize) -> usize {
 /// The thumbnail of a working image (box average by `thumb_factor`).
 pub fn thumbnail(ycc: &Ycc) -> Rgb {
     ycc.reduced(thumb_factor(ycc.y.width)).to_rgb()
+}
+
+/// Distance from `p` to the background colour `b` in shadow, when `p` is
+/// that: `b` darkened (the same chromaticity, a share of its brightness
+/// within SHADOW_DEPTH) to within SHADOW_TOL; None otherwise, and for a
+/// background too grey for its shadow to be told from a grey model's shading.
+/// A plaster or skin-coloured model in shade over a wooden or coloured disc
+/// keeps its own chromaticity, tens of units away from the darkened disc.
+#[inline]
+fn shadow_distance(p: &[f32], b: &[f32; 3]) -> Option<f32> {
+    let max = b[0].max(b[1]).max(b[2]);
+    let min = b[0].min(b[1]).min(b[2]);
+    if max <= 1.0 || (max - min) / max < SHADOW_MIN_SATURATION {
+        return None;
+    }
+    let bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    let a = (p[0] * b[0] + p[1] * b[1] + p[2] * b[2]) / bb;
+    if !(SHADOW_DEPTH.0..=SHADOW_DEPTH.1).contains(&a) {
+        return None;
+    }
+    let d = dist(p, &[a * b[0], a * b[1], a * b[2]]);
+    let norm = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+    (d <= SHADOW_TOL.0.max(SHADOW_TOL.1 * norm)).then_some(d)
+}
+
+/// Distance from `p` to a mix of the turntable's colour `t` in shadow and
+/// `o`, when `p` is that (see `shadow_distance`): a pixel on the turntable's
+/// far rim, where the shadow ends at the rim and the wall begins.
+fn shadow_across(p: &[f32], t: &[f32; 3], o: &[f32]) -> Option<f32> {
+    let mut best: Option<f32> = None;
+    // p = s (alpha t) + (1 - s) o, over the share s of the turntable.
+    for si in 1..=8 {
+        let s = si as f32 / 8.0;
+        let q = [(p[0] - (1.0 - s) * o[0]) / s, (p[1] - (1.0 - s) * o[1]) / s, (p[2] - (1.0 - s) * o[2]) / s];
+        if let Some(d) = shadow_distance(&q, t) {
+            let d = d * s;
+            best = Some(best.map_or(d, |b: f32| b.min(d)));
+        }
+    }
+    best
 }
 
 /// Distance from `p` to the segment between colours `a` and `b`.
@@ -553,11 +613,29 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
         .collect();
     lumas.sort_by(|a, b| a.total_cmp(b));
     let dark = lumas.get(lumas.len() * 99 / 100).is_some_and(|&l| l <= DARK_LUMA);
-    Ok(BackgroundModel {
-        meta: BackgroundMeta { width: w, height: h, factor, gains, dark, noise, model_contrast, texture },
+    let mut learned = BackgroundModel {
+        meta: BackgroundMeta {
+            width: w,
+            height: h,
+            factor,
+            gains,
+            dark,
+            noise,
+            model_contrast,
+            texture,
+            shadow_from_row: None,
+            turntable_rgb: None,
+        },
         rgb,
         model: model.iter().map(|&m| m as u8).collect(),
-    })
+    };
+    if !dark {
+        if let Some((row, rgb)) = crate::calibrate::turntable::shadow_zone(&learned) {
+            learned.meta.shadow_from_row = Some(row);
+            learned.meta.turntable_rgb = Some(rgb);
+        }
+    }
+    Ok(learned)
 }
 
 /// The background inside the model's region, where the photos saw it: grown
@@ -721,6 +799,15 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
                 bg[c] = top * (1.0 - ty) + bot * ty;
             }
             let mut d = dist(&px, &bg);
+            // The shadow is the turntable's own colour darkened; the wall
+            // or cloth behind is not tested (a skin-coloured model in shade
+            // is a beige cloth darkened to within a few units).
+            let shadow_of = m.turntable_rgb.filter(|_| m.shadow_from_row.is_some_and(|r| y0 >= r));
+            if let Some(t) = shadow_of {
+                if let Some(s) = shadow_distance(&px, &t) {
+                    d = d.min(s);
+                }
+            }
             let near_edge = edge[y0 * tw + x0]
                 || edge[y0 * tw + x0 + 1]
                 || edge[(y0 + 1) * tw + x0]
@@ -737,8 +824,17 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
                         m += 1;
                     }
                 }
+                // Outside where the model stands in most views, a shadow may
+                // also cross the edge (the turntable's far rim): a pixel
+                // there mixes the darkened disc with what lies beyond.
+                let rim_shadow = shadow_of.filter(|_| model.model[y0 * tw + x0] == 0);
                 for i in 0..m {
                     d = d.min(dist(&px, &cands[i]));
+                    if let Some(t) = rim_shadow {
+                        if let Some(s) = shadow_across(&px, &t, &cands[i]) {
+                            d = d.min(s);
+                        }
+                    }
                     for j in i + 1..m {
                         if dist(&cands[i], &cands[j]) > STATIC_EDGE {
                             d = d.min(to_segment(&px, &cands[i], &cands[j]));
@@ -755,6 +851,57 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    const WOOD: [f32; 3] = [115.0, 80.0, 46.0];
+
+    /// The model's shadow on a wooden turntable is the wood darkened; the
+    /// model in shade keeps its own colour (plaster, skin), tens of units
+    /// from any darkened wood, and is never taken for a shadow.
+    #[test]
+    fn shadow_is_the_turntable_darkened_and_the_model_in_shade_is_not() {
+        for depth in [0.25f32, 0.35, 0.6, 0.9] {
+            let p = [WOOD[0] * depth + 1.0, WOOD[1] * depth - 1.0, WOOD[2] * depth + 0.5];
+            let d = shadow_distance(&p, &WOOD).expect("a shadow");
+            assert!(d < 3.0, "depth {depth}: {d}");
+        }
+        // Plaster and skin, lit, in half shade and in deep shade.
+        for colour in [[1.0f32, 0.97, 0.90], [1.0, 0.80, 0.68]] {
+            for light in [40.0f32, 90.0, 150.0, 220.0] {
+                let p = [colour[0] * light, colour[1] * light, colour[2] * light];
+                assert!(shadow_distance(&p, &WOOD).is_none(), "{colour:?} at {light} taken for a shadow");
+            }
+        }
+        // Brighter than the turntable: not a shadow.
+        assert!(shadow_distance(&[120.0, 84.0, 48.0], &WOOD).is_none());
+    }
+
+    /// A grey or white turntable's shadow cannot be told from a grey
+    /// model's shading by colour: no shadow test there.
+    #[test]
+    fn no_shadow_test_on_a_grey_turntable() {
+        assert!(shadow_distance(&[60.0, 60.0, 59.0], &[200.0, 200.0, 196.0]).is_none());
+        assert!(shadow_distance(&[20.0, 20.0, 20.0], &[60.0, 60.0, 62.0]).is_none());
+    }
+
+    /// On the far rim the shadow ends where the wall begins: a pixel half
+    /// darkened wood, half blue cloth, is that mix; half plaster, half
+    /// cloth is not.
+    #[test]
+    fn shadow_across_the_rim_is_a_mix_of_shadow_and_wall() {
+        let cloth = [60.0f32, 80.0, 130.0];
+        let mix = |a: [f32; 3], b: [f32; 3], s: f32| {
+            [s * a[0] + (1.0 - s) * b[0], s * a[1] + (1.0 - s) * b[1], s * a[2] + (1.0 - s) * b[2]]
+        };
+        let dark = [WOOD[0] * 0.35, WOOD[1] * 0.35, WOOD[2] * 0.35];
+        for s in [0.25f32, 0.5, 0.75] {
+            let d = shadow_across(&mix(dark, cloth, s), &WOOD, &cloth).expect("a shadow on the rim");
+            assert!(d < 3.0, "share {s}: {d}");
+        }
+        for light in [60.0f32, 140.0] {
+            let plaster = [light, 0.97 * light, 0.9 * light];
+            assert!(shadow_across(&mix(plaster, cloth, 0.75), &WOOD, &cloth).is_none(), "plaster at {light}");
+        }
+    }
 
     /// A background with a sharp vertical edge (dark left, light right)
     /// behind a model region that covers it; each view's model (a bright
