@@ -371,17 +371,47 @@ fn disc_region(model: &BackgroundModel) -> Option<Region> {
     let disc: Vec<bool> =
         (0..w * h).map(|p| model.model[p] == 0 && diff[p] > DISC_CONTRAST && p / w >= zone_top).collect();
     // The disc is the largest such region next to the model's base.
-    let disc = largest_touching(&disc, &near_model, w, h)?;
+    let mut disc = largest_touching(&disc, &near_model, w, h)?;
+    // A coloured turntable is also its own colour, lit or in shade: in front
+    // of a cloth whose folds stand out of the wall model as much as the disc
+    // does, the region would run up the folds (and the rim be looked for
+    // there). Holes (the marks on the rim) are the disc's.
+    if let Some(top) = front_colour(model, &disc) {
+        let like: Vec<bool> = (0..w * h)
+            .map(|p| {
+                let c = &model.rgb[p * 3..p * 3 + 3];
+                disc[p] && (colour_dist(c, &top) <= DISC_LIKE * norm(&top) || shade_of(c, &top))
+            })
+            .collect();
+        let like = crate::segment::background::fill_holes(&like, w, h);
+        let like: Vec<bool> = (0..w * h).map(|p| like[p] && disc[p]).collect();
+        if let Some(d) = largest_touching(&like, &near_model, w, h) {
+            disc = d;
+        }
+    }
     Some(Region { diff, near_model, disc, zone_top })
 }
 
-/// The first thumbnail row of the turntable's zone (the model's lowest third
-/// and below) when a turntable is in view, where the model's shadow falls,
-/// and the turntable's top colour: the median, per channel, of the few rows
-/// just in front of the model's base, which no view hides (the disc region
-/// found here may take in folds of a cloth behind it).
-pub(crate) fn shadow_zone(model: &BackgroundModel) -> Option<(usize, [f32; 3])> {
-    let r = disc_region(model)?;
+/// A turntable colour within this share of its brightness is the turntable's.
+const DISC_LIKE: f32 = 0.3;
+
+fn colour_dist(a: &[f32], b: &[f32; 3]) -> f32 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+fn norm(a: &[f32; 3]) -> f32 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+/// `c` is `top` in shade: the same chromaticity, darker (the disc's side).
+fn shade_of(c: &[f32], top: &[f32; 3]) -> bool {
+    crate::segment::background::shadow_distance(c, top).is_some()
+}
+
+/// The turntable's top colour, when it is saturated enough to tell the
+/// turntable by its colour: the median, per channel, of the few rows just in
+/// front of the model's base (which no view hides) that lie in `disc`.
+fn front_colour(model: &BackgroundModel, disc: &[bool]) -> Option<[f32; 3]> {
     let (w, h) = (model.meta.width, model.meta.height);
     let bottom = (0..w * h).filter(|&p| model.model[p] != 0).map(|p| p / w).max()?;
     let cols: Vec<usize> = (0..w).filter(|&x| model.model[bottom * w + x] != 0).collect();
@@ -393,7 +423,7 @@ pub(crate) fn shadow_zone(model: &BackgroundModel) -> Option<(usize, [f32; 3])> 
         for y in bottom + 2..(bottom + 5).min(h) {
             for x in c0 + q..=c1 - q {
                 let p = y * w + x;
-                if r.disc[p] {
+                if disc[p] {
                     v.push(model.rgb[p * 3 + c] as f64);
                 }
             }
@@ -403,7 +433,15 @@ pub(crate) fn shadow_zone(model: &BackgroundModel) -> Option<(usize, [f32; 3])> 
         }
         *out = crate::axis::median(&mut v) as f32;
     }
-    Some((r.zone_top, colour))
+    crate::segment::background::saturated(&colour).then_some(colour)
+}
+
+/// The first thumbnail row of the turntable's zone (the model's lowest third
+/// and below) when a coloured turntable is in view, where the model's shadow
+/// falls, and the turntable's top colour (see `front_colour`).
+pub(crate) fn shadow_zone(model: &BackgroundModel) -> Option<(usize, [f32; 3])> {
+    let r = disc_region(model)?;
+    Some((r.zone_top, front_colour(model, &r.disc)?))
 }
 
 /// The disc's boundary in the learned background: its upper and lower
@@ -963,6 +1001,73 @@ pub fn distances(edges: &DiscEdges, camera: &Camera, radius: f64, thickness: f64
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::segment::background::BackgroundMeta;
+
+    /// A learned background: a beige cloth with strong vertical folds, a
+    /// wooden disc (an ellipse, its side in shade) under a model standing in
+    /// the middle. The folds stand out of a smooth wall model as much as the
+    /// disc does; the disc region must still stay on the disc.
+    fn cloth_and_wooden_disc() -> BackgroundModel {
+        let (w, h) = (120usize, 90usize);
+        let (cx, cy, a, b) = (60.0f32, 66.0f32, 40.0f32, 8.0f32);
+        let mut rgb = vec![0f32; w * h * 3];
+        let mut model = vec![0u8; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let p = y * w + x;
+                let fold = if (x / 6) % 2 == 0 { 1.0 } else { 0.72 };
+                let mut c = [170.0 * fold, 150.0 * fold, 120.0 * fold];
+                let (u, v) = ((x as f32 - cx) / a, (y as f32 - cy) / b);
+                if u * u + v * v <= 1.0 {
+                    c = [115.0, 80.0, 46.0];
+                } else if u.abs() <= 1.0 && y as f32 > cy && (y as f32 - cy) <= b * (1.0 - u * u).sqrt() + 4.0 {
+                    c = [115.0 * 0.55, 80.0 * 0.55, 46.0 * 0.55];
+                }
+                rgb[p * 3..p * 3 + 3].copy_from_slice(&c);
+                if (50..=70).contains(&x) && (15..=66).contains(&y) {
+                    model[p] = 1;
+                }
+            }
+        }
+        let meta = BackgroundMeta {
+            width: w,
+            height: h,
+            factor: 7,
+            gains: vec![[1.0; 3]],
+            dark: false,
+            noise: 0.6,
+            model_contrast: 40.0,
+            texture: 2.0,
+            shadow_from_row: None,
+            turntable_rgb: None,
+        };
+        BackgroundModel { meta, rgb, model }
+    }
+
+    #[test]
+    fn a_wooden_disc_before_a_folded_cloth_is_found_by_its_colour() {
+        let m = cloth_and_wooden_disc();
+        let r = disc_region(&m).expect("a disc");
+        let w = m.meta.width;
+        let stray = (0..r.disc.len()).filter(|&p| r.disc[p] && p / w < 56).count();
+        assert_eq!(stray, 0, "the disc region runs up the cloth's folds");
+        let found = r.disc.iter().filter(|&&d| d).count();
+        assert!(found > 400, "only {found} disc pixels");
+        let (_, colour) = shadow_zone(&m).expect("a coloured turntable");
+        assert!((colour[0] - 115.0).abs() < 1.0 && (colour[2] - 46.0).abs() < 1.0, "{colour:?}");
+    }
+
+    #[test]
+    fn a_grey_disc_gives_no_shadow_zone() {
+        let mut m = cloth_and_wooden_disc();
+        for px in m.rgb.chunks_mut(3) {
+            if (px[0] - 115.0).abs() < 1.0 {
+                px.copy_from_slice(&[200.0, 200.0, 198.0]);
+            }
+        }
+        assert!(disc_region(&m).is_some());
+        assert!(shadow_zone(&m).is_none());
+    }
 
     /// A phone 650 mm from the axis, 6 degrees down, rolled, with barrel
     /// distortion, looking at a 300 mm disc 15 mm thick.

@@ -121,6 +121,14 @@ pub fn thumbnail(ycc: &Ycc) -> Rgb {
     ycc.reduced(thumb_factor(ycc.y.width)).to_rgb()
 }
 
+/// Whether a colour is saturated enough for its shadow to be told by its
+/// chromaticity from a neutral or differently coloured model.
+pub(crate) fn saturated(b: &[f32; 3]) -> bool {
+    let max = b[0].max(b[1]).max(b[2]);
+    let min = b[0].min(b[1]).min(b[2]);
+    max > 1.0 && (max - min) / max >= SHADOW_MIN_SATURATION
+}
+
 /// Distance from `p` to the background colour `b` in shadow, when `p` is
 /// that: `b` darkened (the same chromaticity, a share of its brightness
 /// within SHADOW_DEPTH) to within SHADOW_TOL; None otherwise, and for a
@@ -128,10 +136,8 @@ pub fn thumbnail(ycc: &Ycc) -> Rgb {
 /// A plaster or skin-coloured model in shade over a wooden or coloured disc
 /// keeps its own chromaticity, tens of units away from the darkened disc.
 #[inline]
-fn shadow_distance(p: &[f32], b: &[f32; 3]) -> Option<f32> {
-    let max = b[0].max(b[1]).max(b[2]);
-    let min = b[0].min(b[1]).min(b[2]);
-    if max <= 1.0 || (max - min) / max < SHADOW_MIN_SATURATION {
+pub(crate) fn shadow_distance(p: &[f32], b: &[f32; 3]) -> Option<f32> {
+    if !saturated(b) {
         return None;
     }
     let bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
