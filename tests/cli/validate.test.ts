@@ -117,3 +117,34 @@ describe.skipIf(!haveData && !mustRun)('clinic subset (grey wall, turntable in v
     expect(cmp.found).toBe(cmp.levels.length);
   }, 300_000);
 });
+
+// The clinic table's blue-cloth set: a wooden turntable before a folded blue
+// cloth, the phone 8 degrees down, the room light casting the model's
+// shadow on the turntable on the same side in every photo. The shadow is the
+// turntable darkened, not the model (recon::segment::background): taken for
+// the model it leaned the axis 0.6 degrees, put 368 degrees in the step
+// search and lost 4.8% of the top circumference.
+describe.skipIf(!haveData && !mustRun)('clinic subset (blue cloth, the model’s shadow on a wooden turntable)', () => {
+  let clinic: { dir: string; truth: any };
+  let c: any;
+  beforeAll(async () => {
+    if (!haveData) throw new Error(`${openlimb}/1m20.stl is missing: the OpenLimbTT shapes are needed (see ../shared/data/openlimb)`);
+    if (!existsSync(bins.render)) throw new Error(`${bins.render} is missing: run npm test (it builds it)`);
+    // @ts-expect-error plain ES module without types
+    const { CLINIC_CASES, clinicRenderArgs } = await import('../../bench/validate/clinic-cases.mjs');
+    c = CLINIC_CASES.find((x: any) => x.name === 'clinic-blue-cloth');
+    clinic = renderCached(c, { args: clinicRenderArgs(c) });
+  }, 600_000);
+
+  it('meets the hull targets, with one even turn and no lean found', async () => {
+    // @ts-expect-error plain ES module without types
+    const { clinicArgs } = await import('../../bench/validate/clinic.mjs');
+    const run = runCli(clinic.dir, join(cache, 'out-blue-cloth'), clinicArgs(c, clinic, join(cache, 'rigs')));
+    expect(run.error).toBeUndefined();
+    expect(run.report.camera.pitch_source).toBe('from the turntable');
+    expect(run.report.step_source).toBe('one turn');
+    expect(Math.abs(run.report.axis.tilt_deg)).toBeLessThan(0.25);
+    const cmp = compare(run.report, clinic.truth);
+    expect(misses(cmp, run.report, clinic.truth)).toEqual([]);
+  }, 300_000);
+});
