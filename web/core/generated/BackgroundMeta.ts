@@ -26,4 +26,17 @@ noise: number,
  * background's own texture (both colour distance units): a busy
  * background has texture comparable to the model's contrast.
  */
-model_contrast: number, texture: number, };
+model_contrast: number, texture: number, 
+/**
+ * The first thumbnail row of the turntable's zone (the model's lowest
+ * third and below), when a coloured turntable is in view: there, a
+ * pixel that is the turntable's colour darkened is the model's shadow
+ * on it, not the model (see `shadow_distance`).
+ */
+shadow_from_row: number | null, 
+/**
+ * The turntable's colour (just in front of the model's base,
+ * normalised), when it is saturated enough to tell its shadow from a
+ * neutral or skin-coloured model in shade.
+ */
+turntable_rgb: [number, number, number] | null, };

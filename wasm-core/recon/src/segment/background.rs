@@ -89,14 +89,14 @@ pub struct BackgroundMeta {
     pub model_contrast: f32,
     pub texture: f32,
     /// The first thumbnail row of the turntable's zone (the model's lowest
-    /// third and below), when a turntable is in view: there, a pixel that is
-    /// the background's own colour darkened is the model's shadow on the
-    /// turntable, not the model (see `shadow_distance`).
+    /// third and below), when a coloured turntable is in view: there, a
+    /// pixel that is the turntable's colour darkened is the model's shadow
+    /// on it, not the model (see `shadow_distance`).
     #[serde(default)]
     pub shadow_from_row: Option<usize>,
-    /// The turntable's colour (its median over the top, normalised): the
-    /// shadow's colour darkened, where the learned background blurs the
-    /// turntable's far rim with the wall.
+    /// The turntable's colour (just in front of the model's base,
+    /// normalised), when it is saturated enough to tell its shadow from a
+    /// neutral or skin-coloured model in shade.
     #[serde(default)]
     pub turntable_rgb: Option<[f32; 3]>,
 }
