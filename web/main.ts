@@ -2,6 +2,7 @@
 // web/ui/ (DOM) with its logic in web/app/ (unit-tested): the photo list,
 // the calibration form, the build, the results, the inspector, offline.
 import './styles.css';
+import './i18n/catalogue.js';
 import { edition } from 'virtual:platform';
 import { startCores } from './ui/cores.js';
 import { PhotoListView } from './ui/photo-list.js';

@@ -239,6 +239,11 @@ await test('the 3D view, the table, the plot and the inspector show the model', 
   await page.waitForFunction(() => /Cut 150/.test(document.getElementById('live-info').textContent), null, { timeout: 10_000 });
   await page.fill('#slice', '5');
   await page.waitForFunction(() => /mm/.test(document.getElementById('slice-out').textContent));
+  // The sample is on black cloth: the learned background says so, and has no picture.
+  await page.waitForFunction(() => document.querySelectorAll('#background-said li').length > 0, null, { timeout: 10_000 });
+  const said = await page.textContent('#background-said');
+  check(/dark, plain background/.test(said), `the learned background is described: ${said}`);
+  check(await page.evaluate(() => document.getElementById('background-canvas').hidden), 'no background picture for a black cloth');
   if (shots) await page.screenshot({ path: join(shots, 'inspector.png'), fullPage: true });
 });
 

@@ -194,7 +194,10 @@ export class BuildController {
           performance.measure(`tomolimb:${name}`, { start: t, end: performance.now() });
         }, 0);
       step('model', () => this.p.results.showModel(result));
-      step('inspector', () => this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid, result.overlays, settings));
+      step('inspector', () => {
+        this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid, result.overlays, settings);
+        this.p.inspector.background.show(result.background);
+      });
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       // The first error ends the run: the work still in the workers is stopped.

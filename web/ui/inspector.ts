@@ -5,6 +5,7 @@
 // sinogram of a chosen row, and the cross-sections of the reconstructed field.
 import type { Overlays, Prepared, Report, Settings, SilhouetteMeta, SliceGrid } from '../core/types.js';
 import { showCameraCheck } from './camera-view.js';
+import { BackgroundView } from './background-view.js';
 
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
@@ -44,6 +45,8 @@ function closesOnItself(pts: [number, number][]): boolean {
 }
 
 export class Inspector {
+  /** The background learned from the photos (shown by the build beside the camera). */
+  readonly background = new BackgroundView();
   private prepared: Prepared[] = [];
   private names: string[] = [];
   private report: Report | null = null;
