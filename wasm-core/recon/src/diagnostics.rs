@@ -1,5 +1,6 @@
 //! Warnings about the photos themselves: views that disagree with their
-//! opposite, segmentation that jumps between neighbouring photos.
+//! opposite, segmentation that jumps between neighbouring photos, a model
+//! whose end fades into the background.
 
 use crate::axis::AxisEstimate;
 use crate::silhouette::Silhouette;
@@ -35,8 +36,25 @@ pub fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec
     }
 }
 
+/// Below this, the top of an outline stands out of the background less
+/// than a third as much as the outline does all round (`top_contrast`):
+/// measured 0.14-0.27 on a white dome lit to a pale wall's colour, whose
+/// last 25 mm no photo separates, and 0.48 or more on every other rendered
+/// set (walls, cloths, black; front, side and room light).
+const FADING_TOP: f32 = 0.35;
+
 pub fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<String>) {
     let n = sils.len();
+    let fading: Vec<&str> =
+        sils.iter().filter(|s| s.top_contrast.is_some_and(|c| c < FADING_TOP)).map(|s| s.name.as_str()).collect();
+    // One photo's top in a glare is that photo's; most photos fading is the
+    // background's colour meeting the model's.
+    if 2 * fading.len() >= n && n > 0 {
+        let names = if fading.len() == n { "every photo".to_string() } else { fading.join(", ") };
+        warnings.push(format!(
+            "the top of the model is nearly the colour of the background in {names}: the outline may stop short of its end, so the length, the volume and the top levels may come out too small; photograph it against a background that contrasts with it (a darker one behind a white model)"
+        ));
+    }
     for k in 0..n {
         let a = sils[k].area_px as f64;
         let b = sils[(k + 1) % n].area_px as f64;

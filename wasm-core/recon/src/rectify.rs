@@ -93,6 +93,7 @@ pub fn rectify(sil: &Silhouette, from: &Camera, to: &Camera) -> Silhouette {
         mask,
         sdf,
         threshold: sil.threshold,
+        top_contrast: sil.top_contrast,
         low_threshold: sil.low_threshold,
         touches_edge: sil.touches_edge,
         area_px,
@@ -140,6 +141,7 @@ mod tests {
             low_threshold: None,
             touches_edge: false,
             area_px,
+            top_contrast: None,
         }
     }
 

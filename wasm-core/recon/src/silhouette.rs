@@ -26,6 +26,10 @@ pub struct SilhouetteMeta {
     pub low_threshold: Option<f64>,
     pub touches_edge: bool,
     pub area_px: usize,
+    /// How the top of the outline stands out of the background, against the
+    /// outline as a whole (see `top_contrast`); None when it cannot be told.
+    #[serde(default)]
+    pub top_contrast: Option<f32>,
 }
 
 #[derive(Clone, Debug)]
@@ -47,6 +51,8 @@ pub struct Silhouette {
     pub low_threshold: Option<f64>,
     pub touches_edge: bool,
     pub area_px: usize,
+    /// See `SilhouetteMeta::top_contrast`.
+    pub top_contrast: Option<f32>,
 }
 
 impl Silhouette {
@@ -63,6 +69,7 @@ impl Silhouette {
             low_threshold: self.low_threshold,
             touches_edge: self.touches_edge,
             area_px: self.area_px,
+            top_contrast: self.top_contrast,
         }
     }
 
@@ -95,6 +102,7 @@ impl Silhouette {
             low_threshold: meta.low_threshold,
             touches_edge: meta.touches_edge,
             area_px: meta.area_px,
+            top_contrast: meta.top_contrast,
         })
     }
 
@@ -239,6 +247,7 @@ pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<
     let seg_crop = Segmentation { mask: mcrop, rim, ..seg.clone() };
     let mut sdf = segment::signed_distance_subpixel(&gcrop, &seg_crop);
     smooth_along_edges(&mut sdf, w, h);
+    let top_contrast = top_contrast(&gcrop, &sdf);
     Ok(Silhouette {
         name: name.to_string(),
         width: grey.width,
@@ -253,7 +262,51 @@ pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<
         low_threshold: seg.low_threshold,
         touches_edge: seg.touches_edge,
         area_px: seg.area_px,
+        top_contrast,
     })
+}
+
+/// The band inside the outline where its contrast is read (px from the edge).
+const BAND_PX: (f32, f32) = (2.0, 4.0);
+/// The top cap: this share of the outline's height, at least TOP_MIN_ROWS.
+const TOP_SHARE: f64 = 0.05;
+const TOP_MIN_ROWS: usize = 3;
+
+/// How the top of the outline stands out of the background: the median of
+/// the segmented image (the difference from the background, or the luma on
+/// a black cloth) a few pixels inside the outline's top, over the same
+/// median all round. A model whose end is the background's own colour (a
+/// white dome lit to a pale wall's grey) fades into it: the segmentation
+/// stops where the difference drops under its threshold, a little inside
+/// the real end, and that band reads barely above the threshold instead of
+/// the model's full contrast. None when the outline is too small to tell.
+pub fn top_contrast(grey: &Grey, sdf: &[f32]) -> Option<f32> {
+    let (w, h) = (grey.width, grey.height);
+    if sdf.len() != w * h {
+        return None;
+    }
+    let rows: Vec<usize> = (0..h).filter(|&y| (0..w).any(|x| sdf[y * w + x] > 0.0)).collect();
+    let (top, bottom) = (*rows.first()?, *rows.last()?);
+    let cap = top + TOP_MIN_ROWS.max((TOP_SHARE * (bottom - top) as f64).round() as usize);
+    let (mut all, mut cap_v) = (Vec::new(), Vec::new());
+    for y in top..=bottom {
+        for x in 0..w {
+            let d = sdf[y * w + x];
+            if (BAND_PX.0..=BAND_PX.1).contains(&d) {
+                let v = grey.data[y * w + x] as f64;
+                all.push(v);
+                if y <= cap {
+                    cap_v.push(v);
+                }
+            }
+        }
+    }
+    if cap_v.len() < 5 || all.len() < 20 {
+        return None;
+    }
+    let m_all = crate::axis::median(&mut all);
+    let m_top = crate::axis::median(&mut cap_v);
+    (m_all > 0.0).then(|| (m_top / m_all) as f32)
 }
 
 fn crop_mask(m: &Mask, x0: usize, y0: usize, w: usize, h: usize) -> Mask {
@@ -293,5 +346,46 @@ fn smooth_along_edges(sdf: &mut [f32], w: usize, h: usize) {
                 sdf[y * w + x] = 0.25 * (up + down) + 0.5 * tmp[y * w + x];
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model standing on a dark background (rows 60-150), its rounded
+    /// end either as bright as the rest or fading into the background over
+    /// its last 30 rows, as a white dome does against a pale wall.
+    fn model(fading: bool) -> Grey {
+        let (w, h) = (140usize, 170usize);
+        let mut g = Grey::new(w, h);
+        for y in 0..h {
+            for x in 0..w {
+                let (dx, dy) = (x as f64 - 70.0, y as f64 - 60.0);
+                let inside = if y >= 60 { (40..100).contains(&x) && y < 150 } else { dx * dx + dy * dy < 900.0 };
+                let mut v = 10.0;
+                if inside {
+                    v = 120.0;
+                    if fading && y < 60 {
+                        // 120 at the dome's base down to the background's 10 at its top.
+                        v = 10.0 + 110.0 * ((y as f64 - 30.0) / 30.0).clamp(0.0, 1.0);
+                    }
+                }
+                g.data[y * w + x] = v as u8;
+            }
+        }
+        g
+    }
+
+    #[test]
+    fn the_top_of_the_outline_reads_its_contrast() {
+        let sharp = from_grey(&model(false), ThresholdMode::Auto, "sharp.jpg").unwrap();
+        let fading = from_grey(&model(true), ThresholdMode::Auto, "fading.jpg").unwrap();
+        let (s, f) = (sharp.top_contrast.unwrap(), fading.top_contrast.unwrap());
+        assert!(s > 0.8, "a sharp end: {s}");
+        assert!(f < 0.35, "a fading end: {f}");
+        // It crosses to the workers and back.
+        let back = Silhouette::from_parts(fading.meta(), fading.mask.clone(), fading.sdf.clone()).unwrap();
+        assert_eq!(back.top_contrast, fading.top_contrast);
     }
 }

@@ -206,6 +206,9 @@ fn main() {
             }
         }
     }
+    let mut tc: Vec<f32> = sils.iter().filter_map(|s| s.top_contrast).collect();
+    tc.sort_by(|a, b| a.total_cmp(b));
+    eprintln!("top contrast: min {:?} median {:?} of {}", tc.first(), tc.get(tc.len() / 2), tc.len());
     let out = pipeline::reconstruct_with(&sils, &info, &plan, &settings, &scene, &|| 0.0).expect("reconstruct");
     let r = &out.report;
     if let Ok(path) = std::env::var("OUTLINES") {

@@ -4,4 +4,9 @@
  * Everything about a silhouette but its pixels, for crossing to
  * JavaScript as a plain object beside the typed arrays.
  */
-export type SilhouetteMeta = { name: string, width: number, height: number, x0: number, y0: number, w: number, h: number, threshold: number, low_threshold: number | null, touches_edge: boolean, area_px: number, };
+export type SilhouetteMeta = { name: string, width: number, height: number, x0: number, y0: number, w: number, h: number, threshold: number, low_threshold: number | null, touches_edge: boolean, area_px: number, 
+/**
+ * How the top of the outline stands out of the background, against the
+ * outline as a whole (see `top_contrast`); None when it cannot be told.
+ */
+top_contrast: number | null, };
