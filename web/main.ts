@@ -75,6 +75,7 @@ const inspector: Inspector = new Inspector({
     form.useThreshold(value);
     void builder.build();
   },
+  rebuild: () => void builder.build(),
 });
 
 const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });

@@ -548,6 +548,75 @@ await test('the library in the browser: iradonStack spread over two module Worke
   }
 });
 
+await test('on a grey wall the learned background is shown, and a background mark over the model’s top cuts it in every photo', async () => {
+  // A small rendered set on a grey wall with a white turntable: a cylinder
+  // off the axis, so that it moves across the photos as the table turns.
+  const render = join(root, 'wasm-core/target/release/tomolimb-render');
+  check(existsSync(render), `${render} is missing (npm test builds it)`);
+  const dir = mkdtempSync(join(tmpdir(), 'tomolimb-wall-'));
+  const r = spawnSync(render, ['--shape', 'cylinder:r=40,h=200,x=30', '--views', '36', '--distance-mm', '750', '--focal-35mm', '28', '--width', '800', '--height', '600',
+    '--camera-height-mm', '130', '--pitch-deg', '3', '--light', 'room', '--background', '150,150,148', '--disc-radius-mm', '160', '--disc-colour', 'white',
+    '--colour', 'plaster', '--noise', '2', '--blur', '0.5', '--quality', '90', '--levels-mm', '40,80,120,160', '--out', dir], { encoding: 'utf8' });
+  check(r.status === 0, `the renderer failed: ${r.stderr}`);
+  const t = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8'));
+  const files = readdirSync(dir).filter((f) => f.endsWith('.jpg')).sort().map((f) => join(dir, f));
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  try {
+    await p.goto(url);
+    await p.setInputFiles('[data-testid=photos]', files);
+    await p.fill('[data-testid=distance-mm]', '750');
+    await p.fill('[data-testid=camera-height-mm]', String(Math.round(t.calibration.camera_height_mm)));
+    await p.fill('[data-testid=focal-px]', String(t.calibration.focal_px));
+    await p.fill('[data-testid=levels-mm]', '40,80,120,160');
+    const first = await buildAndWait(p, 240_000);
+    check(first.state === 'done', `the first build: ${first.text}`);
+    const before = JSON.parse((await download(p, 'download-report')).toString('utf8'));
+    await p.waitForFunction(() => !document.getElementById('background-canvas').hidden && document.getElementById('background-canvas').width > 1, null, { timeout: 10_000 });
+    check(/Learned from 36 photos/.test(await p.textContent('#background-said')), 'the learned background is described');
+    check(/turntable was found/.test(await p.textContent('#background-said')), 'the turntable is found in it');
+    if (shots) await p.locator('#inspector-body').screenshot({ path: join(shots, 'learned-background.png') });
+    // Mark the background, large, over the top of the model in the first
+    // photo: the top of every photo's outline goes, and the model is shorter.
+    await p.check('[data-testid=mark-background]');
+    await p.selectOption('#mark-size', 'large');
+    const c = p.locator('#photo-canvas');
+    const box = await c.boundingBox();
+    // The canvas shows the crop around the model; its top edge plus a margin is the model's top.
+    const top = await p.evaluate(() => {
+      const cv = document.getElementById('photo-canvas');
+      const ctx = cv.getContext('2d');
+      const img = ctx.getImageData(0, 0, cv.width, cv.height).data;
+      for (let y = 0; y < cv.height; y++) for (let x = 0; x < cv.width; x++) {
+        const o = (y * cv.width + x) * 4;
+        if (img[o] === 40 && img[o + 1] === 220 && img[o + 2] === 90) return { x: x / cv.width, y: y / cv.height };
+      }
+      return null;
+    });
+    check(top !== null, 'the outline is drawn on the photo');
+    await c.click({ position: { x: top.x * box.width, y: top.y * box.height } });
+    check((await p.locator('#marks-list li').count()) === 1, 'the mark is listed');
+    check(/every photo/.test(await p.textContent('#marks-list')), 'a background mark counts in every photo');
+    await p.click('[data-testid=marks-rebuild]');
+    await p.waitForSelector('[data-testid=status][data-state=running]', { timeout: 10_000 }).catch(() => {});
+    await p.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout: 240_000 });
+    const after = JSON.parse((await download(p, 'download-report')).toString('utf8'));
+    console.log(`       height ${before.height_mm.toFixed(1)} mm (truth ${t.height_mm.toFixed(1)}), ${after.height_mm.toFixed(1)} mm with a background mark over the top`);
+    check(after.height_mm < before.height_mm - 3, `the marked top is cut: height ${before.height_mm.toFixed(1)} -> ${after.height_mm.toFixed(1)} mm`);
+    // Removing the mark and building again gives the first model back.
+    await p.click('#marks-list li button');
+    check((await p.locator('#marks-list li').count()) === 0, 'the mark is removed');
+    await buildAndWait(p, 240_000);
+    const again = JSON.parse((await download(p, 'download-report')).toString('utf8'));
+    check(Math.abs(again.height_mm - before.height_mm) < 0.01, `without the mark the height is back: ${again.height_mm} vs ${before.height_mm}`);
+  } finally {
+    await ctx.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
 await test('no request went to any other origin', async () => {
   check(foreign.length === 0, `${foreign.length} requests to other origins: ${foreign.slice(0, 5).join(', ')}`);
 });

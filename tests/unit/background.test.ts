@@ -11,7 +11,7 @@ function learned(over: Partial<LearnedBackground['meta']> = {}, edges: LearnedBa
   const model = new Uint8Array(w * h);
   model[5] = 1;
   return {
-    meta: { width: w, height: h, factor: 7, gains: [[1, 1, 1], [1.1, 1.1, 1.1]], dark: false, noise: 0.5, model_contrast: 60, texture: 1, shadow_from_row: null, turntable_rgb: null, ...over },
+    meta: { width: w, height: h, factor: 7, gains: [[1, 1, 1], [1.1, 1.1, 1.1]], dark: false, noise: 0.5, model_contrast: 60, texture: 1, shadow_from_row: null, turntable_rgb: null, marks: [], ...over },
     rgb, model, edges,
   };
 }

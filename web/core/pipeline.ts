@@ -7,7 +7,7 @@ import { localCore } from './core.js';
 import { TomolimbError } from './errors.js';
 import { localRunner, type Runner, type TurntableData } from './operations.js';
 import { reportCsv } from './report.js';
-import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, Settings, Thumbnail } from './types.js';
+import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, SegmentMark, Settings, Thumbnail } from './types.js';
 
 
 export type Stage = 'read' | 'prepare' | 'reconstruct';
@@ -28,6 +28,8 @@ export interface ReconstructOptions {
   signal?: AbortSignal;
   /** Keep each photo's working grey image in the result (app previews). */
   keepGrey?: boolean;
+  /** The user's corrections of the outline (the inspector's marks): they go with the learned background. */
+  marks?: SegmentMark[];
 }
 
 export interface Result extends Model {
@@ -176,6 +178,7 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
     prepared = firstPass();
   } else {
     t = performance.now();
+    if (opts.marks?.length) background.meta.marks = opts.marks;
     const bg = background;
     try {
       prepared = await lanes('prepare', async (i) =>

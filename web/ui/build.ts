@@ -166,6 +166,7 @@ export class BuildController {
         // No grey images kept: 36 of them are ~100 MB at 12 megapixels; the
         // inspector decodes the one it shows again.
         keepGrey: false,
+        marks: this.p.inspector.marks.toCore(),
         signal: abort.signal,
         onProgress: (pr) => {
           // Nothing from a run that has ended (an error, a cancel) reaches the page.
@@ -197,6 +198,7 @@ export class BuildController {
       step('inspector', () => {
         this.p.inspector.show(result.prepared, names, result.report, result.sliceGrid, result.overlays, settings);
         this.p.inspector.background.show(result.background);
+        this.p.inspector.setLearned(!!result.background && !result.background.meta.dark);
       });
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));

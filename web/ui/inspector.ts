@@ -6,6 +6,8 @@
 import type { Overlays, Prepared, Report, Settings, SilhouetteMeta, SliceGrid } from '../core/types.js';
 import { showCameraCheck } from './camera-view.js';
 import { BackgroundView } from './background-view.js';
+import { Marks, type MarkKind, type MarkSize } from '../app/marks.js';
+import { onLanguageChange, t } from '../i18n/index.js';
 
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
@@ -13,6 +15,8 @@ export interface InspectorDeps {
   /** The working grey image of photo i (decoded again on demand: the build keeps none). */
   grey(i: number): Promise<Uint8Array>;
   useThreshold(value: number): void;
+  /** Build again: the marks (this.marks) go with the learned background. */
+  rebuild(): void;
 }
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -47,6 +51,10 @@ function closesOnItself(pts: [number, number][]): boolean {
 export class Inspector {
   /** The background learned from the photos (shown by the build beside the camera). */
   readonly background = new BackgroundView();
+  /** The user's corrections of the outline, kept until removed. */
+  readonly marks = new Marks();
+  /** Whether the last build learned a background (marks need one). */
+  private learned = false;
   private prepared: Prepared[] = [];
   private names: string[] = [];
   private report: Report | null = null;
@@ -74,6 +82,80 @@ export class Inspector {
     });
     $('slice').addEventListener('input', () => this.drawSlice());
     $('use-threshold').addEventListener('click', () => deps.useThreshold(Number($<HTMLInputElement>('live-threshold').value)));
+    $('photo-canvas').addEventListener('click', (e) => this.mark(e));
+    $('marks-rebuild').addEventListener('click', () => deps.rebuild());
+    $('marks-clear').addEventListener('click', () => {
+      this.marks.clear();
+      this.renderMarks();
+      this.drawPhoto();
+    });
+    onLanguageChange(() => this.renderMarks());
+    this.renderMarks();
+  }
+
+  /** Whether the last build learned a background from the photos (not a black cloth). */
+  setLearned(learned: boolean) {
+    this.learned = learned;
+    this.renderMarks();
+  }
+
+  private markMode(): MarkKind | null {
+    const v = document.querySelector<HTMLInputElement>('input[name=mark-mode]:checked')?.value;
+    return v === 'background' || v === 'model' ? v : null;
+  }
+
+  /** A click on the photo, in the mode chosen: a mark at that working pixel. */
+  private mark(e: MouseEvent) {
+    const kind = this.markMode();
+    const p = this.prepared[this.index];
+    if (!kind || !p || !this.learned) return;
+    const c = $<HTMLCanvasElement>('photo-canvas');
+    const box = c.getBoundingClientRect();
+    if (box.width <= 0 || box.height <= 0) return;
+    const x = this.crop.x + ((e.clientX - box.left) * c.width) / box.width;
+    const y = this.crop.y + ((e.clientY - box.top) * c.height) / box.height;
+    const size = $<HTMLSelectElement>('mark-size').value as MarkSize;
+    this.marks.add(kind, this.index, x, y, size, p.silhouette.width);
+    this.renderMarks();
+    this.drawPhoto();
+  }
+
+  /** The marks' texts and list, in the page's language. */
+  private renderMarks() {
+    const set = (id: string, key: string) => ($(id).textContent = t(key));
+    set('marks-legend', 'marks.legend');
+    set('marks-mode-label', 'marks.mode');
+    set('mark-mode-none', 'marks.none');
+    set('mark-mode-background', 'marks.background');
+    set('mark-mode-model', 'marks.model');
+    set('mark-size-label', 'marks.size');
+    set('mark-size-small', 'marks.small');
+    set('mark-size-medium', 'marks.medium');
+    set('mark-size-large', 'marks.large');
+    set('marks-rebuild', 'marks.rebuild');
+    set('marks-clear', 'marks.clear');
+    set('marks-help', this.learned || !this.prepared.length ? 'marks.help' : 'marks.dark');
+    for (const r of document.querySelectorAll<HTMLInputElement>('input[name=mark-mode]')) r.disabled = !this.learned && r.value !== '';
+    const list = $('marks-list');
+    list.replaceChildren(
+      ...this.marks.all.map((m, i) => {
+        const li = document.createElement('li');
+        const values = { x: Math.round(m.x), y: Math.round(m.y), photo: this.names[m.view] ?? String(m.view + 1) };
+        li.append(t(m.model ? 'marks.item.model' : 'marks.item.background', values), ' ');
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.textContent = t('marks.remove');
+        b.addEventListener('click', () => {
+          this.marks.remove(i);
+          this.renderMarks();
+          this.drawPhoto();
+        });
+        li.append(b);
+        return li;
+      }),
+    );
+    $<HTMLButtonElement>('marks-rebuild').disabled = this.marks.length === 0 || !this.learned;
+    $<HTMLButtonElement>('marks-clear').disabled = this.marks.length === 0;
   }
 
   show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid, overlays: Overlays, settings: Settings) {
@@ -254,6 +336,15 @@ export class Inspector {
       line(this.overlays.turntable_rims[this.index], 'rgb(255,220,0)');
       line(this.overlays.base_lines[this.index], 'rgb(0,210,255)');
     }
+    // The user's marks on this photo: background red and dashed, the model green.
+    for (const m of this.marks.on(this.index)) {
+      ctx.strokeStyle = m.model ? 'rgb(40,220,90)' : 'rgb(255,70,70)';
+      ctx.setLineDash(m.model ? [] : [4 * r, 3 * r]);
+      ctx.beginPath();
+      ctx.arc(m.x, m.y, m.radius_px, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
     const row = Number($<HTMLInputElement>('sino-row').value);
     ctx.strokeStyle = 'rgba(255,60,160,0.9)';
     ctx.beginPath();

@@ -16,6 +16,7 @@ export type * from './PhotoInfo.js';
 export type * from './RawSettings.js';
 export type * from './Report.js';
 export type * from './Rig.js';
+export type * from './SegmentMark.js';
 export type * from './SilhouetteMeta.js';
 export type * from './SliceGrid.js';
 export { SETTING_KINDS } from './settingKinds.js';

@@ -1040,6 +1040,7 @@ mod tests {
             texture: 2.0,
             shadow_from_row: None,
             turntable_rgb: None,
+            marks: Vec::new(),
         };
         BackgroundModel { meta, rgb, model }
     }

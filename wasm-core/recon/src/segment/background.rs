@@ -99,6 +99,52 @@ pub struct BackgroundMeta {
     /// neutral or skin-coloured model in shade.
     #[serde(default)]
     pub turntable_rgb: Option<[f32; 3]>,
+    /// The user's corrections, from the app's inspector: what they marked
+    /// as background (in every photo: the background does not turn) or as
+    /// the model (in one photo).
+    #[serde(default)]
+    pub marks: Vec<SegmentMark>,
+}
+
+/// A disc the user marked on a photo: background or the model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, TS)]
+pub struct SegmentMark {
+    /// Centre and radius, working pixels.
+    pub x: f64,
+    pub y: f64,
+    pub radius_px: f64,
+    /// The model (in photo `view` only), or else the background (in every photo).
+    pub model: bool,
+    pub view: usize,
+}
+
+impl SegmentMark {
+    fn applies_to(&self, view: usize) -> bool {
+        !self.model || self.view == view
+    }
+}
+
+/// The marks that apply to `view`, painted on its difference image: the
+/// background's to 0 (nothing differs), the model's to 255.
+fn apply_marks(out: &mut Grey, marks: &[SegmentMark], view: usize) {
+    for m in marks.iter().filter(|m| m.applies_to(view)) {
+        if !(m.x.is_finite() && m.y.is_finite() && m.radius_px.is_finite() && m.radius_px > 0.0) {
+            continue;
+        }
+        let r2 = m.radius_px * m.radius_px;
+        let y0 = (m.y - m.radius_px).floor().max(0.0) as usize;
+        let y1 = ((m.y + m.radius_px).ceil().max(0.0) as usize).min(out.height);
+        let x0 = (m.x - m.radius_px).floor().max(0.0) as usize;
+        let x1 = ((m.x + m.radius_px).ceil().max(0.0) as usize).min(out.width);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let (dx, dy) = (x as f64 + 0.5 - m.x, y as f64 + 0.5 - m.y);
+                if dx * dx + dy * dy <= r2 {
+                    out.data[y * out.width + x] = if m.model { 255 } else { 0 };
+                }
+            }
+        }
+    }
 }
 
 /// The learned background: its colour at every thumbnail pixel (RGB,
@@ -631,6 +677,7 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
             texture,
             shadow_from_row: None,
             turntable_rgb: None,
+            marks: Vec::new(),
         },
         rgb,
         model: model.iter().map(|&m| m as u8).collect(),
@@ -851,12 +898,42 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
             out.data[y * rgb.width + x] = d.round().min(255.0) as u8;
         }
     }
+    apply_marks(&mut out, &m.marks, view);
     Ok(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// What the user marked as background is background in every photo;
+    /// what they marked as the model is the model in that photo only.
+    #[test]
+    fn marks_paint_the_difference() {
+        let mut g = Grey::new(40, 30);
+        g.data.fill(50);
+        let marks = vec![
+            SegmentMark { x: 10.0, y: 10.0, radius_px: 3.0, model: false, view: 4 },
+            SegmentMark { x: 30.0, y: 20.0, radius_px: 2.0, model: true, view: 1 },
+        ];
+        let mut v1 = g.clone();
+        apply_marks(&mut v1, &marks, 1);
+        assert_eq!(v1.data[10 * 40 + 10], 0);
+        assert_eq!(v1.data[10 * 40 + 14], 50, "outside the mark");
+        assert_eq!(v1.data[20 * 40 + 30], 255);
+        let mut v2 = g.clone();
+        apply_marks(&mut v2, &marks, 2);
+        assert_eq!(v2.data[10 * 40 + 10], 0, "background in every photo");
+        assert_eq!(v2.data[20 * 40 + 30], 50, "the model's mark is its photo's");
+        // A mark off the image or not a number is ignored, not a panic.
+        let odd = [
+            SegmentMark { x: -100.0, y: 1e9, radius_px: 5.0, model: false, view: 0 },
+            SegmentMark { x: f64::NAN, y: 3.0, radius_px: 5.0, model: true, view: 0 },
+        ];
+        let mut v3 = g.clone();
+        apply_marks(&mut v3, &odd, 0);
+        assert_eq!(v3.data, g.data);
+    }
 
     const WOOD: [f32; 3] = [115.0, 80.0, 46.0];
 
