@@ -61,11 +61,14 @@ fn from_js<T: DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
 /// own fields and would let a misspelt setting pass unnoticed.
 fn settings_from_js(v: JsValue) -> Result<Settings, JsValue> {
     let invalid = |e: &dyn std::fmt::Display| {
+        let m = recon::msg!(recon::messages::SETTINGS_NOT_VALID, detail = e.to_string());
         thrown(&CoreError {
             kind: recon::error::ErrorKind::Usage,
             setting: None,
             photo: None,
-            message: format!("the settings are not valid ({e})"),
+            message: m.to_string(),
+            key: m.key,
+            values: m.values,
         })
     };
     let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| invalid(&e))?;

@@ -12,6 +12,7 @@
 use recon::calibrate::turntable::DiscEdges;
 use recon::decode::{DecodePlan, PhotoInfo};
 use recon::error::CoreError;
+use recon::messages::Message;
 use recon::overlay::Overlays;
 use recon::report::Report;
 use recon::rig::Rig;
@@ -39,6 +40,7 @@ fn generate() -> BTreeMap<String, String> {
     DecodePlan::export_all(&cfg).expect("export DecodePlan");
     SilhouetteMeta::export_all(&cfg).expect("export SilhouetteMeta");
     CoreError::export_all(&cfg).expect("export CoreError");
+    Message::export_all(&cfg).expect("export Message");
     SliceGrid::export_all(&cfg).expect("export SliceGrid");
     Outlines::export_all(&cfg).expect("export Outlines");
     Overlays::export_all(&cfg).expect("export Overlays");
@@ -58,9 +60,11 @@ fn generate() -> BTreeMap<String, String> {
     }
     index += "export { SETTING_KINDS } from './settingKinds.js';\n";
     index += "export { RIG_KEYS } from './rigKeys.js';\n";
+    index += "export { CORE_MESSAGES } from './coreMessages.js';\n";
     files.insert("index.ts".into(), index);
     files.insert("settingKinds.ts".into(), setting_kinds());
     files.insert("rigKeys.ts".into(), rig_keys());
+    files.insert("coreMessages.ts".into(), core_messages());
     files
 }
 
@@ -104,6 +108,26 @@ fn rig_keys() -> String {
         "{HEADER}// The fields of a rig profile (recon's Rig), in order.\nexport const RIG_KEYS = [{}] as const;\n",
         keys.join(", ")
     )
+}
+
+/// Every message the core sends (warnings, errors and their parts) with its
+/// English and its placeholders: the app's catalogue must have each key with
+/// the same placeholders (tests/unit/i18n.test.ts).
+fn core_messages() -> String {
+    let mut out = format!(
+        "{HEADER}// Every message key the core sends (recon's messages.rs), its English and its placeholders.\nexport const CORE_MESSAGES: Record<string, {{ en: string; placeholders: readonly string[] }}> = {{\n"
+    );
+    for t in recon::messages::ALL {
+        let names: Vec<String> = t.placeholders().iter().map(|p| format!("'{p}'")).collect();
+        out += &format!(
+            "  '{}': {{ en: {}, placeholders: [{}] }},\n",
+            t.key,
+            serde_json::to_string(t.en).expect("a string is JSON"),
+            names.join(", ")
+        );
+    }
+    out += "};\n";
+    out
 }
 
 /// How each setting is written (the command line parses flags, the app its

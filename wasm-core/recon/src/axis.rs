@@ -9,6 +9,7 @@
 
 use crate::camera::{Camera, Projection};
 use crate::error::{ReconError, Result};
+use crate::messages;
 use crate::silhouette::Silhouette;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -117,7 +118,7 @@ fn right_at(ext: &[Vec<Option<(f64, f64)>>], o: Opposite, y: usize) -> Option<f6
 pub fn estimate(sils: &[Silhouette], cy: f64, angles: &[f64]) -> Result<AxisEstimate> {
     let n = sils.len();
     if n < 2 {
-        return Err(ReconError::reconstruction("at least two views are needed to find the turntable axis"));
+        return Err(ReconError::reconstruction(messages::AXIS_TOO_FEW_VIEWS.plain()));
     }
     let ext = extents(sils);
     // Rows seen in every view, trimmed at top and bottom, where edges are
@@ -129,9 +130,7 @@ pub fn estimate(sils: &[Silhouette], cy: f64, angles: &[f64]) -> Result<AxisEsti
         bottom = bottom.min(b);
     }
     if bottom <= top + 4 {
-        return Err(ReconError::reconstruction(
-            "the silhouettes do not share enough image rows to find the turntable axis; check that every photo shows the whole object",
-        ));
+        return Err(ReconError::reconstruction(messages::AXIS_ROWS_NOT_SHARED.plain()));
     }
     let span = bottom - top;
     let lo = top + span / 10;
@@ -156,7 +155,7 @@ pub fn estimate(sils: &[Silhouette], cy: f64, angles: &[f64]) -> Result<AxisEsti
         }
     }
     if rows.len() < 3 {
-        return Err(ReconError::reconstruction("too few usable image rows to find the turntable axis"));
+        return Err(ReconError::reconstruction(messages::AXIS_TOO_FEW_ROWS.plain()));
     }
     // Least squares line u = c + s (v - cy), twice, dropping rows beyond
     // three robust standard deviations the second time.

@@ -2,9 +2,11 @@
 //! opposite, segmentation that jumps between neighbouring photos.
 
 use crate::axis::AxisEstimate;
+use crate::messages::{self, Message};
+use crate::msg;
 use crate::silhouette::Silhouette;
 
-pub fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<String>) {
+pub fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec<Message>) {
     let n = sils.len();
     let mut sorted: Vec<f64> = est.pair_disagreement_px.iter().copied().filter(|v| v.is_finite()).collect();
     sorted.sort_by(|a, b| a.total_cmp(b));
@@ -23,19 +25,14 @@ pub fn axis_warnings(est: &AxisEstimate, sils: &[Silhouette], warnings: &mut Vec
         .map(|(k, _)| sils[k].name.as_str())
         .collect();
     if !bad.is_empty() && bad.len() < n {
-        warnings.push(format!(
-            "silhouettes disagree with the opposite views in {} (by more than {limit:.1} px): the object may have moved on the turntable, or photos are missing or out of order",
-            bad.join(", ")
-        ));
+        warnings.push(msg!(messages::SILHOUETTES_DISAGREE, photos = bad.join(", "), limit_px = limit));
     }
     if median > 8.0 {
-        warnings.push(format!(
-            "opposite views are not mirror images (median disagreement {median:.1} px): the turntable may have moved, or the photos do not cover one full turn"
-        ));
+        warnings.push(msg!(messages::NOT_MIRRORED, median_px = median));
     }
 }
 
-pub fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<String>) {
+pub fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<Message>) {
     let n = sils.len();
     for k in 0..n {
         let a = sils[k].area_px as f64;
@@ -43,12 +40,14 @@ pub fn segmentation_warnings(sils: &[Silhouette], warnings: &mut Vec<String>) {
         let ta = sils[k].threshold;
         let tb = sils[(k + 1) % n].threshold;
         if a.max(b) > 1.35 * a.min(b) || (ta - tb).abs() > 40.0 {
-            warnings.push(format!(
-                "segmentation changed a lot between {} and {} (area {:.0} vs {:.0} px, threshold {ta:.0} vs {tb:.0}): check those photos' outlines",
-                sils[k].name,
-                sils[(k + 1) % n].name,
-                a,
-                b
+            warnings.push(msg!(
+                messages::SEGMENTATION_JUMP,
+                photo_a = &sils[k].name,
+                photo_b = &sils[(k + 1) % n].name,
+                area_a = a,
+                area_b = b,
+                threshold_a = ta,
+                threshold_b = tb
             ));
         }
     }

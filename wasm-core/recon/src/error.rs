@@ -5,34 +5,36 @@
 //! e.g. `distance_mm`), never by a command-line flag or a form label: the
 //! command line and the app each turn the key into their own words.
 
+use crate::messages::{Message, Value};
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::fmt;
 use ts_rs::TS;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum ReconError {
     /// A named input (photo file, STL, ...) could not be used.
-    Input { name: String, problem: String },
+    Input { name: String, problem: Message },
     /// The photo set as a whole cannot be used (none, too few).
-    Photos(String),
+    Photos(Message),
     /// A setting (by its `RawSettings` key), or an argument of a library
     /// function (by its name), is out of range or inconsistent.
-    Parameter { key: String, problem: String },
+    Parameter { key: String, problem: Message },
     /// The photos were readable but the reconstruction cannot proceed.
-    Reconstruction(String),
+    Reconstruction(Message),
 }
 
 impl ReconError {
-    pub fn input(name: impl Into<String>, problem: impl Into<String>) -> Self {
+    pub fn input(name: impl Into<String>, problem: impl Into<Message>) -> Self {
         ReconError::Input { name: name.into(), problem: problem.into() }
     }
-    pub fn photos(problem: impl Into<String>) -> Self {
+    pub fn photos(problem: impl Into<Message>) -> Self {
         ReconError::Photos(problem.into())
     }
-    pub fn parameter(key: impl Into<String>, problem: impl Into<String>) -> Self {
+    pub fn parameter(key: impl Into<String>, problem: impl Into<Message>) -> Self {
         ReconError::Parameter { key: key.into(), problem: problem.into() }
     }
-    pub fn reconstruction(problem: impl Into<String>) -> Self {
+    pub fn reconstruction(problem: impl Into<Message>) -> Self {
         ReconError::Reconstruction(problem.into())
     }
     /// True for errors caused by parameters (the command line exits 2), false
@@ -80,11 +82,18 @@ pub struct CoreError {
     pub photo: Option<String>,
     /// One plain sentence, without the setting or photo in front.
     pub message: String,
+    /// The same sentence as a message key (`core.error.*`, or
+    /// `core.sentence` for one without its own key) and its values, for the
+    /// app to put in the user's language.
+    pub key: String,
+    pub values: BTreeMap<String, Value>,
 }
 
 impl CoreError {
     pub fn internal(message: impl Into<String>) -> Self {
-        CoreError { kind: ErrorKind::Internal, setting: None, photo: None, message: message.into() }
+        let message: String = message.into();
+        let m = Message::from(message.clone());
+        CoreError { kind: ErrorKind::Internal, setting: None, photo: None, message, key: m.key, values: m.values }
     }
 }
 
@@ -96,6 +105,13 @@ impl From<&ReconError> for CoreError {
             ReconError::Parameter { key, problem } => (ErrorKind::Usage, Some(key), None, problem),
             ReconError::Reconstruction(p) => (ErrorKind::Reconstruction, None, None, p),
         };
-        CoreError { kind, setting: setting.cloned(), photo: photo.cloned(), message: message.clone() }
+        CoreError {
+            kind,
+            setting: setting.cloned(),
+            photo: photo.cloned(),
+            message: message.to_string(),
+            key: message.key.clone(),
+            values: message.values.clone(),
+        }
     }
 }

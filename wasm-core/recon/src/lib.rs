@@ -13,6 +13,7 @@ pub mod error;
 pub mod grid;
 pub mod measure;
 pub mod mesh;
+pub mod messages;
 pub mod method;
 pub mod overlay;
 pub mod pipeline;

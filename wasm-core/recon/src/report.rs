@@ -1,6 +1,7 @@
 //! report.json: the measurements and everything needed to trust them.
 //! Field names are part of tomolimb's stable interface (DESIGN.md).
 
+use crate::messages::Message;
 use crate::rig::Rig;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -145,6 +146,10 @@ pub struct Report {
     /// (the app's "Save this set-up", the command line's `--save-rig`).
     pub rig: Rig,
     pub mesh: MeshReport,
+    /// The warnings in English, as the command line prints them.
     pub warnings: Vec<String>,
+    /// The same warnings, index for index, as message keys with values, for
+    /// the app to put in the user's language (recon's messages.rs).
+    pub messages: Vec<Message>,
     pub timings_ms: BTreeMap<String, f64>,
 }

@@ -4,6 +4,8 @@
 
 use crate::camera::Direction;
 use crate::error::{ReconError, Result};
+use crate::messages::{self, Text};
+use crate::msg;
 use crate::rig::Rig;
 use crate::segment::ThresholdMode;
 use serde::Deserialize;
@@ -182,19 +184,22 @@ pub struct Settings {
     pub measuring: Measuring,
 }
 
-fn positive(name: &str, v: Option<f64>, what: &str) -> Result<Option<f64>> {
+fn positive(name: &str, v: Option<f64>, what: Text) -> Result<Option<f64>> {
     match v {
         None => Ok(None),
         Some(x) if x.is_finite() && x > 0.0 => Ok(Some(x)),
-        Some(x) => Err(ReconError::parameter(name, format!("must be a positive {what}, not {x}"))),
+        Some(x) => Err(ReconError::parameter(name, msg!(messages::MUST_BE_POSITIVE, what = what, value = x))),
     }
 }
 
-fn within(name: &str, v: Option<f64>, lo: f64, hi: f64, unit: &str) -> Result<Option<f64>> {
+fn within(name: &str, v: Option<f64>, lo: f64, hi: f64, unit: Text) -> Result<Option<f64>> {
     match v {
         None => Ok(None),
         Some(x) if x.is_finite() && (lo..=hi).contains(&x) => Ok(Some(x)),
-        Some(x) => Err(ReconError::parameter(name, format!("must be between {lo} and {hi} {unit}, not {x}"))),
+        Some(x) => Err(ReconError::parameter(
+            name,
+            msg!(messages::MUST_BE_BETWEEN, low = lo, high = hi, unit = unit, value = x),
+        )),
     }
 }
 
@@ -202,14 +207,14 @@ fn count(name: &str, v: Option<f64>, min: usize) -> Result<Option<usize>> {
     match v {
         None => Ok(None),
         Some(x) if x.is_finite() && x.fract() == 0.0 && x >= min as f64 && x <= 100_000.0 => Ok(Some(x as usize)),
-        Some(x) => Err(ReconError::parameter(name, format!("must be a whole number of at least {min}, not {x}"))),
+        Some(x) => Err(ReconError::parameter(name, msg!(messages::MUST_BE_WHOLE, min = min, value = x))),
     }
 }
 
 impl Settings {
     pub fn from_json(json: &str) -> Result<Self> {
         let raw: RawSettings = serde_json::from_str(json)
-            .map_err(|e| ReconError::parameter("settings", format!("are not valid ({e})")))?;
+            .map_err(|e| ReconError::parameter("settings", msg!(messages::SETTINGS_INVALID, detail = e.to_string())))?;
         Settings::from_raw(raw)
     }
 
@@ -249,7 +254,7 @@ impl Settings {
                 if let Some(bad) = v.iter().find(|x| !(x.is_finite() && **x > 0.0)) {
                     return Err(ReconError::parameter(
                         "levels_mm",
-                        format!("heights must be positive millimetres, not {bad}"),
+                        msg!(messages::LEVELS_MUST_BE_POSITIVE, value = *bad),
                     ));
                 }
                 Some(v)
@@ -259,39 +264,39 @@ impl Settings {
         let filter = raw.filter.unwrap_or_else(|| "ramp".to_string());
         crate::radon::Filter::parse(&filter)?;
         Ok(Settings {
-            distance_mm: positive("distance_mm", raw.distance_mm, "distance in millimetres")?,
-            camera_height_mm: positive("camera_height_mm", raw.camera_height_mm, "height in millimetres")?,
-            focal_px: positive("focal_px", raw.focal_px, "focal length in pixels")?,
-            reference_height_mm: positive("reference_height_mm", raw.reference_height_mm, "height in millimetres")?,
+            distance_mm: positive("distance_mm", raw.distance_mm, messages::WHAT_DISTANCE_MM)?,
+            camera_height_mm: positive("camera_height_mm", raw.camera_height_mm, messages::WHAT_HEIGHT_MM)?,
+            focal_px: positive("focal_px", raw.focal_px, messages::WHAT_FOCAL_PX)?,
+            reference_height_mm: positive("reference_height_mm", raw.reference_height_mm, messages::WHAT_HEIGHT_MM)?,
             views: count("views", raw.views, 1)?,
             direction,
             method,
-            voxel_mm: positive("voxel_mm", raw.voxel_mm, "size in millimetres")?,
+            voxel_mm: positive("voxel_mm", raw.voxel_mm, messages::WHAT_SIZE_MM)?,
             levels_mm: levels,
             threshold,
             working_width: count("working_width", raw.working_width, 16)?,
-            working_mm_per_px: positive("working_mm_per_px", raw.working_mm_per_px, "size in millimetres")?
+            working_mm_per_px: positive("working_mm_per_px", raw.working_mm_per_px, messages::WHAT_SIZE_MM)?
                 .unwrap_or(0.5),
             filter,
             smoothing: count("smoothing", raw.smoothing, 0)?.unwrap_or(2),
-            pitch_deg: within("pitch_deg", raw.pitch_deg, -30.0, 30.0, "degrees")?,
-            roll_deg: within("roll_deg", raw.roll_deg, -10.0, 10.0, "degrees")?,
-            k1: within("k1", raw.k1, -1.0, 1.0, "(a distortion coefficient)")?,
-            k2: within("k2", raw.k2, -1.0, 1.0, "(a distortion coefficient)")?,
-            step_deg: within("step_deg", raw.step_deg, 0.5, 180.0, "degrees")?,
+            pitch_deg: within("pitch_deg", raw.pitch_deg, -30.0, 30.0, messages::UNIT_DEGREES)?,
+            roll_deg: within("roll_deg", raw.roll_deg, -10.0, 10.0, messages::UNIT_DEGREES)?,
+            k1: within("k1", raw.k1, -1.0, 1.0, messages::UNIT_DISTORTION)?,
+            k2: within("k2", raw.k2, -1.0, 1.0, messages::UNIT_DISTORTION)?,
+            step_deg: within("step_deg", raw.step_deg, 0.5, 180.0, messages::UNIT_DEGREES)?,
             turntable_diameter_mm: within(
                 "turntable_diameter_mm",
                 raw.turntable_diameter_mm,
                 50.0,
                 2000.0,
-                "millimetres",
+                messages::UNIT_MILLIMETRES,
             )?,
             turntable_thickness_mm: within(
                 "turntable_thickness_mm",
                 raw.turntable_thickness_mm,
                 0.0,
                 200.0,
-                "millimetres",
+                messages::UNIT_MILLIMETRES,
             )?,
             rig,
             measuring,
@@ -338,7 +343,7 @@ impl Measuring {
         };
         Ok(Measuring {
             levels_mm,
-            reference_mm: positive("reference_mm", raw.reference_mm, "height in millimetres")?,
+            reference_mm: positive("reference_mm", raw.reference_mm, messages::WHAT_HEIGHT_MM)?,
             reference_name,
             level_step_mm: one_of("level_step_mm", raw.level_step_mm, &[20.0, 30.0, 40.0], " mm")?,
             distal_end,
@@ -351,7 +356,7 @@ impl Measuring {
     /// The measuring settings alone (the app measuring again, an export).
     pub fn from_json(json: &str) -> Result<Self> {
         let raw: RawSettings = serde_json::from_str(json)
-            .map_err(|e| ReconError::parameter("settings", format!("are not valid ({e})")))?;
+            .map_err(|e| ReconError::parameter("settings", msg!(messages::SETTINGS_INVALID, detail = e.to_string())))?;
         Settings::from_raw(raw).map(|s| s.measuring)
     }
 }

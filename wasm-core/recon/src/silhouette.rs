@@ -5,6 +5,7 @@
 
 use crate::error::{ReconError, Result};
 use crate::grid::{Grey, Mask};
+use crate::messages;
 use crate::segment::{self, Segmentation, ThresholdMode};
 
 /// Background pixels kept around the object's bounding box. The signed
@@ -229,9 +230,9 @@ pub fn from_grey(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Silhoue
 /// threshold preview reuses it).
 pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<Silhouette> {
     let (x0, y0, w, h) = crop_rect(seg.rim.as_ref().unwrap_or(&seg.mask))
-        .ok_or_else(|| ReconError::input(name, "no object found against the background"))?;
+        .ok_or_else(|| ReconError::input(name, messages::NO_OBJECT.plain()))?;
     if w < 2 || h < 2 {
-        return Err(ReconError::input(name, "the object found is too small to measure"));
+        return Err(ReconError::input(name, messages::OBJECT_TOO_SMALL.plain()));
     }
     let gcrop = crop_grey(grey, x0, y0, w, h);
     let mcrop = crop_mask(&seg.mask, x0, y0, w, h);

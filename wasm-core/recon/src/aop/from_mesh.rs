@@ -123,7 +123,7 @@ enum Slice {
 
 /// Write `mesh` (closed, standing on y = 0, as reconstructed) as an AOP.
 pub fn from_mesh(mesh: &Mesh, opts: &ExportOptions) -> Result<Export> {
-    let fail = |why: String| ReconError::reconstruction(format!("the model cannot be written as an AOP file: {why}"));
+    let fail = |why: String| ReconError::reconstruction(crate::msg!(crate::messages::AOP_CANNOT_WRITE, why = why));
     let height = measure::height_mm(mesh, 0.0);
     let [a, b, c, d] = fit_axis(mesh, height).ok_or_else(|| fail("it is too small to fit an axis".into()))?;
     let up = unit([b, 1.0, d]);

@@ -10,7 +10,9 @@
 
 use crate::camera::{Camera, Direction, Turn};
 use crate::error::Result;
+use crate::messages::{self, Message};
 use crate::method::hull::{self, HullOptions};
+use crate::msg;
 use crate::settings::{DirectionChoice, Settings};
 use crate::silhouette::Silhouette;
 
@@ -59,7 +61,7 @@ pub fn choose_direction(
     settings: &Settings,
     step_rad: f64,
     vox: f64,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<Message>,
 ) -> Result<DirectionCheck> {
     let n = sils.len();
     let coarse = HullOptions { voxel_mm: (vox * 3.0).max(3.0) };
@@ -82,24 +84,18 @@ pub fn choose_direction(
             if margin < UNDECIDED {
                 check.direction = Direction::Ccw;
                 check.source = "assumed";
-                warnings.push(format!(
-                    "the photos cannot tell which way the turntable turned (both directions fit within {:.1}%); counter-clockwise seen from above is assumed: give the direction (--direction cw) if it turned clockwise",
-                    100.0 * margin
-                ));
+                warnings.push(msg!(messages::DIRECTION_UNDECIDED, percent = 100.0 * margin));
             }
         }
         DirectionChoice::Fixed(d) => {
             check.direction = d;
             check.source = "user";
             if margin >= UNDECIDED && check.preferred() != d {
-                let (name, other) = match d {
-                    Direction::Ccw => ("counter-clockwise", "clockwise"),
-                    Direction::Cw => ("clockwise", "counter-clockwise"),
+                let better = match d {
+                    Direction::Ccw => messages::DIRECTION_CW_BETTER,
+                    Direction::Cw => messages::DIRECTION_CCW_BETTER,
                 };
-                warnings.push(format!(
-                    "the photos fit the turntable turning {other} better than {name} as given (by {:.1}% of volume): check the direction, or leave it to the photos (--direction auto)",
-                    100.0 * margin
-                ));
+                warnings.push(msg!(better, percent = 100.0 * margin));
             }
         }
     }

@@ -5,6 +5,8 @@
 use crate::camera::{Camera, Projection};
 use crate::decode::{focal_full_px, DecodePlan, PhotoInfo};
 use crate::error::{ReconError, Result};
+use crate::messages::{self, Message};
+use crate::msg;
 use crate::report::CameraReport;
 use crate::settings::Settings;
 use crate::silhouette::Silhouette;
@@ -19,7 +21,7 @@ pub fn initial_camera(
     info: &PhotoInfo,
     plan: &DecodePlan,
     settings: &Settings,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<Message>,
 ) -> Result<(Camera, CameraReport)> {
     let (w, h) = (sils[0].width, sils[0].height);
     let scale = plan.scale(info.width, info.height);
@@ -60,12 +62,7 @@ pub fn initial_camera(
     let distance = settings.distance_mm.or(settings.turntable_diameter_mm.map(|_| PROVISIONAL_DISTANCE_MM));
     let camera = match distance {
         Some(d) => {
-            let f_full = focal_full.ok_or_else(|| {
-                ReconError::parameter(
-                    "focal_px",
-                    "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
-                )
-            })?;
+            let f_full = focal_full.ok_or_else(|| ReconError::parameter("focal_px", messages::FOCAL_NEEDED.plain()))?;
             let f = f_full / scale;
             let camera_height = match settings.camera_height_mm {
                 Some(ch) => ch,
@@ -80,9 +77,7 @@ pub fn initial_camera(
                     let r_base = 0.5 * mid * d / f;
                     let est = (base_row - cy) * (d - r_base) / f;
                     report.camera_height_source = "estimated";
-                    warnings.push(format!(
-                        "camera height not given; estimated {est:.0} mm from the base of the object (type the measured height for best accuracy)"
-                    ));
+                    warnings.push(msg!(messages::CAMERA_HEIGHT_ESTIMATED, height_mm = est));
                     est
                 }
             };
@@ -101,19 +96,14 @@ pub fn initial_camera(
             }
         }
         None => {
-            let r = settings.reference_height_mm.ok_or_else(|| {
-                ReconError::parameter(
-                    "distance_mm",
-                    "is needed (with the camera height and a focal length), or give --reference-height-mm, the measured height of the object, for the orthographic model",
-                )
-            })?;
+            let r = settings
+                .reference_height_mm
+                .ok_or_else(|| ReconError::parameter("distance_mm", messages::DISTANCE_NEEDED_ORTHOGRAPHIC.plain()))?;
             let px = base_row - top as f64;
             let mmpp = r / px;
             report.model = "orthographic";
             report.camera_height_source = "from the base row";
-            warnings.push(
-                "no camera distance: the 2017 thesis's orthographic camera is used, scaled by the reference height, and a real camera's perspective puts its figures several percent off (on a limb 75 cm away, volume by up to 20%); type the tape distance, or the turntable's diameter with its edge in the photos, for the pinhole camera".to_string(),
-            );
+            warnings.push(messages::ORTHOGRAPHIC.plain());
             Camera {
                 width: w,
                 height: h,

@@ -19,7 +19,9 @@ pub mod turntable;
 use crate::axis::{self, AxisEstimate};
 use crate::camera::{Camera, Direction, Projection, Turn};
 use crate::error::Result;
+use crate::messages::{self, Message};
 use crate::method::hull::{self, Bounds, Carver, HullOptions};
+use crate::msg;
 use crate::pipeline::Scene;
 use crate::rectify::rectify;
 use crate::report::CameraReport;
@@ -99,7 +101,7 @@ fn turntable_pose(
     edges: &turntable::DiscEdges,
     camera: &Camera,
     settings: &Settings,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<Message>,
 ) -> Option<turntable::DiscFit> {
     use turntable::Scale;
     let Projection::Pinhole { focal_px, distance_mm } = camera.projection else { return None };
@@ -118,10 +120,7 @@ fn turntable_pose(
     let free_k1 = settings.k1.is_none();
     let Some(r) = settings.turntable_diameter_mm.map(|d| 0.5 * d) else {
         let f = turntable::fit(edges, &start, Scale::Radius, settings.turntable_thickness_mm, false)?;
-        warnings.push(format!(
-            "the turntable is in view and measures about {:.0} mm across: measure its diameter once with a ruler and give it (or save it in the set-up), and the photos give the scale without the tape distance",
-            2.0 * f.radius_mm
-        ));
+        warnings.push(msg!(messages::TURNTABLE_MEASURE_DIAMETER, diameter_mm = 2.0 * f.radius_mm));
         return Some(f);
     };
     // The pose with the photos' focal length first, its distance free: the
@@ -160,21 +159,18 @@ fn turntable_pose(
         (a, b) => a.or(b)?,
     };
     if f.residual_px > MAX_DISC_RESIDUAL_PX {
-        warnings.push(format!(
-            "the turntable's edge could not be followed well in the photos (its outline fits them only to {:.1} px), so the camera's pose and the scale come from the model and the numbers typed instead: a plain turntable with a clear edge against the background gives them better",
-            f.residual_px
-        ));
+        warnings.push(msg!(messages::TURNTABLE_EDGE_UNCLEAR, residual_px = f.residual_px));
         return None;
     }
     let change = f.focal_px / focal_px - 1.0;
     if change.abs() > FOCAL_CHECK {
-        warnings.push(format!(
-            "the turntable's diameter ({:.0} mm) and the {} ({:.0} mm) need a focal length {:.1}% {} than the photos' own: check the diameter and the distance",
-            2.0 * r,
-            if settings.distance_mm.is_some() { "typed distance" } else { "distance it implies" },
-            f.distance_mm,
-            100.0 * change.abs(),
-            if change > 0.0 { "longer" } else { "shorter" }
+        warnings.push(msg!(
+            if change > 0.0 { messages::TURNTABLE_FOCAL_LONGER } else { messages::TURNTABLE_FOCAL_SHORTER },
+            diameter_mm = 2.0 * r,
+            distance =
+                if settings.distance_mm.is_some() { messages::DISTANCE_TYPED } else { messages::DISTANCE_IMPLIED },
+            distance_mm = f.distance_mm,
+            percent = 100.0 * change.abs()
         ));
     }
     let _ = distance_mm;
@@ -280,7 +276,7 @@ pub fn calibrate(
     settings: &Settings,
     scene: &Scene,
     report: &mut CameraReport,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<Message>,
 ) -> Result<Calibration> {
     let n = photos.len();
     let mut report_turn = TurnReport {
@@ -317,10 +313,7 @@ pub fn calibrate(
         }
     }
     if disc.is_none() && settings.distance_mm.is_none() && settings.turntable_diameter_mm.is_some() {
-        return Err(crate::error::ReconError::parameter(
-            "distance_mm",
-            "is needed: the turntable's edge could not be measured in the photos, so its diameter cannot give the distance (measure the distance with a tape, or keep the whole turntable in view against a plain background)",
-        ));
+        return Err(crate::error::ReconError::parameter("distance_mm", messages::DISTANCE_NEEDED_NO_TURNTABLE.plain()));
     }
     let nominal = std::f64::consts::TAU / n.max(1) as f64;
     let mut step = settings.step_deg.map(f64::to_radians).unwrap_or(nominal);
@@ -338,11 +331,11 @@ pub fn calibrate(
             step = s;
             said.clear();
             check = direction::choose_direction(&view.rect, &view.level, settings, step, vox, &mut said)?;
-            warnings.push(format!(
-                "the photos turn about {:.0} degrees in all, not 360: {:.2} degrees between photos is used instead of {:.2} (give the step if you know it)",
-                step.to_degrees() * n as f64,
-                step.to_degrees(),
-                nominal.to_degrees()
+            warnings.push(msg!(
+                messages::TURN_NOT_360,
+                total_deg = step.to_degrees() * n as f64,
+                step_deg = step.to_degrees(),
+                nominal_deg = nominal.to_degrees()
             ));
             report_turn.step_source = "from the silhouettes";
         }
@@ -379,10 +372,7 @@ pub fn calibrate(
                 .map(|k| format!("{} ({:+.1})", photos[k].name, fit.offsets_rad[k].to_degrees()))
                 .collect();
             if !far.is_empty() {
-                warnings.push(format!(
-                    "some photos are far off their turn (degrees from an even step): {}; check the turntable marks, or retake those photos",
-                    far.join(", ")
-                ));
+                warnings.push(msg!(messages::PHOTOS_FAR_OFF_TURN, photos = far.join(", ")));
             }
         }
     }
@@ -397,10 +387,7 @@ pub fn calibrate(
         .map(|k| format!("{} ({:.0}%)", photos[k].name, 100.0 * cut[k]))
         .collect();
     if !heavy.is_empty() {
-        warnings.push(format!(
-            "parts of the outline in {} agree with no other photo and were left out (a shadow on the turntable, a reflection, or the background taken for the model): check those photos' outlines",
-            heavy.join(", ")
-        ));
+        warnings.push(msg!(messages::OUTLINE_PARTS_LEFT_OUT, photos = heavy.join(", ")));
     }
     view = View::new(photos, view.camera, &turn)?;
 
@@ -496,48 +483,43 @@ fn plausible(fit: &BasePose, from: f64) -> bool {
                 && fit.pitch_sigma_rad.to_degrees() <= MAX_PITCH_SIGMA_DEG))
 }
 
-fn explain_unfitted(outcome: &Outcome, typed: f64, height_typed: bool, fit_pitch: bool, warnings: &mut Vec<String>) {
+fn explain_unfitted(outcome: &Outcome, typed: f64, height_typed: bool, fit_pitch: bool, warnings: &mut Vec<Message>) {
     let what = match (height_typed, fit_pitch) {
-        (true, true) => "the camera height is used as typed and the camera is taken as level",
-        (true, false) => "the camera height is used as typed (it cannot be checked)",
-        (false, true) => "the camera is taken as level",
-        (false, false) => "the camera height is estimated roughly",
+        (true, true) => messages::BASE_HEIGHT_TYPED_LEVEL,
+        (true, false) => messages::BASE_HEIGHT_TYPED,
+        (false, true) => messages::BASE_LEVEL,
+        (false, false) => messages::BASE_HEIGHT_ROUGH,
     };
-    let level_cost = if fit_pitch {
-        " (if the camera looked down, heights and circumferences can be several percent off: level the tripod, or give the pitch)"
-    } else {
-        ""
-    };
+    let level_cost = if fit_pitch { messages::BASE_LEVEL_COST } else { messages::NOTHING };
     match outcome {
         Outcome::Implausible(f) | Outcome::Fitted(f) => {
             let h = f.camera_height_mm;
-            warnings.push(format!(
-                "the photos do not agree on where the base of the object is (they suggest a camera {h:.0} mm above the turntable, looking down {:.1} degrees, spread {:.1} mm, against {typed:.0} mm typed); {what}{level_cost}: check the tape measurement, and that the base is visible against the background",
-                f.pitch_rad.to_degrees(),
-                f.spread_mm
+            warnings.push(msg!(
+                messages::BASE_DISAGREES,
+                height_mm = h,
+                pitch_deg = f.pitch_rad.to_degrees(),
+                spread_mm = f.spread_mm,
+                typed_mm = typed,
+                what = what,
+                level_cost = level_cost
             ));
         }
-        _ => warnings
-            .push(format!("the base of the object is not flat or not clear in the photos, so {what}{level_cost}")),
+        _ => warnings.push(msg!(messages::BASE_UNCLEAR, what = what, level_cost = level_cost)),
     }
 }
 
-fn apply_base(fit: &BasePose, typed: f64, height_typed: bool, report: &mut CameraReport, warnings: &mut Vec<String>) {
+fn apply_base(fit: &BasePose, typed: f64, height_typed: bool, report: &mut CameraReport, warnings: &mut Vec<Message>) {
     let h = fit.camera_height_mm;
     if height_typed {
         if (h - typed).abs() > HEIGHT_NOTE_MM {
-            warnings.push(format!(
-                "the base of the object puts the camera {h:.1} mm above the turntable, not {typed:.1} mm as typed; {h:.1} mm is used (check the tape measurement)"
-            ));
+            warnings.push(msg!(messages::CAMERA_HEIGHT_CORRECTED, height_mm = h, typed_mm = typed));
         }
         report.camera_height_source = "refined from the base";
         report.camera_height_given_mm = Some(typed);
     } else {
         report.camera_height_source = "estimated from the base";
-        if let Some(w) = warnings.iter_mut().find(|w| w.starts_with("camera height not given")) {
-            *w = format!(
-                "camera height not given; estimated {h:.1} mm from the base of the object (type the measured height to have it checked)"
-            );
+        if let Some(w) = warnings.iter_mut().find(|w| w.is(messages::CAMERA_HEIGHT_ESTIMATED)) {
+            *w = msg!(messages::CAMERA_HEIGHT_FROM_BASE, height_mm = h);
         }
     }
     report.camera_height_sigma_mm = Some(fit.height_sigma_mm);

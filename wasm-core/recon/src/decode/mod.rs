@@ -11,6 +11,8 @@ pub use plan::{focal_full_px, plan_decode};
 
 use crate::error::{ReconError, Result};
 use crate::grid::{Grey, Rgb};
+use crate::messages;
+use crate::msg;
 use image::ImageDecoder;
 use std::io::Cursor;
 use zune_core::bytestream::ZCursor;
@@ -50,7 +52,7 @@ impl PhotoInfo {
 
 fn sniff(bytes: &[u8], name: &str) -> Result<Format> {
     if bytes.is_empty() {
-        return Err(ReconError::input(name, "is empty (0 bytes)"));
+        return Err(ReconError::input(name, messages::FILE_EMPTY.plain()));
     }
     if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
         return Ok(Format::Jpeg);
@@ -61,13 +63,10 @@ fn sniff(bytes: &[u8], name: &str) -> Result<Format> {
     if bytes.len() >= 12 && &bytes[4..8] == b"ftyp" {
         let brand = &bytes[8..12];
         if [b"heic", b"heix", b"hevc", b"mif1", b"msf1", b"heim", b"heis"].iter().any(|b| brand == *b) {
-            return Err(ReconError::input(
-                name,
-                "is a HEIC/HEIF photo, which tomolimb cannot read; export it as JPEG (on iPhone: Settings > Camera > Formats > Most Compatible)",
-            ));
+            return Err(ReconError::input(name, messages::HEIC.plain()));
         }
     }
-    Err(ReconError::input(name, "is not a JPEG or PNG image"))
+    Err(ReconError::input(name, messages::NOT_AN_IMAGE.plain()))
 }
 
 fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>) {
@@ -89,12 +88,12 @@ fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>) {
 
 fn check_pixels(name: &str, w: usize, h: usize) -> Result<()> {
     if w == 0 || h == 0 {
-        return Err(ReconError::input(name, "has an image size of zero"));
+        return Err(ReconError::input(name, messages::IMAGE_SIZE_ZERO.plain()));
     }
     if w.saturating_mul(h) > MAX_PIXELS {
         return Err(ReconError::input(
             name,
-            format!("is {w} x {h} pixels, more than the {} megapixel limit", MAX_PIXELS / 1_000_000),
+            msg!(messages::TOO_MANY_PIXELS, width = w, height = h, limit = MAX_PIXELS / 1_000_000),
         ));
     }
     Ok(())
@@ -109,7 +108,7 @@ fn jpeg_options() -> DecoderOptions {
         .set_strict_mode(true)
 }
 
-fn jpeg_problem(e: impl std::fmt::Display) -> String {
+fn jpeg_problem(e: impl std::fmt::Display) -> crate::messages::Message {
     let msg = e.to_string();
     let lower = msg.to_lowercase();
     if lower.contains("no more bytes")
@@ -117,9 +116,9 @@ fn jpeg_problem(e: impl std::fmt::Display) -> String {
         || lower.contains("end of")
         || lower.contains("exhausted")
     {
-        "is a truncated or damaged JPEG (the file ends before the image data does)".to_string()
+        messages::JPEG_TRUNCATED.plain()
     } else {
-        format!("is a damaged JPEG ({msg})")
+        msg!(messages::JPEG_DAMAGED, detail = msg)
     }
 }
 
@@ -130,14 +129,13 @@ pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
         Format::Jpeg => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
             dec.decode_headers().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
-            let (w, h) =
-                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            let (w, h) = dec.dimensions().ok_or_else(|| ReconError::input(name, messages::JPEG_NO_SIZE.plain()))?;
             let (o, f) = dec.exif().map(|e| exif_fields(e.clone())).unwrap_or((1, None));
             (w, h, o, f)
         }
         Format::Png => {
             let mut dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
-                .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+                .map_err(|e| ReconError::input(name, msg!(messages::PNG_DAMAGED, detail = e.to_string())))?;
             let (w, h) = dec.dimensions();
             let (o, f) = dec.exif_metadata().ok().flatten().map(exif_fields).unwrap_or((1, None));
             (w as usize, h as usize, o, f)
@@ -217,12 +215,12 @@ pub fn bt601(r: u8, g: u8, b: u8) -> u8 {
 
 fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
     let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
-        .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+        .map_err(|e| ReconError::input(name, msg!(messages::PNG_DAMAGED, detail = e.to_string())))?;
     let (w, h) = dec.dimensions();
     let (w, h) = (w as usize, h as usize);
     check_pixels(name, w, h)?;
     let img = image::DynamicImage::from_decoder(dec)
-        .map_err(|e| ReconError::input(name, format!("is a truncated or damaged PNG ({e})")))?;
+        .map_err(|e| ReconError::input(name, msg!(messages::PNG_TRUNCATED, detail = e.to_string())))?;
     let grey: Vec<u8> = match img {
         image::DynamicImage::ImageLuma8(g) => g.into_raw(),
         image::DynamicImage::ImageLumaA8(g) => g.pixels().map(|p| p.0[0]).collect(),
@@ -322,13 +320,9 @@ pub fn decode_grey(bytes: &[u8], name: &str, factor: usize) -> Result<(PhotoInfo
         Format::Jpeg => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
             let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
-            let (w, h) =
-                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            let (w, h) = dec.dimensions().ok_or_else(|| ReconError::input(name, messages::JPEG_NO_SIZE.plain()))?;
             if pixels.len() != w * h {
-                return Err(ReconError::input(
-                    name,
-                    "is a JPEG tomolimb cannot convert to grey (unexpected colour layout)",
-                ));
+                return Err(ReconError::input(name, messages::JPEG_LAYOUT.plain()));
             }
             (pixels, w, h)
         }
@@ -402,8 +396,7 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
                 dec.set_options(jpeg_options());
             }
             let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
-            let (w, h) =
-                dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
+            let (w, h) = dec.dimensions().ok_or_else(|| ReconError::input(name, messages::JPEG_NO_SIZE.plain()))?;
             if pixels.len() == w * h {
                 // A grey JPEG: no chroma.
                 let n = w * h;
@@ -412,7 +405,7 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
                 let planes = [0, 1, 2].map(|c| pixels.iter().skip(c).step_by(3).copied().collect::<Vec<u8>>());
                 (planes, w, h)
             } else {
-                return Err(ReconError::input(name, "is a JPEG tomolimb cannot read (unexpected colour layout)"));
+                return Err(ReconError::input(name, messages::JPEG_LAYOUT.plain()));
             }
         }
         Format::Png => {
@@ -436,12 +429,12 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
 
 fn png_rgb(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
     let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
-        .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
+        .map_err(|e| ReconError::input(name, msg!(messages::PNG_DAMAGED, detail = e.to_string())))?;
     let (w, h) = dec.dimensions();
     let (w, h) = (w as usize, h as usize);
     check_pixels(name, w, h)?;
     let img = image::DynamicImage::from_decoder(dec)
-        .map_err(|e| ReconError::input(name, format!("is a truncated or damaged PNG ({e})")))?;
+        .map_err(|e| ReconError::input(name, msg!(messages::PNG_TRUNCATED, detail = e.to_string())))?;
     Ok((img.to_rgb8().into_raw(), w, h))
 }
 

@@ -34,7 +34,7 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
         if w > info.width {
             return Err(ReconError::parameter(
                 "working_width",
-                format!("{w} px is wider than the photos ({} px)", info.width),
+                crate::msg!(crate::messages::WORKING_WIDTH_TOO_WIDE, width = w, photo_width = info.width),
             ));
         }
         return Ok(DecodePlan { factor: (info.width / w).max(1), exact_width: Some(w) });
@@ -42,25 +42,16 @@ pub fn plan_decode(info: &PhotoInfo, settings: &Settings) -> Result<DecodePlan> 
     let (focal, _) = focal_full_px(info, settings);
     // Calibration errors now, before any photo is decoded.
     if settings.distance_mm.is_some() && focal.is_none() {
-        return Err(ReconError::parameter(
-            "focal_px",
-            "is needed with --distance-mm: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels",
-        ));
+        return Err(ReconError::parameter("focal_px", crate::messages::FOCAL_NEEDED.plain()));
     }
     if settings.distance_mm.is_none() && settings.turntable_diameter_mm.is_some() && focal.is_none() {
-        return Err(ReconError::parameter(
-            "focal_px",
-            "is needed to measure the distance from the turntable's diameter: the photos carry no EXIF FocalLengthIn35mmFilm, so give the focal length in pixels (or the tape distance)",
-        ));
+        return Err(ReconError::parameter("focal_px", crate::messages::FOCAL_NEEDED_FOR_DIAMETER.plain()));
     }
     if settings.distance_mm.is_none()
         && settings.turntable_diameter_mm.is_none()
         && settings.reference_height_mm.is_none()
     {
-        return Err(ReconError::parameter(
-            "distance_mm",
-            "is needed (with the camera height and a focal length), or give the turntable's diameter with its edge in the photos, or --reference-height-mm, the measured height of the object, for the orthographic model",
-        ));
+        return Err(ReconError::parameter("distance_mm", crate::messages::DISTANCE_NEEDED.plain()));
     }
     let factor = match (settings.distance_mm, focal) {
         (Some(d), Some(f)) => {

@@ -10,6 +10,8 @@
 use super::levels::{self, Planned, TIP_MM};
 use crate::error::{ReconError, Result};
 use crate::grid::Mesh;
+use crate::messages::{self, Message};
+use crate::msg;
 use crate::report::{Band, Measurements};
 use crate::settings::{DistalEnd, Measuring};
 
@@ -23,7 +25,7 @@ pub const BASE_STEP_MM: f64 = 20.0;
 pub struct Measured {
     pub measurements: Measurements,
     pub outlines: Vec<Vec<[f64; 2]>>,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
 }
 
 /// The narrower end is distal: a residual limb tapers to its end, and its
@@ -135,9 +137,7 @@ pub fn measure(
             });
         }
         if len <= TIP_MM {
-            warnings.push(format!(
-                "the reference level is only {len:.1} mm from the distal end: check that it is the landmark you meant"
-            ));
+            warnings.push(msg!(messages::REFERENCE_NEAR_END, length_mm = len));
         }
     }
     Ok(Measured {

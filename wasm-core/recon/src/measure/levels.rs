@@ -4,6 +4,8 @@
 use crate::camera::{Camera, Projection};
 use crate::grid::Mesh;
 use crate::measure;
+use crate::messages::{self, Message};
+use crate::msg;
 use crate::report::Level;
 
 /// Within this distance of the tip the photos cannot resolve a rounded end
@@ -45,7 +47,7 @@ impl Planned {
 /// unseen when the hull's sections reach 90% of their radius within 1.5
 /// roof heights of the top. Returns the height above which nothing is
 /// measured.
-pub fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<String>) -> Option<f64> {
+pub fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<Message>) -> Option<f64> {
     let Projection::Pinhole { distance_mm, .. } = camera.projection else { return None };
     let above = height - camera.camera_height_mm;
     if above <= 0.0 {
@@ -79,10 +81,7 @@ pub fn flat_top(mesh: &Mesh, camera: &Camera, height: f64, warnings: &mut Vec<St
         return None;
     }
     let rim = height - roof;
-    warnings.push(format!(
-        "the top of the object looks flat and is above the camera ({:.0} mm high), so no photo sees it: the top {:.0} mm of the model and its height are not reliable; raise the camera to the top of the object, or measure the length with a tape",
-        camera.camera_height_mm, roof
-    ));
+    warnings.push(msg!(messages::FLAT_TOP_UNSEEN, camera_height_mm = camera.camera_height_mm, unseen_mm = roof));
     Some((rim - 1.0).max(0.0))
 }
 
@@ -101,7 +100,7 @@ pub fn measure_levels(
     height: f64,
     planned: &[Planned],
     unseen_above: Option<f64>,
-    warnings: &mut Vec<String>,
+    warnings: &mut Vec<Message>,
 ) -> Measured {
     let mut levels = Vec::new();
     let mut outlines = Vec::new();
@@ -131,22 +130,15 @@ pub fn measure_levels(
         }
     }
     if !above.is_empty() {
-        warnings.push(format!(
-            "levels {} mm are above the model ({height:.1} mm high) and were not measured",
-            above.join(", ")
-        ));
+        warnings.push(msg!(messages::LEVELS_ABOVE_MODEL, levels = above.join(", "), height_mm = height));
     }
     let near_tip: Vec<String> =
         levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", round_mm(l.height_mm))).collect();
     if !near_tip.is_empty() {
-        warnings.push(format!(
-            "levels {} mm are within {TIP_MM:.0} mm of the tip, where the photos cannot resolve the rounded end well: expect errors of a few percent there",
-            near_tip.join(", ")
-        ));
+        warnings.push(msg!(messages::LEVELS_NEAR_TIP, levels = near_tip.join(", "), tip_mm = TIP_MM));
     }
     if !unseen.is_empty() {
-        warnings
-            .push(format!("levels {} mm are in the top part no photo sees and were not measured", unseen.join(", ")));
+        warnings.push(msg!(messages::LEVELS_UNSEEN, levels = unseen.join(", ")));
     }
     Measured { levels, outlines }
 }

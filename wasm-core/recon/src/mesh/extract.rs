@@ -90,7 +90,7 @@ pub(super) fn extract(field: &Field, base_y: f64) -> Result<Extracted> {
 }
 
 fn empty() -> ReconError {
-    ReconError::reconstruction("The reconstruction is empty: no part of the object lies above the turntable plane.")
+    ReconError::reconstruction(crate::messages::EMPTY_MODEL.plain())
 }
 
 /// Edge directions as (dx, dy, dz) bits; index = dx | dy << 1 | dz << 2.

@@ -16,6 +16,8 @@
 use crate::camera::{Camera, Projection, Turn, ViewPose};
 use crate::error::{ReconError, Result};
 use crate::grid::Field;
+use crate::messages;
+use crate::msg;
 use crate::silhouette::Silhouette;
 
 #[derive(Clone, Copy, Debug)]
@@ -237,14 +239,12 @@ pub fn bounds(sils: &[Silhouette], camera: &Camera) -> Result<Bounds> {
         }
     }
     if !top_row.is_finite() {
-        return Err(ReconError::reconstruction("no silhouette was found in any photo"));
+        return Err(ReconError::reconstruction(messages::NO_SILHOUETTE.plain()));
     }
     let (radius, top) = match camera.projection {
         Projection::Pinhole { focal_px, distance_mm } => {
             if e_max >= focal_px * 0.9 {
-                return Err(ReconError::reconstruction(
-                    "the object fills the whole field of view; move the camera back",
-                ));
+                return Err(ReconError::reconstruction(messages::FILLS_VIEW.plain()));
             }
             let r = e_max * distance_mm / (focal_px - e_max);
             let up = cy - top_row;
@@ -257,13 +257,11 @@ pub fn bounds(sils: &[Silhouette], camera: &Camera) -> Result<Bounds> {
     };
     if let Projection::Pinhole { distance_mm, .. } = camera.projection {
         if radius >= distance_mm * 0.8 {
-            return Err(ReconError::reconstruction("the object is too close to the camera for the distance given"));
+            return Err(ReconError::reconstruction(messages::TOO_CLOSE.plain()));
         }
     }
     if top <= 0.0 {
-        return Err(ReconError::reconstruction(
-            "the object appears below the turntable plane; check the camera height",
-        ));
+        return Err(ReconError::reconstruction(messages::BELOW_TURNTABLE.plain()));
     }
     Ok(Bounds { radius_mm: radius, top_mm: top })
 }
@@ -281,10 +279,7 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, turn: &Turn, opts: &HullOptio
     let ny = ((b.top_mm + 2.0 * vox) / vox).ceil() as usize + 2;
     let nodes = n_xz.saturating_mul(n_xz).saturating_mul(ny);
     if nodes > 120_000_000 {
-        return Err(ReconError::parameter(
-            "voxel_mm",
-            format!("{vox} mm makes a grid of {nodes} nodes, too many for this device; use a larger voxel"),
-        ));
+        return Err(ReconError::parameter("voxel_mm", msg!(messages::VOXEL_TOO_FINE, voxel_mm = vox, nodes = nodes)));
     }
     let half = (n_xz - 1) as f64 * vox / 2.0;
     let origin = [-half, -0.5 * vox, -half];

@@ -3,6 +3,8 @@
 
 use crate::decode::PhotoInfo;
 use crate::error::{ReconError, Result};
+use crate::messages::{self, Message};
+use crate::msg;
 use crate::settings::Settings;
 use crate::silhouette::Silhouette;
 
@@ -27,12 +29,10 @@ fn touching(s: &Silhouette) -> (bool, bool, bool, bool) {
 /// the command line before any photo is read.
 pub fn check_photo_count(n: usize) -> Result<()> {
     if n == 0 {
-        return Err(ReconError::photos("no photos were given"));
+        return Err(ReconError::photos(messages::NO_PHOTOS.plain()));
     }
     if n < MIN_VIEWS {
-        return Err(ReconError::photos(format!(
-            "only {n} photos were given; tomolimb needs at least {MIN_VIEWS} views of a full turn (36 at 10 degree steps is best)"
-        )));
+        return Err(ReconError::photos(msg!(messages::TOO_FEW_PHOTOS, count = n, min = MIN_VIEWS)));
     }
     Ok(())
 }
@@ -43,20 +43,24 @@ pub fn check_same_size(first_name: &str, first: &PhotoInfo, name: &str, info: &P
     if (info.width, info.height) != (first.width, first.height) {
         return Err(ReconError::input(
             name,
-            format!(
-                "is {} x {} pixels, unlike the first photo {first_name} ({} x {}); all photos must be the same size and orientation",
-                info.width, info.height, first.width, first.height
+            msg!(
+                messages::PHOTO_OTHER_SIZE,
+                width = info.width,
+                height = info.height,
+                first = first_name,
+                first_width = first.width,
+                first_height = first.height
             ),
         ));
     }
     Ok(())
 }
 
-pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec<String>) -> Result<()> {
+pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec<Message>) -> Result<()> {
     check_photo_count(sils.len())?;
     if let Some(v) = settings.views {
         if v != sils.len() {
-            return Err(ReconError::parameter("views", format!("says {v} views but {} photos were given", sils.len())));
+            return Err(ReconError::parameter("views", msg!(messages::VIEWS_MISMATCH, views = v, count = sils.len())));
         }
     }
     let (w, h) = (sils[0].width, sils[0].height);
@@ -64,34 +68,31 @@ pub fn check_inputs(sils: &[Silhouette], settings: &Settings, warnings: &mut Vec
         if (s.width, s.height) != (w, h) {
             return Err(ReconError::input(
                 &s.name,
-                format!(
-                    "is {} x {} after reduction, unlike the first photo ({w} x {h}); all photos must be the same size",
-                    s.width, s.height
+                msg!(
+                    messages::PHOTO_OTHER_WORKING_SIZE,
+                    width = s.width,
+                    height = s.height,
+                    first_width = w,
+                    first_height = h
                 ),
             ));
         }
         let (l, r, t, b) = touching(s);
         if l || r || t || b {
-            let side = if t {
-                "top"
+            let cut = if t {
+                messages::OBJECT_CUT_TOP
             } else if l {
-                "left"
+                messages::OBJECT_CUT_LEFT
             } else if r {
-                "right"
+                messages::OBJECT_CUT_RIGHT
             } else {
-                "bottom"
+                messages::OBJECT_CUT_BOTTOM
             };
-            return Err(ReconError::input(
-                &s.name,
-                format!("the object touches the {side} edge of the photo, so part of it is cut off; move the camera back or centre the object"),
-            ));
+            return Err(ReconError::input(&s.name, cut.plain()));
         }
     }
     if sils.len() < ACCURATE_VIEWS {
-        warnings.push(format!(
-            "only {} views: with fewer than {ACCURATE_VIEWS} the volume and circumferences can be off by more than 1%; take 36 photos at 10 degree steps",
-            sils.len()
-        ));
+        warnings.push(msg!(messages::FEW_VIEWS, views = sils.len(), accurate_views = ACCURATE_VIEWS));
     }
     Ok(())
 }

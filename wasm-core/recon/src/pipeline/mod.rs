@@ -94,7 +94,7 @@ pub fn reconstruct_with(
     let mesh = mesh::mesh_solid(&field, 0.0, &smoothing)?;
     let closed = mesh::check_closed(&mesh).is_ok();
     if !closed {
-        warnings.push("the mesh is not closed; the volume may be wrong".to_string());
+        warnings.push(crate::messages::MESH_NOT_CLOSED.plain());
     }
     lap("mesh", &mut timings);
 
@@ -160,7 +160,8 @@ pub fn reconstruct_with(
         },
         camera: camera_report,
         mesh: MeshReport { vertices: mesh.positions.len(), triangles: mesh.triangles.len(), closed },
-        warnings,
+        warnings: warnings.iter().map(ToString::to_string).collect(),
+        messages: warnings,
         timings_ms: timings,
     };
     let overlays = crate::overlay::overlays(&cal, scale);

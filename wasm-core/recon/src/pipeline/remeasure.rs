@@ -7,6 +7,7 @@ use super::Output;
 use crate::aop::{self, ExportOptions};
 use crate::error::Result;
 use crate::measure::clinic;
+use crate::messages::Message;
 use crate::settings::{DistalEnd, Measuring};
 
 /// What measuring the kept model again needs besides the mesh.
@@ -14,11 +15,11 @@ pub struct Remeasure {
     unseen_above: Option<f64>,
     volume_mm3: f64,
     /// The warnings the last measurement added to the report's.
-    level_warnings: Vec<String>,
+    level_warnings: Vec<Message>,
 }
 
 impl Remeasure {
-    pub(super) fn new(unseen_above: Option<f64>, volume_mm3: f64, level_warnings: Vec<String>) -> Self {
+    pub(super) fn new(unseen_above: Option<f64>, volume_mm3: f64, level_warnings: Vec<Message>) -> Self {
         Remeasure { unseen_above, volume_mm3, level_warnings }
     }
 }
@@ -29,11 +30,12 @@ impl Remeasure {
 pub fn remeasure(out: &mut Output, measuring: &Measuring) -> Result<()> {
     let height = out.report.height_mm;
     let m = clinic::measure(&out.mesh, height, out.again.volume_mm3, out.again.unseen_above, measuring)?;
-    let w = &mut out.report.warnings;
+    let w = &mut out.report.messages;
     let at = w.iter().position(|x| out.again.level_warnings.contains(x)).unwrap_or(w.len());
     w.retain(|x| !out.again.level_warnings.contains(x));
     let at = at.min(w.len());
     w.splice(at..at, m.warnings.iter().cloned());
+    out.report.warnings = w.iter().map(ToString::to_string).collect();
     out.report.measurements = m.measurements;
     out.outlines = m.outlines;
     out.again.level_warnings = m.warnings;
