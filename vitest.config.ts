@@ -7,5 +7,8 @@ export default defineConfig({
     hookTimeout: 300_000,
     // The command-line tests run the real core on two cores: one file at a time.
     fileParallelism: false,
+    // The app's words (web/i18n), registered once as the page does, so that
+    // the app's logic says its English in the tests.
+    setupFiles: ['web/i18n/catalogue.ts'],
   },
 });

@@ -2,19 +2,24 @@
 // web/ui/ (DOM) with its logic in web/app/ (unit-tested): the photo list,
 // the calibration form, the build, the results, the inspector, offline.
 import './styles.css';
+// The words first: every part below renders in the language chosen.
+import './i18n/catalogue.js';
+import { setUpLanguage } from './ui/language.js';
+import { t } from './i18n/index.js';
 import { edition } from 'virtual:platform';
 import { startCores } from './ui/cores.js';
 import { PhotoListView } from './ui/photo-list.js';
 import { CalibrationForm } from './ui/calibration-form.js';
 import { ResultsView } from './ui/results-view.js';
 import { Inspector } from './ui/inspector.js';
-import { BuildController, setStatus, type Built } from './ui/build.js';
+import { BuildController, sayStatusAgain, setStatus, type Built } from './ui/build.js';
 import { loadSample } from './ui/sample.js';
 import { registerServiceWorker, setUpEdition } from './ui/offline.js';
 import { RigPicker } from './ui/rig-picker.js';
 import { RigStore } from './app/rigs.js';
 import { $ } from './ui/dom.js';
 
+setUpLanguage(globalThis.localStorage, navigator.languages ?? [navigator.language]);
 const cores = startCores();
 // The saved set-ups before the form, which keeps the one picked last time.
 const rigs = new RigPicker(new RigStore(globalThis.localStorage), async () => {
@@ -93,6 +98,7 @@ idle(() => {
 });
 
 setUpEdition(edition);
+sayStatusAgain();
 if (edition === 'hosted' && import.meta.env.PROD) registerServiceWorker();
 
 // Tests and curious users: the app's state, read-only.
@@ -117,4 +123,4 @@ Object.assign(globalThis, {
     version: __APP_VERSION__,
   },
 });
-void cores.page.catch((e) => setStatus('error', `The app could not start its calculation core (${(e as Error).message}). Try another up-to-date browser.`));
+void cores.page.catch((e) => setStatus('error', () => t('build.core_failed', { detail: (e as Error).message })));

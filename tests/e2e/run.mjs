@@ -154,7 +154,7 @@ let hostedReport = null;
 
 await test('the page loads with every test hook and labelled controls', async () => {
   await page.goto(url);
-  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart']) {
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units']) {
     check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
   }
   check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
@@ -240,6 +240,150 @@ await test('the 3D view, the table, the plot and the inspector show the model', 
   await page.fill('#slice', '5');
   await page.waitForFunction(() => /mm/.test(document.getElementById('slice-out').textContent));
   if (shots) await page.screenshot({ path: join(shots, 'inspector.png'), fullPage: true });
+});
+
+// ---- languages and units (issue 12) ---------------------------------------------
+// A few of each language's own words (web/i18n/messages/*), to know the page switched.
+const WORDS = {
+  en: { heading: 'Measurements', level: 'Level', volume: 'Volume', date: 'en' },
+  ms: { heading: 'Ukuran', level: 'Aras', volume: 'Isi padu', date: 'ms' },
+  fr: { heading: 'Mesures', level: 'Niveau', volume: 'Volume', date: 'fr' },
+  es: { heading: 'Medidas', level: 'Nivel', volume: 'Volumen', date: 'es' },
+};
+/** A number as the table writes it (a decimal comma in French and Spanish, groups of thousands from five digits). */
+const parseShown = (s, lang) => Number((lang === 'fr' || lang === 'es' ? s.replace(/[\s\u00a0\u202f.]/g, '').replace(',', '.') : s.replace(/[,\s]/g, '')).trim());
+const tableRows = (page) => page.$$eval('#levels-table tbody tr', (trs) => trs.map((tr) => [...tr.children].map((c) => c.textContent.trim())));
+const tableUnits = (page) => page.$$eval('#levels-table thead [data-unit]', (els) => els.map((e) => e.textContent.trim()));
+/** The printed page's text: what the print stylesheet shows, after the page prepared it as for printing. */
+async function printedText(page) {
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  await page.emulateMedia({ media: 'print' });
+  const text = await page.evaluate(() => document.body.innerText);
+  await page.emulateMedia({ media: 'screen' });
+  return text;
+}
+
+await test('languages: the page, the table, the summary and the printed report in each; a decimal comma in French and Spanish; <html lang> follows', async () => {
+  check(hostedReport, 'no report');
+  const names = await page.$$eval('[data-testid=language] option', (os) => os.map((o) => [o.value, o.textContent, o.lang]));
+  check(JSON.stringify(names.map((n) => n[0])) === JSON.stringify(['en', 'ms', 'fr', 'es']), `language values: ${JSON.stringify(names)}`);
+  check(names.every(([v, , l]) => v === l) && names.some(([, t]) => t === 'Français'), `each language named in itself: ${JSON.stringify(names)}`);
+  const l0 = hostedReport.levels[0];
+  for (const lang of ['fr', 'es', 'ms', 'en']) {
+    await page.selectOption('[data-testid=language]', lang);
+    check((await page.getAttribute('html', 'lang')) === lang, `<html lang> is ${await page.getAttribute('html', 'lang')} for ${lang}`);
+    const w = WORDS[lang];
+    check((await page.textContent('#h-meas')).trim() === w.heading, `${lang}: the measurements heading reads ${await page.textContent('#h-meas')}`);
+    const head = await page.$eval('#levels-table thead th', (th) => th.childNodes[0].textContent.trim());
+    check(head === w.level, `${lang}: the table's first heading reads ${head}`);
+    const [row] = await tableRows(page);
+    const circ = row[3];
+    check(Math.abs(parseShown(circ, lang) - Number(l0.circumference_mm.toFixed(1))) < 1e-9, `${lang}: the first outline circumference reads ${circ} for ${l0.circumference_mm} mm`);
+    if (lang === 'fr' || lang === 'es') check(/^\d+,\d$/.test(circ), `${lang}: a decimal comma in ${circ}`);
+    else check(/^\d+\.\d$/.test(circ), `${lang}: a decimal point in ${circ}`);
+    const summary = await page.textContent('#summary');
+    check(summary.includes(w.volume), `${lang}: the summary names the volume (${summary.slice(0, 120)})`);
+    const printed = await printedText(page);
+    const today = new Intl.DateTimeFormat(w.date, { dateStyle: 'long' }).format(new Date());
+    check(printed.includes(today), `${lang}: the printed report's date is not written as ${today}`);
+    check(printed.includes(w.heading) && printed.includes(circ), `${lang}: the printed report lacks the heading or the table's ${circ}`);
+    if (hostedReport.warnings.length) {
+      const warned = await page.$$eval('#warnings li', (li) => li.map((x) => x.textContent));
+      check(warned.length === hostedReport.warnings.length, `${lang}: ${warned.length} warnings shown, the report has ${hostedReport.warnings.length}`);
+      if (lang !== 'en') check(warned.every((x, i) => x !== hostedReport.warnings[i]), `${lang}: a warning is still in English: ${warned.join(' | ')}`);
+    }
+  }
+  if (shots) await page.screenshot({ path: join(shots, 'english-again.png'), fullPage: true });
+});
+
+await test('in French no English word is left on the visible page (every section open, after a build)', async () => {
+  // Every visible text node and placeholder, with where it is, in the language shown.
+  const visible = () =>
+    page.evaluate(() => {
+      for (const d of document.querySelectorAll('details')) d.open = true;
+      const out = [];
+      const walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walk.nextNode(); n; n = walk.nextNode()) {
+        const el = n.parentElement;
+        const text = n.textContent.replace(/\s+/g, ' ').trim();
+        if (!text || !el || !el.checkVisibility() || el.closest('script, style, #language, #attribution, #photo-list')) continue;
+        out.push(text);
+      }
+      for (const el of document.querySelectorAll('input[placeholder]')) if (el.checkVisibility()) out.push(el.placeholder.trim());
+      return out;
+    });
+  await page.selectOption('[data-testid=language]', 'en');
+  const english = new Set(await visible());
+  await page.selectOption('[data-testid=language]', 'fr');
+  const french = await visible();
+  // What reads the same in every language: names, numbers and units, file names, abbreviations.
+  const same = /^(tomolimb( [\w.+-]+)?|MPT|Otsu|EXIF|STL|CSV|JSON|AOP|CAD\/CAM|k1|k2|x|y|z|[\w-]+\.(jpe?g|png|json)|[\d\s.,:;·/%°±()+\-–−×x]*(mm|cm|in|ml|px|s|mm²|cm²|in²)?[\d\s.,:;·/%°±()+\-–−×]*|[◀▶↑↓✕]|Volume|Photo|Photos|\d+\. Photos|\d+ photos?|\(pixels\)|Radon)$/i;
+  const left = french.filter((s) => english.has(s) && !same.test(s) && /[A-Za-z]{2}/.test(s));
+  const words = french.filter((s) => /\b(the|with|from|and|photos? (of|in)|turntable|camera height)\b/i.test(s) && !same.test(s));
+  if (shots) await page.screenshot({ path: join(shots, 'french.png'), fullPage: true });
+  await page.evaluate(() => {
+    for (const d of document.querySelectorAll('details')) d.open = false;
+  });
+  await page.selectOption('[data-testid=language]', 'en');
+  check(left.length === 0 && words.length === 0, `English left in French: ${[...new Set([...left, ...words])].slice(0, 12).join(' | ')}`);
+});
+
+await test('units: cm and inches in the table, the summary, the plot, the camera table and the CSV (its header says the unit); STL and report.json stay in mm', async () => {
+  check(hostedReport, 'no report');
+  await page.selectOption('[data-testid=language]', 'en');
+  const options = await page.$$eval('[data-testid=units] option', (os) => os.map((o) => o.value));
+  check(JSON.stringify(options) === JSON.stringify(['mm', 'cm', 'in']), `unit values: ${options}`);
+  check((await page.inputValue('[data-testid=units]')) === 'mm', 'millimetres by default');
+  const mmRows = await tableRows(page);
+  const mmJson = (await download(page, 'download-report')).toString('utf8');
+  for (const [u, per, area] of [['cm', 10, 'cm²'], ['in', 25.4, 'in²']]) {
+    await page.selectOption('[data-testid=units]', u);
+    const units = await tableUnits(page);
+    check(units.length === 7 && units.filter((x) => x === u).length === 6 && units.includes(area), `${u}: the table's units read ${units}`);
+    const rows = await tableRows(page);
+    for (const [i, l] of hostedReport.levels.entries()) {
+      const shown = Number(rows[i][3]);
+      check(shown.toFixed(2) === (l.circumference_mm / per).toFixed(2) && /^\d+\.\d\d$/.test(rows[i][3]), `${u}: level ${i + 1} outline ${rows[i][3]}, expected ${(l.circumference_mm / per).toFixed(2)} (${l.circumference_mm} mm)`);
+      check(Number(rows[i][5]).toFixed(2) === (l.width_a_mm / per).toFixed(2), `${u}: level ${i + 1} width ${rows[i][5]} for ${l.width_a_mm} mm`);
+      check(Number(rows[i][4].replace(/,/g, '')).toFixed(2) === (l.area_mm2 / per / per).toFixed(2), `${u}: level ${i + 1} area ${rows[i][4]} for ${l.area_mm2} mm²`);
+    }
+    const summary = await page.textContent('#summary');
+    check(summary.includes(`${(hostedReport.height_mm / per).toFixed(2)} ${u}`) && summary.includes(`${hostedReport.volume_ml.toFixed(0)} ml`), `${u}: the summary reads ${summary.slice(0, 160)}`);
+    const axis = await page.$$eval('#plot-svg .axis-label', (els) => els.map((e) => e.textContent));
+    check(axis.every((a) => a.includes(`(${u})`)), `${u}: the plot's axes read ${axis}`);
+    const camera = await page.textContent('#camera-table');
+    check(camera.includes(`${(cal.distance_mm / per).toFixed(2)} ${u}`), `${u}: the camera table gives the distance in ${u}`);
+    const csv = (await download(page, 'download-csv')).toString('utf8');
+    check(csv.startsWith(`height_${u},${(hostedReport.height_mm / per).toFixed(2)}\n`) && csv.includes(`\nlevel_${u},tape_circumference_${u},outline_circumference_${u},area_${u}2,width_a_${u},width_b_${u}\n`), `${u}: the CSV's header: ${csv.split('\n').slice(0, 5).join(' / ')}`);
+    const json = (await download(page, 'download-report')).toString('utf8');
+    check(json === mmJson, `${u}: report.json changed with the unit shown`);
+  }
+  await page.selectOption('[data-testid=units]', 'mm');
+  check(JSON.stringify(await tableRows(page)) === JSON.stringify(mmRows), 'back in mm, the table reads as before');
+});
+
+await test('the language and the unit chosen survive a reload, and the page otherwise follows the browser\'s language', async () => {
+  await page.selectOption('[data-testid=language]', 'es');
+  await page.selectOption('[data-testid=units]', 'in');
+  const again = await context.newPage();
+  watchPage(again);
+  await again.goto(url);
+  await again.waitForFunction(() => document.documentElement.lang === 'es', null, { timeout: 10_000 });
+  check((await again.inputValue('[data-testid=language]')) === 'es' && (await again.inputValue('[data-testid=units]')) === 'in', 'the choices were not kept');
+  check((await again.textContent('#h-meas')).trim() === WORDS.es.heading, 'the page is not in Spanish after a reload');
+  check((await again.textContent('[data-testid=status]')).trim() !== 'Load photos and enter the camera distance to start.', 'the first status line is still in English');
+  await again.close();
+  await page.selectOption('[data-testid=language]', 'en');
+  await page.selectOption('[data-testid=units]', 'mm');
+  // A new visitor whose browser prefers French gets French.
+  const fresh = await browser.newContext({ locale: 'fr-FR' });
+  watch(fresh);
+  const fp = await fresh.newPage();
+  watchPage(fp);
+  await fp.goto(url);
+  await fp.waitForFunction(() => document.documentElement.lang === 'fr', null, { timeout: 10_000 });
+  check((await fp.inputValue('[data-testid=language]')) === 'fr', 'the browser\'s French was not picked');
+  await fresh.close();
 });
 
 await test('errors appear next to their cause, photos and settings are kept, and a rerun works', async () => {

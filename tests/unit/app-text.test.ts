@@ -9,12 +9,12 @@ import type { Report } from '../../web/core/types.js';
 
 describe('photo messages', () => {
   it('says how many were loaded, skipped and cannot be read', () => {
-    expect(loadMessage({ added: 36, rejected: [], ignored: 2 }, 'the drop')).toBe('36 photos loaded from the drop, in filename order. 2 other files were skipped.');
-    expect(loadMessage({ added: 0, rejected: [], ignored: 1 }, 'the folder')).toBe('No photos found in the folder. 1 other file was skipped.');
+    expect(loadMessage({ added: 36, rejected: [], ignored: 2 }, 'drop')).toBe('36 photos loaded from the drop, in filename order. 2 other files were skipped.');
+    expect(loadMessage({ added: 0, rejected: [], ignored: 1 }, 'folder')).toBe('No photos found in the folder. 1 other file was skipped.');
     expect(rejectedMessage([])).toBeNull();
     const r = [1, 2, 3, 4].map((i) => ({ name: `IMG_${i}.HEIC`, message: `IMG_${i}.HEIC is an HEIC photo, which tomolimb cannot read.` }));
     expect(rejectedMessage(r.slice(0, 1))).toBe(r[0].message);
-    expect(rejectedMessage(r)).toBe('4 files cannot be read: IMG_1.HEIC, IMG_2.HEIC, IMG_3.HEIC, …. The first is an HEIC photo, which tomolimb cannot read.');
+    expect(rejectedMessage(r)).toBe('4 files cannot be read: IMG_1.HEIC, IMG_2.HEIC, IMG_3.HEIC, …. The first: IMG_1.HEIC is an HEIC photo, which tomolimb cannot read.');
   });
   it('counts, notes a hand-made order, gives each view its angle', () => {
     const l = new PhotoList();
@@ -45,7 +45,7 @@ describe('results summary', () => {
   it('lists the numbers and how the camera height was found', () => {
     const items = Object.fromEntries(summaryItems(report));
     expect(items['Views']).toBe('36, turning anticlockwise (found from the photos)');
-    expect(items['Camera height']).toBe('121.0 mm (typed 118 mm, corrected from the base in the photos)');
+    expect(items['Camera height']).toBe('121.0 mm (typed 118.0 mm, corrected from the base in the photos)');
     expect(items['Model']).toBe('12,345 triangles, closed');
     expect(cameraHeightText({ ...report.camera, model: 'orthographic', camera_height_source: 'from the base row' })).toBe('not used (orthographic)');
   });

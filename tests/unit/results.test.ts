@@ -29,8 +29,8 @@ const report = {
 } as unknown as Report;
 
 describe('results', () => {
-  it('table rows: mm with units in the header, area in cm²', () => {
-    expect(levelRows(report)[0]).toEqual({ height: '20', below: '–', tape: '–', circumference: '388.3', area: '116.2', widthA: '122.1', widthB: '125.4' });
+  it('table rows: mm with units in the header, area in mm²', () => {
+    expect(levelRows(report)[0]).toEqual({ height: '20', below: '–', tape: '–', circumference: '388.3', area: '11,620', widthA: '122.1', widthB: '125.4' });
     const fromRef = {
       ...report,
       reference_mm: 20,

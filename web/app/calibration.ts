@@ -6,6 +6,8 @@
 // checks, asked one setting at a time so every field gets its message.
 import { SETTING_KINDS, type Settings, type SettingKey } from '../core/types.js';
 import type { TomolimbError } from '../core/errors.js';
+import { t } from '../i18n/index.js';
+import { errorText, problemText } from './core-text.js';
 
 /** The form's text, by field id (the same ids the page and its tests use). */
 export type FormValues = Record<string, string>;
@@ -15,8 +17,8 @@ export interface FieldSpec {
   id: string;
   /** The core setting it holds; none for a field that only helps another. */
   key?: SettingKey;
-  /** Its label, for messages ("Camera distance: must be ..."). */
-  label: string;
+  /** Its label, for messages ("Camera distance: must be ..."), in the current language. */
+  readonly label: string;
   /** A select's values. */
   choices?: string[];
 }
@@ -79,13 +81,13 @@ export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: numb
     switch (SETTING_KINDS[f.key]) {
       case 'number': {
         const n = num(text);
-        if (n == null) errors[f.id] = `${f.label}: "${text}" is not a number`;
+        if (n == null) errors[f.id] = t('form.not_a_number', { label: f.label, text });
         else if (!(f.key === 'focal_px' && exifFocalPx != null && Math.abs(n - exifFocalPx) < SAME_FOCAL)) s[f.key] = n;
         break;
       }
       case 'numbers': {
         const l = parseList(text);
-        if (l.bad !== undefined) errors[f.id] = `${f.label}: "${l.bad}" is not a number; separate them with commas, e.g. 20, 40, 60`;
+        if (l.bad !== undefined) errors[f.id] = t('form.list_not_a_number', { label: f.label, text: l.bad });
         else if (l.values) s[f.key] = l.values;
         break;
       }
@@ -94,7 +96,7 @@ export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: numb
         break;
       case 'object': {
         const value = objects?.(f.key, text);
-        if (value === undefined) errors[f.id] = `${f.label}: that one is no longer saved on this device; choose another`;
+        if (value === undefined) errors[f.id] = t('form.rig_gone', { label: f.label });
         else s[f.key] = value;
         break;
       }
@@ -105,7 +107,7 @@ export function parseForm(v: FormValues, fields: FieldSpec[], exifFocalPx?: numb
   const others = (['reference_height_mm', 'turntable_diameter_mm'] as SettingKey[]).map((k) => byKey(fields, k));
   const otherGiven = others.some((f) => f && (s[f.key!] !== undefined || errors[f.id]));
   if (distance && s.distance_mm === undefined && !errors[distance.id] && !otherGiven) {
-    errors[distance.id] = 'Enter the camera distance (tape-measured from the lens to the turntable axis), or the measured height of the model under More settings';
+    errors[distance.id] = t('form.distance_needed');
   }
   return { settings: s as Settings, errors };
 }
@@ -128,7 +130,7 @@ export function checkEach(settings: Settings, fields: FieldSpec[], v: FormValues
     } catch (e) {
       const f = fieldForSetting(key, fields, v);
       const err = e as TomolimbError;
-      if (f) errors[f.id] = `${f.label}: ${err.problem ?? err.message}`;
+      if (f) errors[f.id] = `${f.label}: ${err.problem !== undefined ? problemText(err) : err.message}`;
     }
   }
   return errors;
@@ -141,11 +143,11 @@ export function checkEach(settings: Settings, fields: FieldSpec[], v: FormValues
 export function placeError(err: TomolimbError, fields: FieldSpec[], v: FormValues): { field?: Field; photo?: string; text: string } {
   if (err.setting) {
     const f = fieldForSetting(err.setting, fields, v);
-    if (f) return { field: f.id, text: `${f.label}: ${err.problem}` };
+    if (f) return { field: f.id, text: `${f.label}: ${problemText(err)}` };
   }
-  if (err.photo) return { photo: err.photo, text: err.message };
-  if (err.kind === 'input') return { field: 'photos', text: err.message };
-  return { text: err.message };
+  if (err.photo) return { photo: err.photo, text: errorText(err) };
+  if (err.kind === 'input') return { field: 'photos', text: errorText(err) };
+  return { text: errorText(err) };
 }
 
 interface StorageLike {

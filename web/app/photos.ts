@@ -1,6 +1,7 @@
 // The photo set as the user sees it: natural filename order by default,
 // reorderable, with files the app cannot read named and explained.
 import { naturalCompare, looksLikePhoto } from '../core/order.js';
+import { t, tn } from '../i18n/index.js';
 
 export interface PhotoEntry {
   id: number;
@@ -30,11 +31,11 @@ export function unsupportedReason(name: string): string | null {
   if (READABLE.test(name)) return null;
   const ext = (name.match(/\.([^.]+)$/)?.[1] ?? '').toLowerCase();
   if (ext === 'heic' || ext === 'heif') {
-    return `${name} is an HEIC photo, which tomolimb cannot read. Export the photos as JPEG and load them again (on an iPhone: Settings, Camera, Formats, Most Compatible; or share them to a computer as JPEG).`;
+    return t('photos.heic', { name });
   }
   const label: Record<string, string> = { tif: 'TIFF', tiff: 'TIFF', webp: 'WebP', bmp: 'BMP', gif: 'GIF', avif: 'AVIF', dng: 'RAW', cr2: 'RAW', nef: 'RAW', arw: 'RAW' };
-  const kind = label[ext] ?? (ext ? ext.toUpperCase() : 'unknown');
-  return `${name} is a ${kind} file, which tomolimb cannot read. Export the photos as JPEG and load them again.`;
+  const kind = label[ext] ?? (ext ? ext.toUpperCase() : '');
+  return kind ? t('photos.unreadable', { name, kind }) : t('photos.unreadable_unknown', { name });
 }
 
 export class PhotoList {
@@ -112,12 +113,16 @@ export class PhotoList {
   }
 }
 
-/** What the page says after photos were taken from `source` ("the drop", "the folder"...). */
-export function loadMessage(r: AddResult, source: string): string {
+/** Where photos were taken from: the message key of the words for it. */
+export type PhotoSource = 'files' | 'folder' | 'drop' | 'sample';
+
+/** What the page says after photos were taken from `source`. */
+export function loadMessage(r: AddResult, source: PhotoSource): string {
+  const from = t(`photos.source.${source}`);
   const bits: string[] = [];
-  if (r.added) bits.push(`${r.added} photo${r.added > 1 ? 's' : ''} loaded from ${source}, in filename order.`);
-  else bits.push(`No photos found in ${source}.`);
-  if (r.ignored) bits.push(`${r.ignored} other file${r.ignored > 1 ? 's were' : ' was'} skipped.`);
+  if (r.added) bits.push(tn('photos.loaded', r.added, { source: from }));
+  else bits.push(t('photos.none_found', { source: from }));
+  if (r.ignored) bits.push(tn('photos.skipped', r.ignored));
   return bits.join(' ');
 }
 
@@ -127,15 +132,15 @@ export function rejectedMessage(rejected: Rejected[]): string | null {
   if (n === 0) return null;
   const first = rejected[0];
   if (n === 1) return first.message;
-  const names = rejected.slice(0, 3).map((x) => x.name).join(', ');
-  const why = first.message.startsWith(`${first.name} `) ? `The first ${first.message.slice(first.name.length + 1)}` : first.message;
-  return `${n} files cannot be read: ${names}${n > 3 ? ', …' : ''}. ${why}`;
+  const names = rejected.slice(0, 3).map((x) => x.name).join(', ') + (n > 3 ? ', …' : '');
+  return t('photos.cannot_read_many', { count: n, names, first: first.message });
 }
 
 /** "36 photos", noting an order changed by hand. */
 export function countText(list: PhotoList): string {
   const n = list.length;
-  return `${n} photo${n === 1 ? '' : 's'}${n && !list.isNaturalOrder() ? ' (order changed by hand)' : ''}`;
+  const count = tn('photos.count', n);
+  return n && !list.isNaturalOrder() ? t('photos.count_reordered', { count }) : count;
 }
 
 /** The turntable angle of view i of n, as the list shows it. */

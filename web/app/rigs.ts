@@ -7,6 +7,7 @@
 import { RIG_KEYS, type Rig, type SettingKey } from '../core/types.js';
 import { RIG_FORMAT, savedRig } from '../core/rig.js';
 import type { FieldSpec, FormValues } from './calibration.js';
+import { t, type Values } from '../i18n/index.js';
 
 export const RIGS_KEY = 'tomolimb.rigs.v1';
 
@@ -24,8 +25,12 @@ interface StorageLike {
 /** Names are compared as people read them: case and spacing aside. */
 const sameName = (a: string, b: string) => a.trim().replace(/\s+/g, ' ').toLowerCase() === b.trim().replace(/\s+/g, ' ').toLowerCase();
 
-/** A problem with a name or a profile, in one plain sentence for the page. */
-export class RigError extends Error {}
+/** A problem with a name or a profile, in one plain sentence for the page (in its language). */
+export class RigError extends Error {
+  constructor(key: string, values?: Values) {
+    super(t(key, values));
+  }
+}
 
 /** The saved set-ups, kept in the browser's storage (this device only). */
 export class RigStore {
@@ -53,7 +58,7 @@ export class RigStore {
     try {
       this.storage?.setItem(RIGS_KEY, JSON.stringify(this.rigs));
     } catch {
-      throw new RigError('This browser would not keep the set-up (storage is full or turned off in a private window).');
+      throw new RigError('rigs.error.storage');
     }
   }
 
@@ -68,8 +73,8 @@ export class RigStore {
 
   private checkName(name: string): string {
     const n = name.trim().replace(/\s+/g, ' ');
-    if (!n) throw new RigError('Give the set-up a name, for example "Room 2 lazy Susan".');
-    if (n.length > 80) throw new RigError('Keep the name under 80 letters.');
+    if (!n) throw new RigError('rigs.error.no_name');
+    if (n.length > 80) throw new RigError('rigs.error.long_name');
     return n;
   }
 
@@ -90,9 +95,9 @@ export class RigStore {
 
   rename(id: string, name: string) {
     const r = this.get(id);
-    if (!r) throw new RigError('That set-up is no longer saved on this device.');
+    if (!r) throw new RigError('rigs.error.gone');
     const n = this.checkName(name);
-    if (this.rigs.some((o) => o !== r && sameName(o.rig.name!, n))) throw new RigError(`There is already a set-up called "${n}": choose another name, or delete that one first.`);
+    if (this.rigs.some((o) => o !== r && sameName(o.rig.name!, n))) throw new RigError('rigs.error.name_taken', { name: n });
     r.rig = { ...r.rig, name: n };
     this.persist();
   }
@@ -105,7 +110,7 @@ export class RigStore {
 
 /** The name an imported file's profile is kept under: its own, or the file's. */
 export function importName(rig: Rig, fileName: string): string {
-  return rig.name?.trim() || fileName.replace(/\.json$/i, '').replace(/[_-]+/g, ' ').trim() || 'Imported set-up';
+  return rig.name?.trim() || fileName.replace(/\.json$/i, '').replace(/[_-]+/g, ' ').trim() || t('rigs.imported_name');
 }
 
 /** A file name for exporting a profile (`room-2-lazy-susan.tomolimb-rig.json`). */

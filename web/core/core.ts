@@ -26,7 +26,7 @@ export async function readPhoto(photo: PhotoSource, name: string): Promise<Uint8
     }
     return new Uint8Array(await photo.arrayBuffer());
   } catch (e) {
-    throw new TomolimbError('input', `cannot be read (${(e as Error).message})`, { photo: name });
+    throw new TomolimbError('input', `cannot be read (${(e as Error).message})`, { photo: name, key: 'error.photo_unreadable', values: { detail: (e as Error).message } });
   }
 }
 

@@ -3,7 +3,7 @@
 // objects; workers pass them on as the same fields. Each caller puts the
 // setting into its own words: a flag on the command line, a form label in
 // the app (`describe`).
-import type { CoreError, ErrorKind as CoreErrorKind } from './generated/index.js';
+import type { CoreError, ErrorKind as CoreErrorKind, MessageValue } from './generated/index.js';
 
 /** `usage` exits 2, `input` and `reconstruction` 3, `internal` 1. */
 export type ErrorKind = CoreErrorKind | 'cancelled';
@@ -15,6 +15,9 @@ export interface ErrorAbout {
   photo?: string;
   /** The core trapped: its state is lost and its instance must be replaced. */
   fatal?: boolean;
+  /** The problem as a message key with values (the core's), for the app to put in the user's language. */
+  key?: string;
+  values?: Record<string, MessageValue>;
 }
 
 /** The fields of a TomolimbError, as they cross between threads. */
@@ -30,6 +33,9 @@ export class TomolimbError extends Error {
   /** The sentence without its subject. */
   readonly problem: string;
   readonly fatal: boolean;
+  /** The problem's message key and values, when the core gave them (web/i18n's `t`). */
+  readonly key?: string;
+  readonly values?: Record<string, MessageValue>;
 
   /** `message` names the setting by its key, as a library caller wrote it. */
   constructor(kind: ErrorKind, problem: string, about: ErrorAbout = {}) {
@@ -41,6 +47,8 @@ export class TomolimbError extends Error {
     this.setting = about.setting;
     this.photo = about.photo;
     this.fatal = !!about.fatal;
+    this.key = about.key;
+    this.values = about.values;
   }
 
   /** The sentence with the setting in the caller's words. */
@@ -50,7 +58,7 @@ export class TomolimbError extends Error {
   }
 
   toWire(): WireError {
-    return { kind: this.kind, problem: this.problem, setting: this.setting, photo: this.photo, fatal: this.fatal };
+    return { kind: this.kind, problem: this.problem, setting: this.setting, photo: this.photo, fatal: this.fatal, key: this.key, values: this.values };
   }
 
   static fromWire(w: WireError): TomolimbError {
@@ -70,7 +78,11 @@ export function isCoreError(e: unknown): e is CoreError {
 /** Turn whatever a core call threw into a TomolimbError. */
 export function fromCore(e: unknown): TomolimbError {
   if (e instanceof TomolimbError) return e;
-  if (isCoreError(e)) return new TomolimbError(e.kind, e.message, { setting: e.setting ?? undefined, photo: e.photo ?? undefined });
+  if (isCoreError(e)) {
+    // Older cores sent no key: the English sentence is all there is.
+    const keyed = typeof e.key === 'string' ? { key: e.key, values: e.values ?? {} } : {};
+    return new TomolimbError(e.kind, e.message, { setting: e.setting ?? undefined, photo: e.photo ?? undefined, ...keyed });
+  }
   // A panic in the core is a WebAssembly trap (`unreachable`, out of memory).
   if (typeof WebAssembly !== 'undefined' && e instanceof WebAssembly.RuntimeError) {
     return new TomolimbError('internal', `the reconstruction core crashed (${e}); please report this with the photos`, { fatal: true });

@@ -105,7 +105,8 @@ export class WorkerBridge implements Runner {
     const whats = [...this.pending.values()].map((p) => p.what).filter(Boolean);
     const on = whats.length ? ` while working on ${whats.join(', ')}` : '';
     const text = `A processing thread stopped unexpectedly${on} (${message}). It has been restarted: please try again.`;
-    for (const p of this.pending.values()) p.reject(new TomolimbError('internal', text));
+    const keyed = { key: 'error.worker_crashed', values: { detail: message } };
+    for (const p of this.pending.values()) p.reject(new TomolimbError('internal', text, keyed));
     this.pending.clear();
     this.replace(w);
     this.opts.onCrash?.(text);

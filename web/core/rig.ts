@@ -3,7 +3,7 @@
 // is blamed on the profile and its field rather than on a flag or a form
 // field, and written back from a report's `rig`. The command line's --rig
 // and --save-rig and the app's saved set-ups share these.
-import { TomolimbError } from './errors.js';
+import { TomolimbError, type ErrorAbout } from './errors.js';
 import type { Rig, Settings } from './types.js';
 
 /** The profile format this build writes (recon's RIG_VERSION). */
@@ -11,24 +11,27 @@ export const RIG_FORMAT = 1;
 
 /** A file's text as a JSON object; the problem otherwise, as a TomolimbError (`usage`) with no subject. */
 export function parseRigText(text: string): Rig {
-  if (text.trim() === '') throw new TomolimbError('usage', 'is empty: it should hold a set-up saved by tomolimb');
+  // Each problem also as a message key (web/i18n/messages/errors.ts) for the app's languages.
+  if (text.trim() === '') throw new TomolimbError('usage', 'is empty: it should hold a set-up saved by tomolimb', { key: 'error.rig_empty', values: {} });
   let value: unknown;
   try {
     value = JSON.parse(text);
   } catch (e) {
-    throw new TomolimbError('usage', `is not valid JSON${nearLine(text, (e as Error).message)}: save the set-up again, or correct it in a text editor`);
+    const line = nearLine(text, (e as Error).message);
+    const keyed: ErrorAbout = line ? { key: 'error.rig_not_json_line', values: { line } } : { key: 'error.rig_not_json', values: {} };
+    throw new TomolimbError('usage', `is not valid JSON${line ? ` (near line ${line})` : ''}: save the set-up again, or correct it in a text editor`, keyed);
   }
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
-    throw new TomolimbError('usage', 'does not hold a set-up: it should be a JSON object such as {"tomolimb_rig": 1, "distance_mm": 750}');
+    throw new TomolimbError('usage', 'does not hold a set-up: it should be a JSON object such as {"tomolimb_rig": 1, "distance_mm": 750}', { key: 'error.rig_not_object', values: {} });
   }
   return value as Rig;
 }
 
-/** Where JSON.parse gave up, as a line number (V8 says "at position N"). */
-function nearLine(text: string, message: string): string {
+/** Where JSON.parse gave up, as a line number (V8 says "at position N"), or 0 when it does not say. */
+function nearLine(text: string, message: string): number {
   const m = /position (\d+)/.exec(message);
-  if (!m) return '';
-  return ` (near line ${text.slice(0, Number(m[1])).split('\n').length})`;
+  if (!m) return 0;
+  return text.slice(0, Number(m[1])).split('\n').length;
 }
 
 /** The core's words for a field's value, made plain ("expected f64" is "a number"). */
@@ -62,7 +65,7 @@ export function checkRig(rig: Rig, check: (s: Settings) => void): void {
   const whole = refusal('rig', rig, check);
   if (!whole) return;
   // The rig's own checks name their field in the sentence already.
-  if (whole.setting === 'rig') throw new TomolimbError('usage', whole.problem, { setting: 'rig' });
+  if (whole.setting === 'rig') throw new TomolimbError('usage', whole.problem, { setting: 'rig', key: whole.key, values: whole.values });
   // A value the core checks once the rig fills in the run (pitch_deg) is
   // keyed by that setting; a value serde refuses is keyed by nothing: find
   // the field by trying each alone.
@@ -72,12 +75,15 @@ export function checkRig(rig: Rig, check: (s: Settings) => void): void {
     const unknown = /unknown field `([^`]+)`(?:, expected one of (.+?))?\)?$/.exec(e.problem);
     if (unknown) {
       const fields = unknown[2] ? ` (its fields are ${unknown[2].replaceAll('`', '')})` : '';
-      throw new TomolimbError('usage', `has no field "${unknown[1]}"${fields}`, { setting: 'rig' });
+      const keyed: ErrorAbout = unknown[2] ? { key: 'error.rig_no_field_of', values: { field: unknown[1], fields: unknown[2].replaceAll('`', '') } } : { key: 'error.rig_no_field', values: { field: unknown[1] } };
+      throw new TomolimbError('usage', `has no field "${unknown[1]}"${fields}`, { setting: 'rig', ...keyed });
     }
     const problem = e.setting ? e.problem : plainProblem(e.problem.replace(/^the settings are not valid \((.*)\)$/, '$1'));
-    throw new TomolimbError('usage', `${field} ${problem}`, { setting: 'rig' });
+    // The core's own words for the value when it gave them a key; serde's, made plain, otherwise.
+    const said = e.setting && e.key ? { key: e.key, values: e.values ?? {} } : problem;
+    throw new TomolimbError('usage', `${field} ${problem}`, { setting: 'rig', key: 'error.rig_field', values: { field, problem: said } });
   }
-  throw new TomolimbError('usage', whole.problem, { setting: 'rig' });
+  throw new TomolimbError('usage', whole.problem, { setting: 'rig', key: whole.key, values: whole.values });
 }
 
 /** A report's `rig` as a profile to keep: only the values it has, with the name given (if any). */

@@ -2,5 +2,15 @@
 // (for its effect) before calling t(): web/main.ts and the tests do.
 import { register } from './index.js';
 import common from './messages/common.js';
+import page from './messages/page.js';
+import build from './messages/build.js';
+import form from './messages/form.js';
+import photos from './messages/photos.js';
+import results from './messages/results.js';
+import camera from './messages/camera.js';
+import inspector from './messages/inspector.js';
+import rigs from './messages/rigs.js';
+import core from './messages/core.js';
+import errors from './messages/errors.js';
 
-for (const section of [common]) register(section);
+for (const section of [common, page, build, form, photos, results, camera, inspector, rigs, core, errors]) register(section);

@@ -20,7 +20,12 @@ export const LANGUAGE_NAMES: Record<Language, string> = {
 export type Messages = Record<string, string>;
 /** One part of the app's messages, in every language. */
 export type Section = Record<Language, Messages>;
-export type Values = Record<string, string | number>;
+/** A message as the core sends it: a key and its values, which may be messages themselves. */
+export interface KeyedMessage {
+  key: string;
+  values: Values;
+}
+export type Values = Record<string, string | number | KeyedMessage>;
 
 const catalogue: Record<Language, Messages> = { en: {}, ms: {}, fr: {}, es: {} };
 const sections: Section[] = [];
@@ -75,28 +80,44 @@ export function onLanguageChange(f: (lang: Language) => void): () => void {
 
 const numberFormats = new Map<string, Intl.NumberFormat>();
 
-/** A number in the current language, with exactly `digits` decimals (or up to 2 when not given). */
+/**
+ * A number in the current language, with exactly `digits` decimals (or up to
+ * 2 when not given). Thousands are grouped from five digits on ("12,345",
+ * "12 345", but "1830 ml", "1294.3 px"), as clinical forms and SI style write them.
+ */
 export function num(x: number, digits?: number, lang: Language = current): string {
   const key = `${lang}:${digits ?? 'auto'}`;
   let f = numberFormats.get(key);
   if (!f) {
-    f = new Intl.NumberFormat(lang, digits === undefined ? { maximumFractionDigits: 2 } : { minimumFractionDigits: digits, maximumFractionDigits: digits });
+    // 'min2' is ES2023's; TypeScript's ES2022 library does not name it yet.
+    const grouping = { useGrouping: 'min2' } as unknown as Intl.NumberFormatOptions;
+    f = new Intl.NumberFormat(lang, { ...grouping, ...(digits === undefined ? { maximumFractionDigits: 2 } : { minimumFractionDigits: digits, maximumFractionDigits: digits }) });
     numberFormats.set(key, f);
   }
   return f.format(x);
 }
 
-/** The names of a message's placeholders, sorted. */
+// `{name}` or `{name:2}` (a number with exactly that many decimals).
+const PLACEHOLDER = /\{(\w+)(?::(\d))?\}/g;
+
+/** A percentage (given as 0-100) as the language writes it: "10%" in English, "10 %" in French. */
+export function percent(x: number, digits = 0, lang: Language = current): string {
+  return new Intl.NumberFormat(lang, { style: 'percent', minimumFractionDigits: digits, maximumFractionDigits: digits }).format(x / 100);
+}
+
+/** The names of a message's placeholders, sorted, each with its `:digits` when it has them. */
 export function placeholders(message: string): string[] {
-  return [...new Set([...message.matchAll(/\{(\w+)\}/g)].map((m) => m[1]))].sort();
+  return [...new Set([...message.matchAll(PLACEHOLDER)].map((m) => (m[2] === undefined ? m[1] : `${m[1]}:${m[2]}`)))].sort();
 }
 
 function fill(message: string, values: Values | undefined, lang: Language): string {
   if (!values) return message;
-  return message.replace(/\{(\w+)\}/g, (whole, name: string) => {
+  return message.replace(PLACEHOLDER, (whole, name: string, digits?: string) => {
     const v = values[name];
     if (v === undefined) return whole;
-    return typeof v === 'number' ? num(v, undefined, lang) : v;
+    if (typeof v === 'number') return num(v, digits === undefined ? undefined : Number(digits), lang);
+    if (typeof v === 'object') return t(v.key, v.values, lang);
+    return v;
   });
 }
 
@@ -104,6 +125,16 @@ function fill(message: string, values: Values | undefined, lang: Language): stri
 export function t(key: string, values?: Values, lang: Language = current): string {
   const m = catalogue[lang][key] ?? catalogue.en[key];
   return m === undefined ? key : fill(m, values, lang);
+}
+
+/** A message from the core (a warning, an error's problem): its key and values, in the current language. */
+export function tm(m: KeyedMessage, lang: Language = current): string {
+  return t(m.key, m.values, lang);
+}
+
+/** A date and time as people write them in the current language. */
+export function dateTime(d: Date, lang: Language = current): string {
+  return new Intl.DateTimeFormat(lang, { dateStyle: 'long', timeStyle: 'short' }).format(d);
 }
 
 /** The plural message `key` for `count`: `<key>.one` or `<key>.other`, with {count} among its values. */

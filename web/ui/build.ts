@@ -14,18 +14,36 @@ import type { PhotoListView } from './photo-list.js';
 import type { ResultsView } from './results-view.js';
 import type { Inspector } from './inspector.js';
 import type { RigPicker } from './rig-picker.js';
+import { onLanguageChange, t } from '../i18n/index.js';
+import { length, onUnitChange, unit } from '../app/units.js';
+import { errorText } from '../app/core-text.js';
 import { $ } from './dom.js';
 
 export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
 
-/** The status line, its state for the tests, and a mark for the timing tests. */
-export function setStatus(state: Status, text: string) {
+/** The status line's words, made again when the language or unit changes. */
+let statusWords: () => string = () => t('page.load_photos_and_enter_the');
+
+/**
+ * The status line, its state for the tests, and a mark for the timing
+ * tests. `text` is a function when the words can be said again in another
+ * language (most are); a fixed string stays as it is.
+ */
+export function setStatus(state: Status, text: string | (() => string)) {
   const s = $('status');
+  statusWords = typeof text === 'string' ? () => text : text;
   s.dataset.state = state;
-  s.textContent = text;
+  s.textContent = statusWords();
   s.className = `status-${state}`;
   performance.mark(`tomolimb:${state}`);
 }
+
+/** The status line in the current language (the page's first words, then whatever it says since). */
+export function sayStatusAgain() {
+  $('status').textContent = statusWords();
+}
+onLanguageChange(sayStatusAgain);
+onUnitChange(sayStatusAgain);
 
 /** What the last build was made from (the inspector decodes its photos again). */
 export interface Built {
@@ -80,12 +98,17 @@ export class BuildController {
       this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.results.showModel(result);
-      setStatus('done', `Measured again: ${report.levels.length} levels${typeof report.reference_mm === 'number' ? ` from ${report.reference_name ?? 'MPT'} at ${report.reference_mm.toFixed(1)} mm` : ''}.`);
+      const ref = report.reference_mm;
+      setStatus('done', () =>
+        typeof ref === 'number'
+          ? t('build.measured_again_from', { levels: report.levels.length, name: report.reference_name ?? 'MPT', height: length(ref, unit()) })
+          : t('build.measured_again', { levels: report.levels.length }),
+      );
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       const place = this.p.form.place(err);
       if (place.field && place.field !== 'photos') this.p.form.showError(place.field, place.text);
-      setStatus('error', place.text);
+      setStatus('error', () => this.p.form.place(err).text);
     }
   }
 
@@ -120,7 +143,7 @@ export class BuildController {
     const bad = Object.entries(parsed.errors);
     if (!bad.length) return parsed.settings;
     for (const [id, msg] of bad) this.p.form.showError(id, msg);
-    setStatus('error', `Please check the camera set-up: ${bad[0][1]}.`);
+    setStatus('error', t('build.check_setup', { problem: bad[0][1] }));
     this.p.form.focus(bad[0][0]);
     return null;
   }
@@ -130,14 +153,14 @@ export class BuildController {
     this.clearErrors();
     const list = this.p.photos.list;
     if (list.length === 0) {
-      this.p.photos.showError(NO_PHOTOS);
-      setStatus('error', NO_PHOTOS);
+      this.p.photos.showError(t(NO_PHOTOS));
+      setStatus('error', () => t(NO_PHOTOS));
       return;
     }
     const abort = new AbortController();
     this.abort = abort;
     const settings = await this.settings().catch((e) => {
-      setStatus('error', (e as Error).message);
+      setStatus('error', e instanceof TomolimbError ? () => errorText(e) : (e as Error).message);
       return null;
     });
     if (!settings) {
@@ -153,7 +176,7 @@ export class BuildController {
       $<HTMLProgressElement>(`p-${s}`).value = 0;
       $(`t-${s}`).textContent = '';
     }
-    setStatus('running', 'Working…');
+    setStatus('running', () => t('build.working'));
     const t0 = performance.now();
     const names = list.items.map((p) => p.name);
     const inputs: PhotoInput[] = list.items.map((p) => ({ name: p.name, source: p.file, load: async () => new Uint8Array(await p.file.arrayBuffer()) }));
@@ -176,7 +199,7 @@ export class BuildController {
           bar.max = pr.total;
           bar.value = pr.done;
           $(`t-${pr.stage}`).textContent = stageText(pr, (now - started[pr.stage]!) / 1000);
-          setStatus('running', stageStatus(pr));
+          setStatus('running', () => stageStatus(pr));
         },
       });
       result.report.timings_ms.total = performance.now() - t0;
@@ -185,7 +208,8 @@ export class BuildController {
       this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.rigs.offerSave(result.report.rig);
-      setStatus('done', doneStatus(result.report, (performance.now() - t0) / 1000));
+      const seconds = (performance.now() - t0) / 1000;
+      setStatus('done', () => doneStatus(result.report, seconds));
       // The 3D view and inspector after the status, each in its own task.
       const step = (name: string, fn: () => void) =>
         setTimeout(() => {
@@ -199,13 +223,16 @@ export class BuildController {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       // The first error ends the run: the work still in the workers is stopped.
       this.stop(abort);
-      if (err.kind === 'cancelled') setStatus('cancelled', CANCELLED);
+      if (err.kind === 'cancelled') setStatus('cancelled', () => t(CANCELLED));
       else {
         const place = this.p.form.place(err);
         if (place.field === 'photos') this.p.photos.showError(place.text);
         else if (place.field) this.p.form.showError(place.field, place.text);
         if (place.photo) this.p.photos.setPhotoError(place.photo, place.text);
-        setStatus('error', place.field && place.field !== 'photos' ? place.text : err.message);
+        setStatus('error', () => {
+          const again = this.p.form.place(err);
+          return again.field && again.field !== 'photos' ? again.text : err.fatal ? t('build.crashed') : errorText(err);
+        });
       }
     } finally {
       this.abort = null;

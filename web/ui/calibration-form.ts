@@ -6,6 +6,7 @@ import * as cal from '../app/calibration.js';
 import { setupFields } from '../app/rigs.js';
 import type { TomolimbError } from '../core/errors.js';
 import type { Settings, SettingKey } from '../core/types.js';
+import { num, onLanguageChange, t } from '../i18n/index.js';
 import { $ } from './dom.js';
 
 type Input = HTMLInputElement | HTMLSelectElement;
@@ -27,7 +28,15 @@ function discover(form: HTMLFormElement): { fields: cal.FieldSpec[]; inputs: Map
   for (const el of els) {
     inputs.set(el.id, el);
     const choices = el instanceof HTMLSelectElement ? [...el.options].map((o) => o.value) : undefined;
-    fields.push({ id: el.id, key: (el.dataset.setting as SettingKey | undefined) || undefined, label: labelOf(el), choices });
+    // The label as the page shows it now (it follows the language).
+    fields.push({
+      id: el.id,
+      key: (el.dataset.setting as SettingKey | undefined) || undefined,
+      get label() {
+        return labelOf(el);
+      },
+      choices,
+    });
   }
   return { fields, inputs };
 }
@@ -77,6 +86,7 @@ export class CalibrationForm {
       this.save();
     });
     this.write();
+    onLanguageChange(() => this.updateFocalHint());
   }
 
   private read() {
@@ -125,10 +135,10 @@ export class CalibrationForm {
       reset.hidden = true;
     } else if (this.exifFocal != null) {
       const same = Math.abs(Number(this.values[this.focalId]) - this.exifFocal) < cal.SAME_FOCAL;
-      help.textContent = same ? 'Read from the photos (EXIF).' : `The photos say ${this.exifFocal.toFixed(1)} px.`;
+      help.textContent = same ? t('form.focal_from_exif') : t('form.focal_photos_say', { px: num(this.exifFocal, 1) });
       reset.hidden = same;
     } else {
-      help.textContent = this.hasPhotos ? 'The photos do not record it: enter it (pixels), or ask for help with your camera model.' : 'Read from the photos when the camera records it.';
+      help.textContent = this.hasPhotos ? t('form.focal_not_recorded') : t('page.read_from_the_photos_when');
       reset.hidden = true;
     }
   }

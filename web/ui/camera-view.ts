@@ -3,6 +3,8 @@
 // photo of its turn against an even step, the photos far off named.
 import { cameraRows, turnChart, turnText, viewTurns } from '../app/camera-check.js';
 import type { Report, Settings } from '../core/types.js';
+import { num, t as tr } from '../i18n/index.js';
+import { unit } from '../app/units.js';
 import { $ } from './dom.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -15,7 +17,7 @@ function svg(tag: string, attrs: Record<string, string | number>, text?: string)
 }
 
 export function showCameraCheck(rep: Report, settings: Settings, rimsFound: number) {
-  const rows = cameraRows(rep, settings, rimsFound).map((r) => {
+  const rows = cameraRows(rep, settings, rimsFound, unit()).map((r) => {
     const tr = document.createElement('tr');
     tr.classList.toggle('flag', r.flag);
     const th = Object.assign(document.createElement('th'), { scope: 'row', textContent: r.what });
@@ -35,8 +37,8 @@ export function showCameraCheck(rep: Report, settings: Settings, rimsFound: numb
   ];
   for (const b of c.bars) {
     const bar = svg('rect', { x: b.x, y: b.y, width: b.w, height: b.h, class: b.far ? 'bar far' : 'bar' });
-    const sigma = b.view.sigmaDeg != null ? ` ± ${b.view.sigmaDeg.toFixed(2)}°` : '';
-    bar.append(svg('title', {}, `${b.view.index + 1}. ${b.view.name}: ${b.view.offsetDeg >= 0 ? '+' : ''}${b.view.offsetDeg.toFixed(2)}°${sigma}`));
+    const sigma = b.view.sigmaDeg != null ? ` ± ${num(b.view.sigmaDeg, 2)}°` : '';
+    bar.append(svg('title', {}, `${b.view.index + 1}. ${b.view.name}: ${b.view.offsetDeg >= 0 ? '+' : ''}${num(b.view.offsetDeg, 2)}°${sigma}`));
     kids.push(bar);
     if (b.err) kids.push(svg('line', { x1: b.x + b.w / 2, x2: b.x + b.w / 2, y1: b.err.y0, y2: b.err.y1, class: 'err' }));
   }
@@ -47,7 +49,9 @@ export function showCameraCheck(rep: Report, settings: Settings, rimsFound: numb
   const list = $('turn-far');
   list.replaceChildren(
     ...far.map((t) =>
-      Object.assign(document.createElement('li'), { textContent: `${t.index + 1}. ${t.name} is ${Math.abs(t.offsetDeg).toFixed(1)}° ${t.offsetDeg > 0 ? 'past' : 'short of'} its even step: check the turntable marks, or retake it.` }),
+      Object.assign(document.createElement('li'), {
+        textContent: tr(t.offsetDeg > 0 ? 'camera.far_past' : 'camera.far_short', { n: t.index + 1, name: t.name, deg: num(Math.abs(t.offsetDeg), 1) }),
+      }),
     ),
   );
   list.hidden = far.length === 0;

@@ -5,6 +5,10 @@
 // sinogram of a chosen row, and the cross-sections of the reconstructed field.
 import type { Overlays, Prepared, Report, Settings, SilhouetteMeta, SliceGrid } from '../core/types.js';
 import { showCameraCheck } from './camera-view.js';
+import { errorText } from '../app/core-text.js';
+import { TomolimbError } from '../core/errors.js';
+import { num, onLanguageChange, t as tr } from '../i18n/index.js';
+import { length, onUnitChange, unit } from '../app/units.js';
 
 export interface InspectorDeps {
   segment(grey: Uint8Array, width: number, height: number, name: string, threshold: string): Promise<{ silhouette: SilhouetteMeta; mask: Uint8Array }>;
@@ -71,18 +75,35 @@ export class Inspector {
     });
     $('slice').addEventListener('input', () => this.drawSlice());
     $('use-threshold').addEventListener('click', () => deps.useThreshold(Number($<HTMLInputElement>('live-threshold').value)));
+    // Another language or unit: the same build's words and numbers again.
+    const again = () => {
+      if (!this.report || !this.settings || !this.overlays) return;
+      this.showTexts();
+      this.select(this.index);
+      this.drawSinogram();
+      this.sliceLabel();
+    };
+    onLanguageChange(again);
+    onUnitChange(again);
+  }
+
+  private settings: Settings | null = null;
+
+  /** The camera check and the overlay note, in the current language and unit. */
+  private showTexts() {
+    const overlays = this.overlays!;
+    const rims = overlays.turntable_rims.filter((r) => r.length > 1).length;
+    showCameraCheck(this.report!, this.settings!, rims);
+    const bases = overlays.base_lines.filter((l) => l.length > 1).length;
+    $('overlay-note').textContent = tr(bases === 0 ? 'inspector.no_base_line' : 'inspector.base_line');
   }
 
   show(prepared: Prepared[], names: string[], report: Report, grid: SliceGrid, overlays: Overlays, settings: Settings) {
     this.prepared = prepared;
     this.overlays = overlays;
-    const rims = overlays.turntable_rims.filter((r) => r.length > 1).length;
-    showCameraCheck(report, settings, rims);
-    const bases = overlays.base_lines.filter((l) => l.length > 1).length;
-    $('overlay-note').textContent =
-      bases === 0
-        ? "The base line could not be drawn: the photos did not show where the model meets the turntable clearly. Keep the base in view, against the background."
-        : 'The cyan line is where the model meets the turntable, as the calibrated camera sees it: it should follow the bottom of the model in every photo.';
+    this.report = report;
+    this.settings = settings;
+    this.showTexts();
     this.greys.clear();
     for (const [i, p] of prepared.entries()) if (p.grey) this.greys.set(i, p.grey);
     this.names = names;
@@ -138,7 +159,8 @@ export class Inspector {
     $('live-threshold-out').textContent = String(Math.round(t));
     this.preview = null;
     void this.loadGrey(this.index);
-    $('live-info').textContent = `This photo was cut at brightness ${Math.round(t)}${this.prepared[this.index].silhouette.low_threshold != null ? ` (shaded edges down to ${Math.round(this.prepared[this.index].silhouette.low_threshold!)})` : ''}. Move the slider to preview another cut.`;
+    const low = this.prepared[this.index].silhouette.low_threshold;
+    $('live-info').textContent = low != null ? tr('inspector.cut_shaded', { cut: Math.round(t), low: Math.round(low) }) : tr('inspector.cut', { cut: Math.round(t) });
     this.drawPhoto();
   }
 
@@ -173,12 +195,13 @@ export class Inspector {
       this.preview = { meta: r.silhouette, mask: r.mask };
       const used = p.silhouette.area_px;
       const change = used ? ((r.silhouette.area_px - used) / used) * 100 : 0;
-      $('live-info').textContent = `Cut ${v}: the outline covers ${change >= 0 ? '+' : ''}${change.toFixed(1)}% of the area used${r.silhouette.touches_edge ? '; it touches the photo edge' : ''}.`;
+      const values = { cut: v, change: `${change >= 0 ? '+' : ''}${num(change, 1)}` };
+      $('live-info').textContent = tr(r.silhouette.touches_edge ? 'inspector.preview_edge' : 'inspector.preview', values);
       this.drawPhoto();
     } catch (e) {
       if (token !== this.previewToken) return;
       this.preview = null;
-      $('live-info').textContent = `Cut ${v}: ${(e as Error).message}`;
+      $('live-info').textContent = tr('inspector.preview_failed', { cut: v, problem: e instanceof TomolimbError ? errorText(e) : (e as Error).message });
       this.drawPhoto();
     }
   }
@@ -285,14 +308,23 @@ export class Inspector {
     ctx.putImageData(img, 0, 0);
     const mm = this.report ? this.report.mm_per_px * (this.report.camera.photo_width / width) : 0;
     const y = this.report ? this.report.camera.camera_height_mm + (height / 2 - row) * mm : 0;
-    $('sino-row-out').textContent = `${row + 1} of ${height}${this.report?.camera.model === 'pinhole' ? ` (about ${Math.max(0, y).toFixed(0)} mm up at the axis)` : ''}`;
+    const values = { row: row + 1, rows: height, height: length(Math.max(0, y), unit(), unit() === 'mm' ? 0 : 1) };
+    $('sino-row-out').textContent = tr(this.report?.camera.model === 'pinhole' ? 'inspector.row_height' : 'inspector.row', values);
+  }
+
+  /** The chosen cross-section's height, in the unit shown. */
+  private sliceLabel() {
+    const g = this.grid;
+    if (!g) return;
+    const iy = Number($<HTMLInputElement>('slice').value);
+    $('slice-out').textContent = length(g.origin[1] + iy * g.spacing, unit());
   }
 
   private async drawSlice() {
     const g = this.grid;
     if (!g) return;
     const iy = Number($<HTMLInputElement>('slice').value);
-    $('slice-out').textContent = `${(g.origin[1] + iy * g.spacing).toFixed(1)} mm`;
+    this.sliceLabel();
     const token = ++this.sliceToken;
     let s: Float32Array;
     try {

@@ -2,10 +2,13 @@
 // works offline after one visit, and a new version waits until the user
 // presses "Update now" (web/app/updates.ts holds the flow).
 import { watchForUpdates } from '../app/updates.js';
+import { onLanguageChange, t } from '../i18n/index.js';
 import { $ } from './dom.js';
 
 export function setUpEdition(edition: 'hosted' | 'single') {
-  $('edition').textContent = edition === 'single' ? 'One-file edition: runs from this file, no installation, no network.' : 'Works offline after the first visit.';
+  const say = () => ($('edition').textContent = t(edition === 'single' ? 'offline.single' : 'offline.hosted'));
+  say();
+  onLanguageChange(say);
   // The one-file edition has no server to load the sample from.
   if (edition === 'single') $('load-sample').hidden = true;
   else $('single-link').hidden = false;

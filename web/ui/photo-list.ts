@@ -1,7 +1,8 @@
 // Step 1 on the page: photos chosen, dropped (folders walked) or loaded as
 // the sample; the list with thumbnails, turntable angles, reordering by
 // keyboard, and each photo's error next to it.
-import { PhotoList, angleText, countText, loadMessage, rejectedMessage, type PhotoEntry } from '../app/photos.js';
+import { PhotoList, angleText, countText, loadMessage, rejectedMessage, type PhotoEntry, type PhotoSource } from '../app/photos.js';
+import { onLanguageChange, t } from '../i18n/index.js';
 import { filesFromDrop, type Picked } from '../app/drop.js';
 import { $ } from './dom.js';
 
@@ -22,16 +23,22 @@ export class PhotoListView {
   private photoErrors = new Map<string, string>();
   private thumbQueue: PhotoEntry[] = [];
   private thumbBusy = false;
+  /** What the last load said, to say it again in another language. */
+  private loaded: (() => string) | null = null;
 
   constructor(private deps: PhotoListDeps) {
-    const picked = (input: HTMLInputElement, path: (f: File) => string, source: string) =>
+    onLanguageChange(() => {
+      if (this.loaded) $('photos-msg').textContent = this.loaded();
+      this.render();
+    });
+    const picked = (input: HTMLInputElement, path: (f: File) => string, source: PhotoSource) =>
       input.addEventListener('change', () => {
         const files = [...(input.files ?? [])].map((f) => ({ name: f.name, path: path(f), file: f }));
         void this.take(files, source);
         input.value = '';
       });
-    picked($<HTMLInputElement>('photos-input'), (f) => f.name, 'the files chosen');
-    picked($<HTMLInputElement>('folder-input'), (f) => f.webkitRelativePath || f.name, 'the folder');
+    picked($<HTMLInputElement>('photos-input'), (f) => f.name, 'files');
+    picked($<HTMLInputElement>('folder-input'), (f) => f.webkitRelativePath || f.name, 'folder');
     const drop = $('drop');
     for (const ev of ['dragenter', 'dragover']) {
       document.addEventListener(ev, (e) => {
@@ -46,7 +53,7 @@ export class PhotoListView {
       e.preventDefault();
       drop.classList.remove('over');
       const dt = (e as DragEvent).dataTransfer;
-      if (dt) void this.take(await filesFromDrop(dt), 'the drop');
+      if (dt) void this.take(await filesFromDrop(dt), 'drop');
     });
     $('sort-name').addEventListener('click', () => (this.list.sortByName(), this.render()));
     $('reverse').addEventListener('click', () => (this.list.reverse(), this.render()));
@@ -54,17 +61,24 @@ export class PhotoListView {
       this.list.clear();
       this.thumbs.clear();
       $('photos-msg').textContent = '';
+      this.loaded = null;
       this.render();
     });
   }
 
+  /** A note under the drop zone (loading the sample), said again in another language. */
+  note(text: (() => string) | null) {
+    this.loaded = text;
+    $('photos-msg').textContent = text?.() ?? '';
+  }
+
   /** Replace the set with these files. */
-  async take(files: Picked[], source: string) {
+  async take(files: Picked[], source: PhotoSource) {
     if (this.deps.busy()) return;
     const r = this.list.set(files);
     this.clearErrors();
     this.thumbs.clear();
-    $('photos-msg').textContent = loadMessage(r, source);
+    this.note(() => loadMessage(r, source));
     this.showError(rejectedMessage(r.rejected));
     this.render();
     this.queueThumbnails();
@@ -119,7 +133,7 @@ export class PhotoListView {
     label.type = 'button';
     label.className = 'pname linkish';
     label.textContent = `${i + 1}. ${p.name}`;
-    label.title = `${p.path}: show what the app saw in this photo`;
+    label.title = t('photos.show_seen', { path: p.path });
     label.addEventListener('click', () => this.deps.onInspect(p.name));
     const angle = document.createElement('span');
     angle.className = 'angle';
@@ -143,9 +157,9 @@ export class PhotoListView {
       (el && !el.disabled ? el : ($('photo-list').querySelector(`li[data-id="${id}"] button`) as HTMLButtonElement | null))?.focus();
     };
     tools.append(
-      btn('↑', `Move ${p.name} earlier`, () => (this.list.move(i, -1), refocus(p.id, 1)), i === 0),
-      btn('↓', `Move ${p.name} later`, () => (this.list.move(i, 1), refocus(p.id, 2)), i === n - 1),
-      btn('✕', `Remove ${p.name}`, () => {
+      btn('↑', t('photos.move_earlier', { name: p.name }), () => (this.list.move(i, -1), refocus(p.id, 1)), i === 0),
+      btn('↓', t('photos.move_later', { name: p.name }), () => (this.list.move(i, 1), refocus(p.id, 2)), i === n - 1),
+      btn('✕', t('photos.remove', { name: p.name }), () => {
         this.list.remove(i);
         this.render();
         const next = $('photo-list').querySelectorAll('li')[Math.min(i, this.list.length - 1)]?.querySelector('button') as HTMLButtonElement | undefined;

@@ -3,7 +3,12 @@
 // the warnings, the 3D model, and the downloads (the command line's bytes).
 import { circumferenceNote, circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems } from '../app/results.js';
 import type { Model, Report } from '../core/types.js';
+import { TomolimbError } from '../core/errors.js';
+import { errorText } from '../app/core-text.js';
 import { ModelView } from '../viewer/scene.js';
+import { dateTime, num, onLanguageChange, t } from '../i18n/index.js';
+import { length, onUnitChange, unit } from '../app/units.js';
+import { warningTexts } from '../app/core-text.js';
 import { $ } from './dom.js';
 import { downloadFile as save } from './download.js';
 
@@ -21,9 +26,21 @@ export class ResultsView {
   constructor() {
     $('dl-stl').addEventListener('click', () => this.last && save('model.stl', this.last.stl as Uint8Array<ArrayBuffer>, 'model/stl'));
     $('dl-report').addEventListener('click', () => this.last && save('report.json', reportJson(this.last.report), 'application/json'));
-    $('dl-csv').addEventListener('click', () => this.last && save('report.csv', reportCsvText(this.last.report), 'text/csv'));
+    // The CSV in the unit the page shows (its columns say which); STL, AOP and report.json stay in mm.
+    $('dl-csv').addEventListener('click', () => this.last && save('report.csv', reportCsvText(this.last.report, unit()), 'text/csv'));
     $('dl-aop').addEventListener('click', () => void this.saveAop());
+    // Another language or unit: the same model's numbers again, without building again.
+    const again = () => {
+      if (this.last) this.show(this.last, true);
+      if (this.printedAt) this.preparePrint(this.printedVersion);
+    };
+    onLanguageChange(again);
+    onUnitChange(again);
   }
+
+  /** When the print page was last prepared, and for which version (a language switch prepares it again). */
+  private printedAt: Date | null = null;
+  private printedVersion = '';
 
   /** "Save for CAD/CAM": the AOP file, or one sentence on why the model cannot be one. */
   private async saveAop() {
@@ -34,7 +51,7 @@ export class ResultsView {
     try {
       save('model.aop', await source(), 'application/octet-stream');
     } catch (e) {
-      msg.textContent = (e as Error).message;
+      msg.textContent = e instanceof TomolimbError ? errorText(e) : (e as Error).message;
     }
   }
 
@@ -48,11 +65,14 @@ export class ResultsView {
   /** Fill the printed page's header and pictures (just before printing). */
   preparePrint(version: string) {
     const name = $<HTMLInputElement>('case-name').value.trim();
-    $('print-case').textContent = name || 'Case not named';
-    $('print-date').textContent = new Date().toLocaleString();
+    $('print-case').textContent = name || t('results.case_not_named');
+    this.printedAt = new Date();
+    this.printedVersion = version;
+    $('print-date').textContent = dateTime(this.printedAt);
     $('print-version').textContent = `tomolimb ${version}`;
     const pics = this.view?.snapshots() ?? [];
-    $('print-views').replaceChildren(...pics.map((src, i) => Object.assign(document.createElement('img'), { src, alt: ['front', 'side', 'from above'][i] })));
+    const alts = [t('results.view_front'), t('results.view_side'), t('results.view_above')];
+    $('print-views').replaceChildren(...pics.map((src, i) => Object.assign(document.createElement('img'), { src, alt: alts[i] ?? '' })));
   }
 
   get hasView() {
@@ -66,16 +86,16 @@ export class ResultsView {
       this.view.onHeight = (h) => this.onHeight?.(h);
     } catch {
       this.viewFailed = true;
-      $('viewer').innerHTML = '<p class="empty">The 3D view needs WebGL, which this browser has turned off. The measurements and files are not affected.</p>';
+      $('viewer').replaceChildren(Object.assign(document.createElement('p'), { className: 'empty', textContent: t('results.no_webgl') }));
     }
   }
 
-  /** The numbers, the table, the plot and the downloads. */
-  show(m: Model) {
+  /** The numbers, the table, the plot and the downloads (`again`: the same model in another language or unit). */
+  show(m: Model, again = false) {
     this.last = m;
     const rep = m.report;
     const list = document.createElement('dl');
-    for (const [k, v] of summaryItems(rep, m.indices.length / 3)) {
+    for (const [k, v] of summaryItems(rep, m.indices.length / 3, unit())) {
       const d = document.createElement('div');
       const dt = document.createElement('dt');
       dt.textContent = k;
@@ -91,8 +111,9 @@ export class ResultsView {
     $('levels-note').hidden = !note;
     this.drawPlot(rep);
     const warn = $('warnings');
-    warn.replaceChildren(...rep.warnings.map((w) => Object.assign(document.createElement('li'), { textContent: w })));
+    warn.replaceChildren(...warningTexts(rep).map((w) => Object.assign(document.createElement('li'), { textContent: w })));
     warn.hidden = rep.warnings.length === 0;
+    if (again) return;
     for (const id of ['dl-stl', 'dl-report', 'dl-csv', 'print']) $<HTMLButtonElement>(id).disabled = false;
     $<HTMLButtonElement>('dl-aop').disabled = !this.aopSource;
     $('aop-msg').textContent = '';
@@ -114,7 +135,7 @@ export class ResultsView {
   private showTable(rep: Report) {
     const tbody = $('levels-table').querySelector('tbody')!;
     tbody.replaceChildren(
-      ...levelRows(rep).map((row, i) => {
+      ...levelRows(rep, unit()).map((row, i) => {
         const tr = document.createElement('tr');
         tr.tabIndex = 0;
         for (const v of [row.height, row.below, row.tape, row.circumference, row.area, row.widthA, row.widthB]) {
@@ -151,7 +172,8 @@ export class ResultsView {
     const fig = $('plot');
     fig.hidden = rep.levels.length === 0;
     if (fig.hidden) return;
-    const p = circumferencePlot(rep);
+    const u = unit();
+    const p = circumferencePlot(rep, undefined, undefined, u);
     const svg = $('plot-svg') as unknown as SVGSVGElement;
     svg.setAttribute('viewBox', `0 0 ${p.width} ${p.height}`);
     const el = (tag: string, attrs: Record<string, string | number>, text?: string) => {
@@ -161,25 +183,25 @@ export class ResultsView {
       return e;
     };
     const kids: Element[] = [];
-    for (const t of p.xTicks) {
-      kids.push(el('line', { x1: t.x, x2: t.x, y1: p.top, y2: p.bottom, class: 'gridline' }));
-      kids.push(el('text', { x: t.x, y: p.bottom + 14, 'text-anchor': 'middle', class: 'tick' }, String(t.v)));
+    for (const tick of p.xTicks) {
+      kids.push(el('line', { x1: tick.x, x2: tick.x, y1: p.top, y2: p.bottom, class: 'gridline' }));
+      kids.push(el('text', { x: tick.x, y: p.bottom + 14, 'text-anchor': 'middle', class: 'tick' }, num(tick.v)));
     }
-    for (const t of p.yTicks) {
-      kids.push(el('line', { x1: p.left, x2: p.right, y1: t.y, y2: t.y, class: 'gridline' }));
-      kids.push(el('text', { x: p.left - 6, y: t.y + 4, 'text-anchor': 'end', class: 'tick' }, String(t.v)));
+    for (const tick of p.yTicks) {
+      kids.push(el('line', { x1: p.left, x2: p.right, y1: tick.y, y2: tick.y, class: 'gridline' }));
+      kids.push(el('text', { x: p.left - 6, y: tick.y + 4, 'text-anchor': 'end', class: 'tick' }, num(tick.v)));
     }
     if (p.tapePath) kids.push(el('path', { d: p.tapePath, class: 'curve tape' }));
     kids.push(el('path', { d: p.path, class: 'curve' }));
     for (const pt of p.points) {
       const c = el('circle', { cx: pt.x, cy: pt.y, r: 4, class: 'pt' });
       const l = rep.levels[pt.level];
-      const tape = typeof l.tape_circumference_mm === 'number' ? `tape ${l.tape_circumference_mm.toFixed(1)} mm, ` : '';
-      c.appendChild(el('title', {}, `${l.height_mm.toFixed(1)} mm: ${tape}outline ${l.circumference_mm.toFixed(1)} mm`));
+      const values = { height: length(l.height_mm, u), tape: length(l.tape_circumference_mm, u), outline: length(l.circumference_mm, u) };
+      c.appendChild(el('title', {}, t(typeof l.tape_circumference_mm === 'number' ? 'results.point' : 'results.point_outline', values)));
       kids.push(c);
     }
-    kids.push(el('text', { x: (p.left + p.right) / 2, y: p.height - 6, 'text-anchor': 'middle', class: 'axis-label' }, 'circumference (mm)'));
-    kids.push(el('text', { x: 12, y: (p.top + p.bottom) / 2, transform: `rotate(-90 12 ${(p.top + p.bottom) / 2})`, 'text-anchor': 'middle', class: 'axis-label' }, 'height (mm)'));
+    kids.push(el('text', { x: (p.left + p.right) / 2, y: p.height - 6, 'text-anchor': 'middle', class: 'axis-label' }, t('results.axis_circumference', { unit: u })));
+    kids.push(el('text', { x: 12, y: (p.top + p.bottom) / 2, transform: `rotate(-90 12 ${(p.top + p.bottom) / 2})`, 'text-anchor': 'middle', class: 'axis-label' }, t('results.axis_height', { unit: u })));
     svg.replaceChildren(...kids);
   }
 }

@@ -9,11 +9,13 @@ import { RigError, RigStore, exportName, formFromRig, formMatchesRig, importName
 import { rigSentence } from '../app/camera-check.js';
 import type { CalibrationForm } from './calibration-form.js';
 import { downloadFile } from './download.js';
+import { onLanguageChange, t } from '../i18n/index.js';
+import { problemText } from '../app/core-text.js';
 import { $ } from './dom.js';
 
 /** The focal length note for a profile that has its own. */
 const focalNote = (rig: Rig) =>
-  rig.focal_px != null ? `The saved set-up's own focal length (measured on ${rig.focal_photo_width} x ${rig.focal_photo_height} photos) is used unless you type another.` : null;
+  rig.focal_px != null ? t('rigs.focal_note', { width: String(rig.focal_photo_width ?? '?'), height: String(rig.focal_photo_height ?? '?') }) : null;
 
 export class RigPicker {
   private form: CalibrationForm | null = null;
@@ -63,6 +65,12 @@ export class RigPicker {
     form.setRigFocal(current ? focalNote(current.rig) : null);
     this.updateTools();
     this.updateNote();
+    onLanguageChange(() => {
+      const r = this.current();
+      form.setRigFocal(r ? focalNote(r.rig) : null);
+      if (!this.deleted) this.updateNote();
+      if (this.measured && !$('save-rig-box').hidden) $('save-rig-what').textContent = rigSentence(this.measured);
+    });
   }
 
   /** The profile to send for the picker's choice `id` (undefined: no longer saved). */
@@ -112,7 +120,7 @@ export class RigPicker {
     const el = $('rig-note');
     el.textContent = text;
     if (undo) {
-      const b = Object.assign(document.createElement('button'), { type: 'button', className: 'linkish', textContent: 'Undo' });
+      const b = Object.assign(document.createElement('button'), { type: 'button', className: 'linkish', textContent: t('rigs.undo') });
       b.dataset.testid = 'undo-delete-rig';
       b.addEventListener('click', () => this.undoDelete());
       el.append(' ', b);
@@ -130,14 +138,14 @@ export class RigPicker {
     const more = setupFields(this.form.fields)
       .filter((f) => document.getElementById(f.id)?.closest('#more-settings') && (values[f.id] ?? '') !== (f.choices?.[0] ?? ''))
       .map((f) => f.label.toLowerCase());
-    const also = more.length ? ` (also ${more.join(', ')}, under More settings)` : '';
-    const state = same ? `The measurements below are those of "${r.rig.name}"${also}.` : `Changed since you picked "${r.rig.name}": the values below are used for this build; the saved set-up stays as it was.`;
+    const name = r.rig.name ?? '';
+    const state = !same ? t('rigs.changed', { name }) : more.length ? t('rigs.same_also', { name, fields: more.join(', ') }) : t('rigs.same', { name });
     this.note(done ? `${done} ${state}` : state);
   }
 
   private fail(id: string, e: unknown) {
     if (!(e instanceof RigError || e instanceof TomolimbError)) throw e;
-    this.form!.showError(id, e instanceof TomolimbError ? e.problem : e.message);
+    this.form!.showError(id, e instanceof TomolimbError ? problemText(e) : e.message);
   }
 
   private startRename() {
@@ -165,7 +173,7 @@ export class RigPicker {
     this.form!.showError('rig', null);
     this.stopRename();
     this.renderOptions();
-    this.updateNote(`Renamed to "${this.store.get(r.id)!.rig.name}".`);
+    this.updateNote(t('rigs.renamed', { name: this.store.get(r.id)!.rig.name ?? '' }));
     this.select.focus();
   }
 
@@ -179,7 +187,7 @@ export class RigPicker {
     }
     this.deleted = r;
     this.choose('');
-    this.note(`Deleted "${r.rig.name}".`, true);
+    this.note(t('rigs.deleted', { name: r.rig.name ?? '' }), true);
   }
 
   private undoDelete() {
@@ -210,9 +218,9 @@ export class RigPicker {
       const { id, replaced } = this.store.save(rig, name);
       this.deleted = null;
       this.choose(id);
-      this.updateNote(`Imported "${name}" from ${file.name}${replaced ? ', replacing the set-up of that name' : ''}.`);
+      this.updateNote(t(replaced ? 'rigs.imported_replacing' : 'rigs.imported', { name, file: file.name }));
     } catch (e) {
-      if (e instanceof TomolimbError) this.form!.showError('rig', `${file.name}: ${e.problem}`);
+      if (e instanceof TomolimbError) this.form!.showError('rig', `${file.name}: ${problemText(e)}`);
       else this.fail('rig', e);
     }
   }
@@ -240,7 +248,7 @@ export class RigPicker {
       this.deleted = null;
       this.choose(id);
       const name = this.store.get(id)!.rig.name;
-      $('save-rig-msg').textContent = `Saved "${name}"${replaced ? ' (it replaces the earlier one)' : ''} on this device, and picked it above: the next build uses it.`;
+      $('save-rig-msg').textContent = t(replaced ? 'rigs.saved_replacing' : 'rigs.saved', { name: name ?? '' });
     } catch (e) {
       this.fail('rig-name', e);
     }
