@@ -362,6 +362,25 @@ await test('units: cm and inches in the table, the summary, the plot, the camera
   check(JSON.stringify(await tableRows(page)) === JSON.stringify(mmRows), 'back in mm, the table reads as before');
 });
 
+await test('an error the core finds in a setting is said in the language shown, and again in another', async () => {
+  await page.selectOption('[data-testid=language]', 'fr');
+  await page.fill('[data-testid=distance-mm]', '-5');
+  const r = await buildAndWait(page);
+  check(r.state === 'error', `expected an error, got ${r.state}: ${r.text}`);
+  const fr = await page.textContent('#distance-error');
+  check(/^Distance de la caméra : doit être une distance en millimètres positive, pas -5$/.test(fr), `the French error reads ${fr}`);
+  check(/Vérifiez l'installation de la caméra/.test(r.text), `the French status reads ${r.text}`);
+  await page.selectOption('[data-testid=language]', 'es');
+  const es = await page.textContent('#distance-error');
+  check(/^Distancia de la cámara: debe ser una distancia en milímetros positiva, no -5$/.test(es), `the Spanish error reads ${es}`);
+  check(/Revise el montaje de la cámara/.test(await page.textContent('[data-testid=status]')), 'the status line did not follow the language');
+  await page.selectOption('[data-testid=language]', 'en');
+  check(/^Camera distance: must be a positive distance in millimetres, not -5$/.test(await page.textContent('#distance-error')), 'the English error');
+  await page.fill('[data-testid=distance-mm]', String(cal.distance_mm));
+  const again = await buildAndWait(page);
+  check(again.state === 'done', `after the fix: ${again.text}`);
+});
+
 await test('the language and the unit chosen survive a reload, and the page otherwise follows the browser\'s language', async () => {
   await page.selectOption('[data-testid=language]', 'es');
   await page.selectOption('[data-testid=units]', 'in');

@@ -130,7 +130,7 @@ export function checkEach(settings: Settings, fields: FieldSpec[], v: FormValues
     } catch (e) {
       const f = fieldForSetting(key, fields, v);
       const err = e as TomolimbError;
-      if (f) errors[f.id] = `${f.label}: ${err.problem !== undefined ? problemText(err) : err.message}`;
+      if (f) errors[f.id] = t('app.subject_problem', { subject: f.label, problem: err.problem !== undefined ? problemText(err) : err.message });
     }
   }
   return errors;
@@ -143,7 +143,7 @@ export function checkEach(settings: Settings, fields: FieldSpec[], v: FormValues
 export function placeError(err: TomolimbError, fields: FieldSpec[], v: FormValues): { field?: Field; photo?: string; text: string } {
   if (err.setting) {
     const f = fieldForSetting(err.setting, fields, v);
-    if (f) return { field: f.id, text: `${f.label}: ${problemText(err)}` };
+    if (f) return { field: f.id, text: t('app.subject_problem', { subject: f.label, problem: problemText(err) }) };
   }
   if (err.photo) return { photo: err.photo, text: errorText(err) };
   if (err.kind === 'input') return { field: 'photos', text: errorText(err) };

@@ -15,7 +15,7 @@ export function problemText(err: Pick<TomolimbError, 'key' | 'values' | 'problem
 export function errorText(err: Pick<TomolimbError, 'key' | 'values' | 'problem' | 'photo' | 'setting' | 'message'>): string {
   if (!err.key) return err.message;
   const subject = err.setting ?? err.photo;
-  return subject ? `${subject}: ${problemText(err)}` : problemText(err);
+  return subject ? t('app.subject_problem', { subject, problem: problemText(err) }) : problemText(err);
 }
 
 /** The report's warnings in the user's language, index for index with report.json's English ones. */

@@ -107,7 +107,7 @@ export class BuildController {
     } catch (e) {
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       const place = this.p.form.place(err);
-      if (place.field && place.field !== 'photos') this.p.form.showError(place.field, place.text);
+      if (place.field && place.field !== 'photos') this.p.form.showError(place.field, () => this.p.form.place(err).text);
       setStatus('error', () => this.p.form.place(err).text);
     }
   }
@@ -142,8 +142,9 @@ export class BuildController {
     const parsed = this.p.form.parse((settings) => page.check({ settings }));
     const bad = Object.entries(parsed.errors);
     if (!bad.length) return parsed.settings;
-    for (const [id, msg] of bad) this.p.form.showError(id, msg);
-    setStatus('error', t('build.check_setup', { problem: bad[0][1] }));
+    for (const [id, msg] of bad) this.p.form.showError(id, () => this.p.form.errorNow(id, msg));
+    const [first, firstMsg] = bad[0];
+    setStatus('error', () => t('build.check_setup', { problem: this.p.form.errorNow(first, firstMsg) }));
     this.p.form.focus(bad[0][0]);
     return null;
   }
@@ -153,7 +154,7 @@ export class BuildController {
     this.clearErrors();
     const list = this.p.photos.list;
     if (list.length === 0) {
-      this.p.photos.showError(t(NO_PHOTOS));
+      this.p.photos.showError(() => t(NO_PHOTOS));
       setStatus('error', () => t(NO_PHOTOS));
       return;
     }
@@ -226,9 +227,10 @@ export class BuildController {
       if (err.kind === 'cancelled') setStatus('cancelled', () => t(CANCELLED));
       else {
         const place = this.p.form.place(err);
-        if (place.field === 'photos') this.p.photos.showError(place.text);
-        else if (place.field) this.p.form.showError(place.field, place.text);
-        if (place.photo) this.p.photos.setPhotoError(place.photo, place.text);
+        const words = () => this.p.form.place(err).text;
+        if (place.field === 'photos') this.p.photos.showError(words);
+        else if (place.field) this.p.form.showError(place.field, words);
+        if (place.photo) this.p.photos.setPhotoError(place.photo, words);
         setStatus('error', () => {
           const again = this.p.form.place(err);
           return again.field && again.field !== 'photos' ? again.text : err.fatal ? t('build.crashed') : errorText(err);

@@ -86,7 +86,13 @@ export class CalibrationForm {
       this.save();
     });
     this.write();
-    onLanguageChange(() => this.updateFocalHint());
+    onLanguageChange(() => {
+      this.updateFocalHint();
+      for (const [id, say] of this.shown) {
+        const el = document.getElementById(`${id}-error`);
+        if (el) el.textContent = say();
+      }
+    });
   }
 
   private read() {
@@ -148,10 +154,21 @@ export class CalibrationForm {
    * core's checks of each setting (`check`, the page's core).
    */
   parse(check: (s: Settings) => void): cal.Parsed {
+    this.lastCheck = check;
     this.read();
     const parsed = cal.parseForm(this.values, this.fields, this.exifFocal, this.objects);
     const ranges = cal.checkEach(parsed.settings, this.fields, this.values, check);
     return { settings: parsed.settings, errors: { ...ranges, ...parsed.errors } };
+  }
+
+  private lastCheck: ((s: Settings) => void) | null = null;
+
+  /** The form's own error for field `id` now, in the current language (the last check's words otherwise). */
+  errorNow(id: string, otherwise: string): string {
+    if (!this.lastCheck) return otherwise;
+    const values = cal.parseForm(this.values, this.fields, this.exifFocal, this.objects);
+    const ranges = cal.checkEach(values.settings, this.fields, this.values, this.lastCheck);
+    return { ...ranges, ...values.errors }[id] ?? otherwise;
   }
 
   /** Where an error from the build belongs (a field, a photo, the photo set). */
@@ -159,9 +176,17 @@ export class CalibrationForm {
     return cal.placeError(err, this.fields, this.values);
   }
 
-  showError(id: string, text: string | null) {
+  /** The errors shown, each as the function that says it (again, in another language). */
+  private shown = new Map<string, () => string>();
+
+  /** An error under field `id` (null: none); a function is asked again when the language changes. */
+  showError(id: string, error: string | (() => string) | null) {
     const el = document.getElementById(`${id}-error`);
     if (!el) return;
+    const say = typeof error === 'function' ? error : error === null ? null : () => error;
+    if (say) this.shown.set(id, say);
+    else this.shown.delete(id);
+    const text = say?.() ?? null;
     el.textContent = text ?? '';
     el.hidden = !text;
     const input = this.inputs.get(id);

@@ -1,7 +1,7 @@
 // Step 1 on the page: photos chosen, dropped (folders walked) or loaded as
 // the sample; the list with thumbnails, turntable angles, reordering by
 // keyboard, and each photo's error next to it.
-import { PhotoList, angleText, countText, loadMessage, rejectedMessage, type PhotoEntry, type PhotoSource } from '../app/photos.js';
+import { PhotoList, angleText, countText, loadMessage, rejectedMessage, unsupportedReason, type PhotoEntry, type PhotoSource } from '../app/photos.js';
 import { onLanguageChange, t } from '../i18n/index.js';
 import { filesFromDrop, type Picked } from '../app/drop.js';
 import { $ } from './dom.js';
@@ -20,7 +20,9 @@ const THUMB_WIDTH = 96;
 export class PhotoListView {
   readonly list = new PhotoList();
   private thumbs = new Map<number, HTMLCanvasElement>();
-  private photoErrors = new Map<string, string>();
+  private photoErrors = new Map<string, () => string>();
+  /** The error about the photo set, as the function that says it. */
+  private setError: (() => string) | null = null;
   private thumbQueue: PhotoEntry[] = [];
   private thumbBusy = false;
   /** What the last load said, to say it again in another language. */
@@ -29,6 +31,7 @@ export class PhotoListView {
   constructor(private deps: PhotoListDeps) {
     onLanguageChange(() => {
       if (this.loaded) $('photos-msg').textContent = this.loaded();
+      if (this.setError) $('photos-error').textContent = this.setError();
       this.render();
     });
     const picked = (input: HTMLInputElement, path: (f: File) => string, source: PhotoSource) =>
@@ -79,22 +82,24 @@ export class PhotoListView {
     this.clearErrors();
     this.thumbs.clear();
     this.note(() => loadMessage(r, source));
-    this.showError(rejectedMessage(r.rejected));
+    this.showError(r.rejected.length ? () => rejectedMessage(r.rejected.map((x) => ({ ...x, message: unsupportedReason(x.name) ?? x.message }))) ?? '' : null);
     this.render();
     this.queueThumbnails();
     await this.deps.onTaken();
   }
 
-  /** The error about the photo set, under the drop zone. */
-  showError(text: string | null) {
+  /** The error about the photo set, under the drop zone (a function: said again in another language). */
+  showError(error: string | (() => string) | null) {
     const el = $('photos-error');
-    el.textContent = text ?? '';
+    this.setError = typeof error === 'function' ? error : error === null ? null : () => error;
+    const text = this.setError?.() ?? '';
+    el.textContent = text;
     el.hidden = !text;
   }
 
   /** An error next to one photo. */
-  setPhotoError(name: string, text: string) {
-    this.photoErrors.set(name, text);
+  setPhotoError(name: string, error: string | (() => string)) {
+    this.photoErrors.set(name, typeof error === 'function' ? error : () => error);
     this.render();
   }
 
@@ -172,7 +177,7 @@ export class PhotoListView {
       li.classList.add('has-error');
       const e = document.createElement('p');
       e.className = 'field-error';
-      e.textContent = err;
+      e.textContent = err();
       li.append(e);
     }
     return li;

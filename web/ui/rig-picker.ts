@@ -145,7 +145,7 @@ export class RigPicker {
 
   private fail(id: string, e: unknown) {
     if (!(e instanceof RigError || e instanceof TomolimbError)) throw e;
-    this.form!.showError(id, e instanceof TomolimbError ? problemText(e) : e.message);
+    this.form!.showError(id, e instanceof TomolimbError ? () => problemText(e) : e.message);
   }
 
   private startRename() {
@@ -220,7 +220,7 @@ export class RigPicker {
       this.choose(id);
       this.updateNote(t(replaced ? 'rigs.imported_replacing' : 'rigs.imported', { name, file: file.name }));
     } catch (e) {
-      if (e instanceof TomolimbError) this.form!.showError('rig', `${file.name}: ${problemText(e)}`);
+      if (e instanceof TomolimbError) this.form!.showError('rig', () => t('app.subject_problem', { subject: file.name, problem: problemText(e) }));
       else this.fail('rig', e);
     }
   }

@@ -24,7 +24,8 @@ export async function loadSample(photos: PhotoListView, form: CalibrationForm) {
     form.settleSampleFocal();
     $('attribution').textContent = meta.attribution ?? '';
   } catch (e) {
-    photos.showError(t('photos.sample_failed', { detail: (e as Error).message }));
+    const detail = (e as Error).message;
+    photos.showError(() => t('photos.sample_failed', { detail }));
     photos.note(null);
   } finally {
     btn.disabled = false;

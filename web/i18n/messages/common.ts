@@ -3,6 +3,8 @@ import type { Section } from '../index.js';
 
 const section: Section = {
   en: {
+    // A sentence about a field, a photo or a file: its name, then what is wrong.
+    'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Language',
     'app.units': 'Units',
     'units.mm': 'millimetres (mm)',
@@ -10,6 +12,8 @@ const section: Section = {
     'units.in': 'inches (in)',
   },
   ms: {
+    // A sentence about a field, a photo or a file: its name, then what is wrong.
+    'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Bahasa',
     'app.units': 'Unit',
     'units.mm': 'milimeter (mm)',
@@ -17,6 +21,8 @@ const section: Section = {
     'units.in': 'inci (in)',
   },
   fr: {
+    // A sentence about a field, a photo or a file: its name, then what is wrong.
+    'app.subject_problem': '{subject} : {problem}',
     'app.language': 'Langue',
     'app.units': 'Unités',
     'units.mm': 'millimètres (mm)',
@@ -24,6 +30,8 @@ const section: Section = {
     'units.in': 'pouces (in)',
   },
   es: {
+    // A sentence about a field, a photo or a file: its name, then what is wrong.
+    'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Idioma',
     'app.units': 'Unidades',
     'units.mm': 'milímetros (mm)',
