@@ -22,7 +22,8 @@ pub struct Text {
     pub en: &'static str,
 }
 
-/// A value a message fills in: text (a photo's name), a number, or another
+/// A value a message fills in: text (a photo's name), a number, a list of
+/// numbers (levels, written one after another with commas), or another
 /// message (a part of a sentence chosen by the core).
 #[derive(Clone, Debug, PartialEq, Serialize, TS)]
 #[serde(untagged)]
@@ -30,6 +31,7 @@ pub struct Text {
 pub enum Value {
     Text(String),
     Number(f64),
+    Numbers(Vec<f64>),
     Message(Box<Message>),
 }
 
@@ -87,6 +89,11 @@ impl From<usize> for Value {
 impl From<u32> for Value {
     fn from(v: u32) -> Self {
         Value::Number(v as f64)
+    }
+}
+impl From<Vec<f64>> for Value {
+    fn from(v: Vec<f64>) -> Self {
+        Value::Numbers(v)
     }
 }
 impl From<Message> for Value {
@@ -172,6 +179,10 @@ impl fmt::Display for Message {
             match self.values.get(name) {
                 Some(Value::Text(s)) => f.write_str(s)?,
                 Some(Value::Number(x)) => f.write_str(&english_number(*x, digits))?,
+                Some(Value::Numbers(xs)) => {
+                    let list: Vec<String> = xs.iter().map(|x| english_number(*x, digits)).collect();
+                    f.write_str(&list.join(", "))?
+                }
                 Some(Value::Message(m)) => write!(f, "{m}")?,
                 None => f.write_str(&t[open..close])?,
             }
@@ -346,6 +357,8 @@ mod tests {
             m.to_string(),
             "the base of the object puts the camera 121.4 mm above the turntable, not 118.0 mm as typed; 121.4 mm is used (check the tape measurement)"
         );
+        let m = msg!(LEVELS_UNSEEN, levels = vec![120.5, 140.0]);
+        assert_eq!(m.to_string(), "levels 120.5, 140 mm are in the top part no photo sees and were not measured");
         let m = msg!(TOO_FEW_PHOTOS, count = 3usize, min = 8usize);
         assert!(m.to_string().starts_with("only 3 photos were given"));
         assert_eq!(Message::from("as it is").to_string(), "as it is");

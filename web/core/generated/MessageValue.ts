@@ -2,7 +2,8 @@
 import type { Message } from "./Message.js";
 
 /**
- * A value a message fills in: text (a photo's name), a number, or another
+ * A value a message fills in: text (a photo's name), a number, a list of
+ * numbers (levels, written one after another with commas), or another
  * message (a part of a sentence chosen by the core).
  */
-export type MessageValue = string | number | Message;
+export type MessageValue = string | number | Array<number> | Message;

@@ -109,7 +109,7 @@ pub fn measure_levels(
     for p in planned {
         let y = p.height_mm;
         if unseen_above.is_some_and(|u| y > u) {
-            unseen.push(format!("{}", round_mm(y)));
+            unseen.push(round_mm(y));
             continue;
         }
         match measure::section(mesh, y) {
@@ -126,19 +126,19 @@ pub fn measure_levels(
                 });
                 outlines.push(s.outline);
             }
-            _ => above.push(format!("{}", round_mm(y))),
+            _ => above.push(round_mm(y)),
         }
     }
     if !above.is_empty() {
-        warnings.push(msg!(messages::LEVELS_ABOVE_MODEL, levels = above.join(", "), height_mm = height));
+        warnings.push(msg!(messages::LEVELS_ABOVE_MODEL, levels = above, height_mm = height));
     }
-    let near_tip: Vec<String> =
-        levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| format!("{}", round_mm(l.height_mm))).collect();
+    let near_tip: Vec<f64> =
+        levels.iter().filter(|l| l.height_mm > height - TIP_MM).map(|l| round_mm(l.height_mm)).collect();
     if !near_tip.is_empty() {
-        warnings.push(msg!(messages::LEVELS_NEAR_TIP, levels = near_tip.join(", "), tip_mm = TIP_MM));
+        warnings.push(msg!(messages::LEVELS_NEAR_TIP, levels = near_tip, tip_mm = TIP_MM));
     }
     if !unseen.is_empty() {
-        warnings.push(msg!(messages::LEVELS_UNSEEN, levels = unseen.join(", ")));
+        warnings.push(msg!(messages::LEVELS_UNSEEN, levels = unseen));
     }
     Measured { levels, outlines }
 }
