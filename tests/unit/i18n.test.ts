@@ -62,6 +62,12 @@ describe('message catalogues', () => {
     expect(tm(nested, 'en')).toBe('the base of the object is not flat or not clear in the photos, so the camera is taken as level');
     expect(tm(nested, 'fr')).toBe("la base de l'objet n'est pas plane ou pas nette sur les photos, donc la caméra est supposée de niveau");
   });
+  it('list levels with the language\'s decimals and separator', () => {
+    const m = { key: 'core.warning.levels_unseen', values: { levels: [120.5, 140] } };
+    expect(tm(m, 'en')).toBe('levels 120.5, 140 mm are in the top part no photo sees and were not measured');
+    expect(tm(m, 'fr').replace(/\s/g, ' ')).toMatch(/^les niveaux 120,5 ; 140 mm /);
+    expect(tm(m, 'es')).toMatch(/^los niveles 120,5; 140 mm /);
+  });
   it('write percentages and dates the language\'s way', () => {
     expect(percent(10, 0, 'en')).toBe('10%');
     expect(percent(10, 0, 'fr').replace(/\s/g, ' ')).toBe('10 %');

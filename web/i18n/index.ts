@@ -25,7 +25,7 @@ export interface KeyedMessage {
   key: string;
   values: Values;
 }
-export type Values = Record<string, string | number | KeyedMessage>;
+export type Values = Record<string, string | number | number[] | KeyedMessage>;
 
 const catalogue: Record<Language, Messages> = { en: {}, ms: {}, fr: {}, es: {} };
 const sections: Section[] = [];
@@ -115,7 +115,10 @@ function fill(message: string, values: Values | undefined, lang: Language): stri
   return message.replace(PLACEHOLDER, (whole, name: string, digits?: string) => {
     const v = values[name];
     if (v === undefined) return whole;
-    if (typeof v === 'number') return num(v, digits === undefined ? undefined : Number(digits), lang);
+    const d = digits === undefined ? undefined : Number(digits);
+    if (typeof v === 'number') return num(v, d, lang);
+    // A list of numbers (levels): each the language's way, separated as the language lists them.
+    if (Array.isArray(v)) return v.map((x) => num(x, d, lang)).join(t('app.list_separator', undefined, lang));
     if (typeof v === 'object') return t(v.key, v.values, lang);
     return v;
   });

@@ -3,6 +3,8 @@ import type { Section } from '../index.js';
 
 const section: Section = {
   en: {
+    // Between the numbers of a list (French and Spanish write 12,5 ; 20 since their decimals take the comma).
+    'app.list_separator': ', ',
     // A sentence about a field, a photo or a file: its name, then what is wrong.
     'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Language',
@@ -12,6 +14,8 @@ const section: Section = {
     'units.in': 'inches (in)',
   },
   ms: {
+    // Between the numbers of a list (French and Spanish write 12,5 ; 20 since their decimals take the comma).
+    'app.list_separator': ', ',
     // A sentence about a field, a photo or a file: its name, then what is wrong.
     'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Bahasa',
@@ -21,6 +25,8 @@ const section: Section = {
     'units.in': 'inci (in)',
   },
   fr: {
+    // Between the numbers of a list (French and Spanish write 12,5 ; 20 since their decimals take the comma).
+    'app.list_separator': ' ; ',
     // A sentence about a field, a photo or a file: its name, then what is wrong.
     'app.subject_problem': '{subject} : {problem}',
     'app.language': 'Langue',
@@ -30,6 +36,8 @@ const section: Section = {
     'units.in': 'pouces (in)',
   },
   es: {
+    // Between the numbers of a list (French and Spanish write 12,5 ; 20 since their decimals take the comma).
+    'app.list_separator': '; ',
     // A sentence about a field, a photo or a file: its name, then what is wrong.
     'app.subject_problem': '{subject}: {problem}',
     'app.language': 'Idioma',
