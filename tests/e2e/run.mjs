@@ -296,7 +296,7 @@ await test('languages: the page, the table, the summary and the printed report i
   if (shots) await page.screenshot({ path: join(shots, 'english-again.png'), fullPage: true });
 });
 
-await test('in French no English word is left on the visible page (every section open, after a build)', async () => {
+await test('in French, Spanish and Malay no English word is left on the visible page (every section open, after a build)', async () => {
   // Every visible text node and placeholder, with where it is, in the language shown.
   const visible = () =>
     page.evaluate(() => {
@@ -314,18 +314,23 @@ await test('in French no English word is left on the visible page (every section
     });
   await page.selectOption('[data-testid=language]', 'en');
   const english = new Set(await visible());
-  await page.selectOption('[data-testid=language]', 'fr');
-  const french = await visible();
-  // What reads the same in every language: names, numbers and units, file names, abbreviations.
-  const same = /^(tomolimb( [\w.+-]+)?|MPT|Otsu|EXIF|STL|CSV|JSON|AOP|CAD\/CAM|k1|k2|x|y|z|[\w-]+\.(jpe?g|png|json)|[\d\s.,:;·/%°±()+\-–−×x]*(mm|cm|in|ml|px|s|mm²|cm²|in²)?[\d\s.,:;·/%°±()+\-–−×]*|[◀▶↑↓✕]|Volume|Photo|Photos|\d+\. Photos|\d+ photos?|\(pixels\)|Radon)$/i;
-  const left = french.filter((s) => english.has(s) && !same.test(s) && /[A-Za-z]{2}/.test(s));
-  const words = french.filter((s) => /\b(the|with|from|and|photos? (of|in)|turntable|camera height)\b/i.test(s) && !same.test(s));
-  if (shots) await page.screenshot({ path: join(shots, 'french.png'), fullPage: true });
+  // What reads the same in English and the language: names, numbers and units, file names, abbreviations, shared words.
+  const same = /^(tomolimb( [\w.+-]+)?|MPT|Otsu|EXIF|STL|CSV|JSON|AOP|CAD\/CAM|k1|k2|x|y|z|[\w-]+\.(jpe?g|png|json)|(?:[\d\s.,:;·/%°±()+\-–−×x]|mm²|cm²|in²|mm|cm|in|ml|px|s)*|[◀▶↑↓✕]|Radon)$/i;
+  const shared = { fr: /^(Volume|Photo|Photos|\d+\. Photos|\d+ photos?|\(pixels\))$/, es: /^$/, ms: /^(Model|Import…)$/ };
+  const problems = [];
+  for (const lang of ['fr', 'es', 'ms']) {
+    await page.selectOption('[data-testid=language]', lang);
+    const shown = await visible();
+    const left = shown.filter((s) => english.has(s) && !same.test(s) && !shared[lang].test(s) && /[A-Za-z]{2}/.test(s));
+    const words = shown.filter((s) => /\b(the|with|from|and|photos? (of|in)|turntable|camera height)\b/i.test(s) && !same.test(s));
+    if (left.length || words.length) problems.push(`${lang}: ${[...new Set([...left, ...words])].slice(0, 10).join(' | ')}`);
+    if (shots) await page.screenshot({ path: join(shots, `${lang}.png`), fullPage: true });
+  }
   await page.evaluate(() => {
     for (const d of document.querySelectorAll('details')) d.open = false;
   });
   await page.selectOption('[data-testid=language]', 'en');
-  check(left.length === 0 && words.length === 0, `English left in French: ${[...new Set([...left, ...words])].slice(0, 12).join(' | ')}`);
+  check(problems.length === 0, `English left: ${problems.join('; ')}`);
 });
 
 await test('units: cm and inches in the table, the summary, the plot, the camera table and the CSV (its header says the unit); STL and report.json stay in mm', async () => {
