@@ -328,6 +328,16 @@ messages! {
     UNIT_MILLIMETRES = "core.part.millimetres": "millimetres";
     UNIT_DISTORTION = "core.part.distortion": "(a distortion coefficient)";
 
+    REFERENCE_ABOVE_MODEL = "core.error.reference_above_model":
+        "is {reference_mm} mm above the turntable, but the model is only {height_mm:1} mm high";
+    RIG_NOT_POSITIVE = "core.error.rig_not_positive": "{field} must be a positive number, not {value}";
+    RIG_NEWER_VERSION = "core.error.rig_version":
+        "is a version {version} profile; this tomolimb reads version {reads} (save the set-up again)";
+    RIG_FOCAL_NEEDS_SIZE = "core.error.rig_focal_needs_size":
+        "focal_px needs focal_photo_width and focal_photo_height, the size of the photos it was measured on";
+    RIG_OTHER_SHAPE = "core.error.rig_other_shape":
+        "its focal length was measured on {rig_width} x {rig_height} photos, but these are {width} x {height}: another camera or a cropped photo; measure the set-up again";
+
     // Errors of the reconstruction itself.
     FILLS_VIEW = "core.error.fills_view": "the object fills the whole field of view; move the camera back";
     TOO_CLOSE = "core.error.too_close": "the object is too close to the camera for the distance given";

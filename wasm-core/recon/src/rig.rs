@@ -9,6 +9,8 @@
 //! ellipse in every photo it gives the scale without any tape distance.
 
 use crate::error::{ReconError, Result};
+use crate::messages::{self, Message};
+use crate::msg;
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
@@ -51,13 +53,13 @@ pub struct Rig {
     pub background: Option<String>,
 }
 
-fn bad(problem: String) -> ReconError {
+fn bad(problem: Message) -> ReconError {
     ReconError::parameter("rig", problem)
 }
 
 fn positive(field: &str, v: Option<f64>) -> Result<()> {
     match v {
-        Some(x) if !(x.is_finite() && x > 0.0) => Err(bad(format!("{field} must be a positive number, not {x}"))),
+        Some(x) if !(x.is_finite() && x > 0.0) => Err(bad(msg!(messages::RIG_NOT_POSITIVE, field = field, value = x))),
         _ => Ok(()),
     }
 }
@@ -67,9 +69,7 @@ impl Rig {
     pub fn validate(&self) -> Result<()> {
         if let Some(v) = self.tomolimb_rig {
             if v != RIG_VERSION {
-                return Err(bad(format!(
-                    "is a version {v} profile; this tomolimb reads version {RIG_VERSION} (save the set-up again)"
-                )));
+                return Err(bad(msg!(messages::RIG_NEWER_VERSION, version = v, reads = RIG_VERSION)));
             }
         }
         for (field, v) in [
@@ -85,10 +85,7 @@ impl Rig {
             positive(field, v)?;
         }
         if self.focal_px.is_some() && (self.focal_photo_width.is_none() || self.focal_photo_height.is_none()) {
-            return Err(bad(
-                "focal_px needs focal_photo_width and focal_photo_height, the size of the photos it was measured on"
-                    .to_string(),
-            ));
+            return Err(bad(messages::RIG_FOCAL_NEEDS_SIZE.plain()));
         }
         Ok(())
     }
@@ -104,8 +101,12 @@ impl Rig {
         // A portrait photo from the same camera is the landscape one turned.
         let (w, h) = if (pw > ph) != (w > h) { (h, w) } else { (w, h) };
         if ((pw / ph) / (w / h) - 1.0).abs() > 0.01 {
-            return Err(bad(format!(
-                "its focal length was measured on {w:.0} x {h:.0} photos, but these are {width} x {height}: another camera or a cropped photo; measure the set-up again"
+            return Err(bad(msg!(
+                messages::RIG_OTHER_SHAPE,
+                rig_width = w.round(),
+                rig_height = h.round(),
+                width = width,
+                height = height
             )));
         }
         Ok(Some(f * pw / w))

@@ -86,7 +86,7 @@ pub fn measure(
         Some(r) if r >= height => {
             return Err(ReconError::parameter(
                 "reference_mm",
-                format!("is {r} mm above the turntable, but the model is only {height:.1} mm high"),
+                msg!(messages::REFERENCE_ABOVE_MODEL, reference_mm = r, height_mm = height),
             ))
         }
         Some(r) => Some(match distal {
