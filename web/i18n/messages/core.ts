@@ -10,6 +10,11 @@ const en: Messages = Object.fromEntries(Object.entries(CORE_MESSAGES).map(([k, m
 const section: Section = {
   en,
   ms: {
+    'core.error.reference_above_model': "berada {reference_mm} mm di atas meja putar, tetapi model hanya {height_mm:1} mm tinggi",
+    'core.error.rig_not_positive': "{field} mesti nombor positif, bukan {value}",
+    'core.error.rig_version': "ialah profil versi {version}; tomolimb ini membaca versi {reads} (simpan susunan semula)",
+    'core.error.rig_focal_needs_size': "focal_px memerlukan focal_photo_width dan focal_photo_height, saiz foto tempat ia diukur",
+    'core.error.rig_other_shape': "panjang fokusnya diukur pada foto {rig_width} x {rig_height}, tetapi foto ini {width} x {height}: kamera lain atau foto yang dipangkas; ukur susunan semula",
     'core.sentence': "{text}",
     'core.warning.turntable_measure_diameter': "meja putar kelihatan dan berukuran kira-kira {diameter_mm:0} mm merentasi: ukur diameternya sekali dengan pembaris dan berikannya (atau simpan dalam susunan), dan foto memberi skala tanpa jarak pita",
     'core.warning.turntable_edge_unclear': "tepi meja putar tidak dapat diikuti dengan baik dalam foto (garis luarnya sepadan hanya hingga {residual_px:1} px), jadi kedudukan kamera dan skala datang daripada model dan nombor yang ditaip: meja putar polos dengan tepi yang jelas berlatarkan latar belakang memberikannya dengan lebih baik",
@@ -98,6 +103,11 @@ const section: Section = {
     'core.error.aop_cannot_write': "model tidak dapat ditulis sebagai fail AOP: {why}",
   },
   fr: {
+    'core.error.reference_above_model': "est à {reference_mm} mm au-dessus du plateau, mais le modèle ne fait que {height_mm:1} mm de haut",
+    'core.error.rig_not_positive': "{field} doit être un nombre positif, pas {value}",
+    'core.error.rig_version': "est un profil de version {version} ; ce tomolimb lit la version {reads} (enregistrez à nouveau l'installation)",
+    'core.error.rig_focal_needs_size': "focal_px a besoin de focal_photo_width et focal_photo_height, la taille des photos sur lesquelles elle a été mesurée",
+    'core.error.rig_other_shape': "sa focale a été mesurée sur des photos de {rig_width} x {rig_height}, mais celles-ci font {width} x {height} : un autre appareil ou une photo recadrée ; mesurez à nouveau l'installation",
     'core.sentence': "{text}",
     'core.warning.turntable_measure_diameter': "le plateau est dans le cadre et mesure environ {diameter_mm:0} mm de diamètre : mesurez une fois son diamètre à la règle et donnez-le (ou enregistrez-le dans l'installation), et les photos donnent l'échelle sans la distance au mètre ruban",
     'core.warning.turntable_edge_unclear': "le bord du plateau n'a pas pu être bien suivi sur les photos (son contour ne s'y ajuste qu'à {residual_px:1} px près), donc la position de la caméra et l'échelle viennent du modèle et des valeurs saisies : un plateau uni au bord net devant le fond les donne mieux",
@@ -186,6 +196,11 @@ const section: Section = {
     'core.error.aop_cannot_write': "le modèle ne peut pas être écrit en fichier AOP : {why}",
   },
   es: {
+    'core.error.reference_above_model': "está a {reference_mm} mm sobre la plataforma, pero el modelo solo mide {height_mm:1} mm de alto",
+    'core.error.rig_not_positive': "{field} debe ser un número positivo, no {value}",
+    'core.error.rig_version': "es un perfil de la versión {version}; este tomolimb lee la versión {reads} (guarde de nuevo el montaje)",
+    'core.error.rig_focal_needs_size': "focal_px necesita focal_photo_width y focal_photo_height, el tamaño de las fotos en que se midió",
+    'core.error.rig_other_shape': "su distancia focal se midió en fotos de {rig_width} x {rig_height}, pero estas miden {width} x {height}: otra cámara o una foto recortada; vuelva a medir el montaje",
     'core.sentence': "{text}",
     'core.warning.turntable_measure_diameter': "la plataforma está a la vista y mide unos {diameter_mm:0} mm de diámetro: mida su diámetro una vez con una regla e indíquelo (o guárdelo en el montaje), y las fotos darán la escala sin la distancia de la cinta",
     'core.warning.turntable_edge_unclear': "el borde de la plataforma no se pudo seguir bien en las fotos (su contorno solo se ajusta a {residual_px:1} px), así que la posición de la cámara y la escala salen del modelo y de los números escritos: una plataforma lisa con un borde claro delante del fondo las da mejor",
