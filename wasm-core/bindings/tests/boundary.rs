@@ -111,7 +111,15 @@ fn bad_photos_are_plain_errors() {
     let e = back(probe_photo(b"not a photo", "notes.txt").expect_err("not a photo"));
     assert_eq!(
         e,
-        json!({ "kind": "input", "setting": null, "photo": "notes.txt", "message": "is not a JPEG or PNG image" })
+        json!({
+            "kind": "input",
+            "setting": null,
+            "photo": "notes.txt",
+            "message": "is not a JPEG or PNG image",
+            // The same sentence as a message key, for the app to translate.
+            "key": "core.error.not_an_image",
+            "values": {}
+        })
     );
     // A photo with nothing on it decodes, and its segmentation's error is
     // kept (the first pass expects failures on a coloured background).
