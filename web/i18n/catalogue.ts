@@ -3,5 +3,15 @@
 import { register } from './index.js';
 import common from './messages/common.js';
 import background from './messages/background.js';
+import page from './messages/page.js';
+import build from './messages/build.js';
+import form from './messages/form.js';
+import photos from './messages/photos.js';
+import results from './messages/results.js';
+import camera from './messages/camera.js';
+import inspector from './messages/inspector.js';
+import rigs from './messages/rigs.js';
+import core from './messages/core.js';
+import errors from './messages/errors.js';
 
-for (const section of [common, background]) register(section);
+for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors]) register(section);

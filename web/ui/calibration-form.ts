@@ -6,6 +6,7 @@ import * as cal from '../app/calibration.js';
 import { setupFields } from '../app/rigs.js';
 import type { TomolimbError } from '../core/errors.js';
 import type { Settings, SettingKey } from '../core/types.js';
+import { num, onLanguageChange, t } from '../i18n/index.js';
 import { $ } from './dom.js';
 
 type Input = HTMLInputElement | HTMLSelectElement;
@@ -27,7 +28,15 @@ function discover(form: HTMLFormElement): { fields: cal.FieldSpec[]; inputs: Map
   for (const el of els) {
     inputs.set(el.id, el);
     const choices = el instanceof HTMLSelectElement ? [...el.options].map((o) => o.value) : undefined;
-    fields.push({ id: el.id, key: (el.dataset.setting as SettingKey | undefined) || undefined, label: labelOf(el), choices });
+    // The label as the page shows it now (it follows the language).
+    fields.push({
+      id: el.id,
+      key: (el.dataset.setting as SettingKey | undefined) || undefined,
+      get label() {
+        return labelOf(el);
+      },
+      choices,
+    });
   }
   return { fields, inputs };
 }
@@ -77,6 +86,13 @@ export class CalibrationForm {
       this.save();
     });
     this.write();
+    onLanguageChange(() => {
+      this.updateFocalHint();
+      for (const [id, say] of this.shown) {
+        const el = document.getElementById(`${id}-error`);
+        if (el) el.textContent = say();
+      }
+    });
   }
 
   private read() {
@@ -125,10 +141,10 @@ export class CalibrationForm {
       reset.hidden = true;
     } else if (this.exifFocal != null) {
       const same = Math.abs(Number(this.values[this.focalId]) - this.exifFocal) < cal.SAME_FOCAL;
-      help.textContent = same ? 'Read from the photos (EXIF).' : `The photos say ${this.exifFocal.toFixed(1)} px.`;
+      help.textContent = same ? t('form.focal_from_exif') : t('form.focal_photos_say', { px: num(this.exifFocal, 1) });
       reset.hidden = same;
     } else {
-      help.textContent = this.hasPhotos ? 'The photos do not record it: enter it (pixels), or ask for help with your camera model.' : 'Read from the photos when the camera records it.';
+      help.textContent = this.hasPhotos ? t('form.focal_not_recorded') : t('page.read_from_the_photos_when');
       reset.hidden = true;
     }
   }
@@ -138,10 +154,21 @@ export class CalibrationForm {
    * core's checks of each setting (`check`, the page's core).
    */
   parse(check: (s: Settings) => void): cal.Parsed {
+    this.lastCheck = check;
     this.read();
     const parsed = cal.parseForm(this.values, this.fields, this.exifFocal, this.objects);
     const ranges = cal.checkEach(parsed.settings, this.fields, this.values, check);
     return { settings: parsed.settings, errors: { ...ranges, ...parsed.errors } };
+  }
+
+  private lastCheck: ((s: Settings) => void) | null = null;
+
+  /** The form's own error for field `id` now, in the current language (the last check's words otherwise). */
+  errorNow(id: string, otherwise: string): string {
+    if (!this.lastCheck) return otherwise;
+    const values = cal.parseForm(this.values, this.fields, this.exifFocal, this.objects);
+    const ranges = cal.checkEach(values.settings, this.fields, this.values, this.lastCheck);
+    return { ...ranges, ...values.errors }[id] ?? otherwise;
   }
 
   /** Where an error from the build belongs (a field, a photo, the photo set). */
@@ -149,9 +176,17 @@ export class CalibrationForm {
     return cal.placeError(err, this.fields, this.values);
   }
 
-  showError(id: string, text: string | null) {
+  /** The errors shown, each as the function that says it (again, in another language). */
+  private shown = new Map<string, () => string>();
+
+  /** An error under field `id` (null: none); a function is asked again when the language changes. */
+  showError(id: string, error: string | (() => string) | null) {
     const el = document.getElementById(`${id}-error`);
     if (!el) return;
+    const say = typeof error === 'function' ? error : error === null ? null : () => error;
+    if (say) this.shown.set(id, say);
+    else this.shown.delete(id);
+    const text = say?.() ?? null;
     el.textContent = text ?? '';
     el.hidden = !text;
     const input = this.inputs.get(id);
