@@ -22,6 +22,8 @@ import { COMPARE_USAGE, flagFor, parseArgs, parseCompare, UsageError, USAGE, typ
 import { loadWasm } from '../web/core/wasm.js';
 import { fromCore } from '../web/core/errors.js';
 import { readSettingFiles } from './setting-files.js';
+import '../web/i18n/catalogue.js';
+import { t, type Values } from '../web/i18n/index.js';
 
 /** The photos named on the command line: files, or every photo in one folder. */
 async function listPhotos(inputs: string[]): Promise<PhotoInput[]> {
@@ -197,6 +199,8 @@ export async function main(argv: string[]): Promise<number> {
       ...(parsed.saveRig ? ([[parsed.saveRig, rigText(savedRig(result.report.rig))]] as [string, string][]) : []),
     ]);
     for (const w of result.report.warnings) process.stderr.write(`tomolimb: warning: ${w}\n`);
+    // The photo check's flags, in the app's English words (report.json keeps their keys).
+    for (const f of result.report.photo_check) process.stderr.write(`tomolimb: photo check: ${f.photo}: ${t(f.key, f.values as Values, 'en')}\n`);
     if (parsed.saveRig) progress(`tomolimb: the set-up is saved in ${parsed.saveRig} (use it with --rig)\n`);
     process.stdout.write(summaryLine(result.report, join(out, 'model.stl')) + '\n');
     if (aopError) throw aopError;

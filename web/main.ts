@@ -12,6 +12,7 @@ import { BuildController, setStatus, type Built } from './ui/build.js';
 import { loadSample } from './ui/sample.js';
 import { registerServiceWorker, setUpEdition } from './ui/offline.js';
 import { RigPicker } from './ui/rig-picker.js';
+import { PhotoCheckView } from './ui/photo-check.js';
 import { RigStore } from './app/rigs.js';
 import { $ } from './ui/dom.js';
 
@@ -36,9 +37,21 @@ const photos: PhotoListView = new PhotoListView({
   onTaken: async () => {
     form.hasPhotos = photos.list.length > 0;
     form.setExifFocal(await exifFocal());
-    // Start the workers and their cores now, while the user types.
+    // Start the workers and their cores now, while the user types, and
+    // check the photos in them.
     cores.photos.warm();
     cores.model.warm();
+    void check.run();
+  },
+  onReorder: () => void check.reorder(),
+});
+
+const check: PhotoCheckView = new PhotoCheckView({
+  cores,
+  photos,
+  settings: async () => {
+    const page = await cores.page;
+    return form.parse((settings) => page.check({ settings })).settings;
   },
 });
 
@@ -76,7 +89,7 @@ const inspector: Inspector = new Inspector({
   },
 });
 
-const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });
+const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
 results.onHeight = (h) => builder.setReference(h);
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));

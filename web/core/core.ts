@@ -63,6 +63,7 @@ function takePrepared(p: PreparedPhoto, info: PhotoInfo, keepGrey: boolean, ms: 
     sdf: p.sdf(),
     grey: keepGrey ? (p.grey() ?? undefined) : undefined,
     discPoints: discPoints ?? undefined,
+    measures: p.measures(),
     ms,
   };
 }
@@ -87,6 +88,8 @@ export function createCore(b: Bindings): CoreOps {
     },
 
     plan: ({ info, settings }) => guard(() => b.planDecode(info, settings)),
+
+    checkPhotos: ({ measures }) => guard(() => b.checkPhotos(measures)),
 
     exifFocalPx: ({ info }) => guard(() => b.exifFocalPx(info) ?? null),
 
@@ -155,7 +158,7 @@ export function createCore(b: Bindings): CoreOps {
         }
       }),
 
-    reconstruct: ({ silhouettes, turntable, info, plan, settings, keep }) =>
+    reconstruct: ({ silhouettes, turntable, info, plan, settings, keep, photoCheck }) =>
       guard(() => {
         kept?.free();
         kept = null;
@@ -172,6 +175,7 @@ export function createCore(b: Bindings): CoreOps {
             }
             job.setTurntable(turntable.edges, all, turntable.points.length);
           }
+          if (photoCheck) job.setPhotoCheck(photoCheck);
           const rec = job.reconstruct(info, plan, settings);
           try {
             const positions = rec.positions();

@@ -6,7 +6,7 @@ import { fromCore } from './errors.js';
 
 export { setWasmSource, loadWasm } from './wasm.js';
 export { TomolimbError, type ErrorKind } from './errors.js';
-export { reconstruct } from './pipeline.js';
+export { reconstruct, segmentPhotos, checkPhotoSet, checkPlan } from './pipeline.js';
 export type { Progress, ReconstructOptions, Result, Stage } from './pipeline.js';
 export { createCore, localCore } from './core.js';
 export { OPERATIONS, localRunner } from './operations.js';

@@ -3,7 +3,7 @@
 // implementation (core.ts) runs behind this list in the app's workers, the
 // command line's workers and in-process in the library, so the sequence of
 // core calls is written once (after Squoosh's worker bridge).
-import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, Outlines, PhotoInfo, PhotoSource, Prepared, Report, Settings, SilhouetteMeta, Thumbnail } from './types.js';
+import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, Outlines, PhotoFlag, PhotoInfo, PhotoMeasures, PhotoSource, Prepared, Report, Settings, SilhouetteMeta, Thumbnail } from './types.js';
 
 export interface PrepareArgs {
   photo: PhotoSource;
@@ -60,6 +60,8 @@ export interface ReconstructArgs {
   settings: Settings;
   /** Keep the reconstruction for `slice` (the app's model worker). */
   keep?: boolean;
+  /** The photo check's flags, carried into the report. */
+  photoCheck?: PhotoFlag[];
 }
 
 export interface IradonStackArgs {
@@ -82,6 +84,8 @@ export interface CoreOps {
   probe(a: { photo: PhotoSource; name: string; first?: { name: string; info: PhotoInfo } }): Promise<PhotoInfo>;
   /** The working resolution for a set whose first photo is `info`. */
   plan(a: { info: PhotoInfo; settings: Settings }): DecodePlan;
+  /** The photo check over a set: each photo's measures in order (null where the model was not found), the flags. */
+  checkPhotos(a: { measures: (PhotoMeasures | null)[] }): PhotoFlag[];
   /** Focal length in pixels from the photo's EXIF 35 mm equivalent, if it has one. */
   exifFocalPx(a: { info: PhotoInfo }): number | null;
   /** Decode, reduce and segment one photo as against a dark background; keep its thumbnail. */
@@ -128,6 +132,7 @@ export const OPERATIONS: { [K in OpName]: Moves<K> } = {
   check: {},
   probe: {},
   plan: {},
+  checkPhotos: {},
   exifFocalPx: {},
   prepare: {
     args: (a) => (a.photo instanceof Uint8Array ? [buffer(a.photo)] : []),

@@ -7,7 +7,7 @@ import { localCore } from './core.js';
 import { TomolimbError } from './errors.js';
 import { localRunner, type Runner, type TurntableData } from './operations.js';
 import { reportCsv } from './report.js';
-import type { DecodePlan, LearnedBackground, Model, PhotoInfo, PhotoInput, Prepared, Settings, Thumbnail } from './types.js';
+import type { DecodePlan, LearnedBackground, Model, PhotoFlag, PhotoInfo, PhotoInput, Prepared, Settings, Thumbnail } from './types.js';
 
 
 export type Stage = 'read' | 'prepare' | 'reconstruct';
@@ -28,6 +28,12 @@ export interface ReconstructOptions {
   signal?: AbortSignal;
   /** Keep each photo's working grey image in the result (app previews). */
   keepGrey?: boolean;
+  /**
+   * Photos decoded and segmented before (the app's photo check): asked for
+   * once the plan is known, used when made at the same plan, threshold and
+   * photo order (their distance maps then move to the model runner).
+   */
+  segmented?: (plan: DecodePlan, threshold: string, names: string[]) => Promise<Segmented | undefined>;
 }
 
 export interface Result extends Model {
@@ -86,27 +92,43 @@ function checkAborted(signal?: AbortSignal) {
   if (signal?.aborted) throw new TomolimbError('cancelled', 'cancelled');
 }
 
-/** Photos in, measured model out. */
-export async function reconstruct(photos: PhotoInput[], settings: Settings = {}, opts: ReconstructOptions = {}): Promise<Result> {
+/** The photos decoded and segmented for a plan: what the reconstruction takes, and the photo check's flags. */
+export interface Segmented {
+  plan: DecodePlan;
+  threshold: string;
+  names: string[];
+  prepared: Prepared[];
+  turntable?: TurntableData;
+  background?: LearnedBackground;
+  /** recon's photo check over the photos' measures. */
+  photoCheck: PhotoFlag[];
+  timings: Record<string, number>;
+  /** Decode and segment time summed over the photos. */
+  cpuMs: number;
+}
+
+function sameSegmentation(s: Segmented, plan: DecodePlan, threshold: string, names: string[]): boolean {
+  return s.threshold === threshold && s.plan.factor === plan.factor && (s.plan.exact_width ?? null) === (plan.exact_width ?? null) && s.names.length === names.length && s.names.every((n, i) => n === names[i]);
+}
+
+export interface SegmentOptions {
+  photos?: Runner;
+  model?: Runner;
+  onProgress?: (p: Progress) => void;
+  signal?: AbortSignal;
+  keepGrey?: boolean;
+}
+
+/**
+ * Decode and segment every photo at `plan`, in photo order, and check them
+ * (recon's photo check): the stages before the reconstruction, which the
+ * app also runs as soon as the photos are dropped.
+ */
+export async function segmentPhotos(photos: PhotoInput[], plan: DecodePlan, threshold: string, opts: SegmentOptions = {}): Promise<Segmented> {
   const here = localRunner(await localCore());
   const progress = opts.onProgress ?? (() => {});
   const timings: Record<string, number> = {};
-  // The photo count and the settings first, before any work.
-  await here.call('check', { settings, photoCount: photos.length });
-
-  // Headers of every photo: sizes must agree before anything is decoded.
-  let t = performance.now();
-  const infos: PhotoInfo[] = [];
-  for (const [i, photo] of photos.entries()) {
-    checkAborted(opts.signal);
-    const first = i > 0 ? { name: photos[0].name, info: infos[0] } : undefined;
-    infos.push(await here.call('probe', { photo: await photo.load(), name: photo.name, first }));
-    progress({ stage: 'read', done: i + 1, total: photos.length });
-  }
-  const info = infos[0];
-  const plan = await here.call('plan', { info, settings });
-  timings.read = performance.now() - t;
-
+  let t: number;
   // Decode and segment, a few at a time, keeping photo order. The first
   // pass segments as against a dark background and keeps a thumbnail of
   // each photo; unless the background then proves dark and plain, a
@@ -114,7 +136,6 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   // all the thumbnails.
   t = performance.now();
   const runner = opts.photos ?? here;
-  const threshold = settings.threshold ?? 'auto';
   // The first failure ends the stage: no lane takes another photo or
   // reports progress after it (the caller stops the work in flight).
   const lanes = async <T>(stage: Stage, work: (i: number) => Promise<T>): Promise<T[]> => {
@@ -194,12 +215,100 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   }
   checkAborted(opts.signal);
 
+  // The check judges the photos as segmented for the model: the second
+  // pass where there was one. A photo the model was not found in has no
+  // measures (its error is the build's).
+  const photoCheck = await here.call('checkPhotos', { measures: prepared.map((p) => p.measures) });
+  return { plan, threshold, names: photos.map((p) => p.name), prepared, turntable, background, photoCheck, timings, cpuMs: timings.decode_segment_cpu };
+}
+
+/** Longest side of the working image when the set-up does not give a plan (recon's plan_decode without a distance). */
+const CHECK_SIDE_PX = 1600;
+
+/**
+ * The working resolution for checking photos before the camera set-up is
+ * known: recon's plan_decode without a distance (the longer side to about
+ * 1600 px). With the set-up typed, the build's own plan is used instead,
+ * so that the build can take the checked photos as they are.
+ */
+export function checkPlan(info: PhotoInfo): DecodePlan {
+  return { factor: Math.max(1, Math.ceil(Math.max(info.width, info.height) / CHECK_SIDE_PX)), exact_width: null };
+}
+
+/**
+ * The photo check alone (the command line's `check`): every photo's
+ * headers, then each decoded and segmented at the build's plan for these
+ * settings (or the check's own when they do not give one), judged together.
+ * Photos of different sizes cannot be segmented as one set: each is then
+ * measured alone, to name the odd ones.
+ */
+export async function checkPhotoSet(photos: PhotoInput[], settings: Settings = {}, opts: SegmentOptions = {}): Promise<PhotoFlag[]> {
+  const here = localRunner(await localCore());
+  const runner = opts.photos ?? here;
+  const infos: PhotoInfo[] = [];
+  for (const p of photos) {
+    checkAborted(opts.signal);
+    infos.push(await here.call('probe', { photo: await p.load(), name: p.name }));
+  }
+  if (!infos.length) return [];
+  let plan: DecodePlan;
+  try {
+    plan = await here.call('plan', { info: infos[0], settings });
+  } catch {
+    plan = checkPlan(infos[0]);
+  }
+  const threshold = settings.threshold ?? 'auto';
+  if (infos.every((i) => i.width === infos[0].width && i.height === infos[0].height)) {
+    return (await segmentPhotos(photos, plan, threshold, opts)).photoCheck;
+  }
+  const measures = await Promise.all(
+    photos.map(async (p) => (await runner.call('prepare', { photo: p.source ?? (await p.load()), name: p.name, plan, threshold, keepGrey: false }, p.name)).prepared?.measures ?? null),
+  );
+  return here.call('checkPhotos', { measures });
+}
+
+/** Photos in, measured model out. */
+export async function reconstruct(photos: PhotoInput[], settings: Settings = {}, opts: ReconstructOptions = {}): Promise<Result> {
+  const here = localRunner(await localCore());
+  const progress = opts.onProgress ?? (() => {});
+  const timings: Record<string, number> = {};
+  // The photo count and the settings first, before any work.
+  await here.call('check', { settings, photoCount: photos.length });
+
+  // Headers of every photo: sizes must agree before anything is decoded.
+  let t = performance.now();
+  const infos: PhotoInfo[] = [];
+  for (const [i, photo] of photos.entries()) {
+    checkAborted(opts.signal);
+    const first = i > 0 ? { name: photos[0].name, info: infos[0] } : undefined;
+    infos.push(await here.call('probe', { photo: await photo.load(), name: photo.name, first }));
+    progress({ stage: 'read', done: i + 1, total: photos.length });
+  }
+  const info = infos[0];
+  const plan = await here.call('plan', { info, settings });
+  timings.read = performance.now() - t;
+  checkAborted(opts.signal);
+
+  // The photos decoded and segmented already (the app's photo check, when
+  // it was made at this plan), or now.
+  const threshold = settings.threshold ?? 'auto';
+  const names = photos.map((p) => p.name);
+  const earlier = await opts.segmented?.(plan, threshold, names);
+  const seg = earlier && sameSegmentation(earlier, plan, threshold, names) ? earlier : await segmentPhotos(photos, plan, threshold, opts);
+  if (seg === earlier) {
+    // Decoded while the user typed: nothing more to do for this stage.
+    progress({ stage: 'prepare', done: photos.length, total: photos.length });
+    timings.decode_segment = 0;
+  } else Object.assign(timings, seg.timings);
+  const { prepared, turntable, background, photoCheck } = seg;
+  checkAborted(opts.signal);
+
   t = performance.now();
   progress({ stage: 'reconstruct', done: 0, total: 1 });
   const silhouettes = prepared.map((p) => ({ silhouette: p.silhouette, mask: p.mask, sdf: p.sdf }));
   // The turntable's points move to the model's worker: keep a copy for the result.
   const tt = turntable && { edges: turntable.edges, points: turntable.points.map((p) => p.slice()) };
-  const out = await (opts.model ?? here).call('reconstruct', { silhouettes, turntable: tt, info, plan, settings, keep: opts.keepModel });
+  const out = await (opts.model ?? here).call('reconstruct', { silhouettes, turntable: tt, info, plan, settings, keep: opts.keepModel, photoCheck });
   progress({ stage: 'reconstruct', done: 1, total: 1 });
   timings.reconstruct_total = performance.now() - t;
   out.report.timings_ms = { ...timings, ...out.report.timings_ms };

@@ -2,7 +2,7 @@
 // Those the core defines (settings, report, photo info, silhouettes,
 // errors) are generated from the Rust types into ./generated/ and only
 // re-exported here: edit the Rust, then `npm run generate:types`.
-import type { BackgroundMeta, DiscEdges, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
+import type { BackgroundMeta, DiscEdges, Outlines, Overlays, PhotoInfo, PhotoMeasures, RawSettings, Report, SilhouetteMeta, SliceGrid } from './generated/index.js';
 import type { WireError } from './errors.js';
 
 export type * from './generated/index.js';
@@ -62,6 +62,8 @@ export interface Prepared {
   grey?: Uint8Array;
   /** Where this photo shows the turntable's edges (u, v per edge point, NaN where not). */
   discPoints?: Float64Array;
+  /** What the photo check measured in it (recon's photo_check::measure). */
+  measures: PhotoMeasures | null;
   ms: { decode_segment: number };
 }
 

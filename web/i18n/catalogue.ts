@@ -2,5 +2,6 @@
 // (for its effect) before calling t(): web/main.ts and the tests do.
 import { register } from './index.js';
 import common from './messages/common.js';
+import photoCheck from './messages/photo-check.js';
 
-for (const section of [common]) register(section);
+for (const section of [common, photoCheck]) register(section);

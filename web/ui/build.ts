@@ -14,6 +14,7 @@ import type { PhotoListView } from './photo-list.js';
 import type { ResultsView } from './results-view.js';
 import type { Inspector } from './inspector.js';
 import type { RigPicker } from './rig-picker.js';
+import type { PhotoCheckView } from './photo-check.js';
 import { $ } from './dom.js';
 
 export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
@@ -44,6 +45,8 @@ export interface BuildParts {
   results: ResultsView;
   inspector: Inspector;
   rigs: RigPicker;
+  /** The photo check: its segmented photos for the build, the build's flags for it. */
+  check?: PhotoCheckView;
 }
 
 export class BuildController {
@@ -167,6 +170,7 @@ export class BuildController {
         // inspector decodes the one it shows again.
         keepGrey: false,
         signal: abort.signal,
+        segmented: this.p.check?.forBuild,
         onProgress: (pr) => {
           // Nothing from a run that has ended (an error, a cancel) reaches the page.
           if (abort.signal.aborted || this.abort !== abort) return;
@@ -185,6 +189,7 @@ export class BuildController {
       this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.rigs.offerSave(result.report.rig);
+      this.p.check?.showBuilt(result.report.photo_check);
       setStatus('done', doneStatus(result.report, (performance.now() - t0) / 1000));
       // The 3D view and inspector after the status, each in its own task.
       const step = (name: string, fn: () => void) =>

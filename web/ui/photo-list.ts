@@ -4,6 +4,8 @@
 import { PhotoList, angleText, countText, loadMessage, rejectedMessage, type PhotoEntry } from '../app/photos.js';
 import { filesFromDrop, type Picked } from '../app/drop.js';
 import { $ } from './dom.js';
+import type { PhotoFlag } from '../core/types.js';
+import { flagText } from '../app/photo-check.js';
 
 export interface PhotoListDeps {
   /** A build is running: the list is frozen. */
@@ -12,6 +14,8 @@ export interface PhotoListDeps {
   onTaken(): Promise<void>;
   /** The user asked what the app saw in this photo. */
   onInspect(name: string): void;
+  /** The photos' order changed (sorted, reversed, moved, removed). */
+  onReorder?(): void;
 }
 
 const THUMB_WIDTH = 96;
@@ -20,6 +24,9 @@ export class PhotoListView {
   readonly list = new PhotoList();
   private thumbs = new Map<number, HTMLCanvasElement>();
   private photoErrors = new Map<string, string>();
+  /** The photo check's flags by photo name. */
+  private flags = new Map<string, PhotoFlag[]>();
+  private order = '';
   private thumbQueue: PhotoEntry[] = [];
   private thumbBusy = false;
 
@@ -53,6 +60,7 @@ export class PhotoListView {
     $('clear-photos').addEventListener('click', () => {
       this.list.clear();
       this.thumbs.clear();
+      this.flags = new Map();
       $('photos-msg').textContent = '';
       this.render();
     });
@@ -62,6 +70,9 @@ export class PhotoListView {
   async take(files: Picked[], source: string) {
     if (this.deps.busy()) return;
     const r = this.list.set(files);
+    // A new set: its check starts afresh (not as a new order of the last one).
+    this.order = '';
+    this.flags = new Map();
     this.clearErrors();
     this.thumbs.clear();
     $('photos-msg').textContent = loadMessage(r, source);
@@ -76,6 +87,12 @@ export class PhotoListView {
     const el = $('photos-error');
     el.textContent = text ?? '';
     el.hidden = !text;
+  }
+
+  /** The photo check's flags, shown under each photo. */
+  setFlags(flags: Map<string, PhotoFlag[]>) {
+    this.flags = flags;
+    this.render();
   }
 
   /** An error next to one photo. */
@@ -101,6 +118,12 @@ export class PhotoListView {
     $('photo-tools').hidden = n === 0;
     $('photo-count').textContent = countText(this.list);
     $('photo-list').replaceChildren(...this.list.items.map((p, i) => this.item(p, i, n)));
+    const order = this.list.items.map((p) => p.id).join(',');
+    if (order !== this.order) {
+      const taken = this.order === '';
+      this.order = order;
+      if (!taken && n) this.deps.onReorder?.();
+    }
   }
 
   private item(p: PhotoEntry, i: number, n: number): HTMLLIElement {
@@ -153,6 +176,18 @@ export class PhotoListView {
       }),
     );
     li.append(c, label, angle, tools);
+    const flags = this.flags.get(p.name) ?? [];
+    if (flags.length) {
+      li.classList.add('has-flag');
+      for (const f of flags) {
+        const e = document.createElement('p');
+        e.className = 'photo-flag';
+        e.dataset.testid = 'photo-flag';
+        e.dataset.flag = f.key;
+        e.textContent = flagText(f);
+        li.append(e);
+      }
+    }
     const err = this.photoErrors.get(p.name);
     if (err) {
       li.classList.add('has-error');

@@ -188,12 +188,32 @@ impl PreparedPhoto {
     pub fn thumbnail_height(&self) -> usize {
         self.p.thumbnail.as_ref().map_or(0, |t| t.height)
     }
+    /// What the photo check measured in this photo (null when the model
+    /// was not found in it).
+    #[wasm_bindgen(unchecked_return_type = "PhotoMeasures | null")]
+    pub fn measures(&self) -> Result<JsValue, JsValue> {
+        match &self.p.measures {
+            Some(m) => to_js(m, "photo measures"),
+            None => Ok(JsValue::NULL),
+        }
+    }
     /// The turntable's edge points in this photo (u, v per point, NaN where
     /// the photo does not show it), second pass only.
     #[wasm_bindgen(js_name = discPoints)]
     pub fn disc_points(&self) -> Option<Vec<f64>> {
         self.p.disc_points.as_ref().map(|v| v.iter().flat_map(|p| p.unwrap_or([f64::NAN, f64::NAN])).collect())
     }
+}
+
+/// The photo check over a set: each photo's measures in photo order (null
+/// for a photo the model was not found in), the flags of those with a
+/// problem.
+#[wasm_bindgen(js_name = checkPhotos, unchecked_return_type = "PhotoFlag[]")]
+pub fn check_photos(
+    #[wasm_bindgen(unchecked_param_type = "(PhotoMeasures | null)[]")] measures: JsValue,
+) -> Result<JsValue, JsValue> {
+    let measures: Vec<Option<recon::photo_check::PhotoMeasures>> = from_js(measures, "photo measures")?;
+    to_js(&recon::photo_check::check(&measures), "photo check")
 }
 
 #[wasm_bindgen(js_name = preparePhoto)]
@@ -339,13 +359,14 @@ type PhotoPoints = Vec<Vec<Option<[f64; 2]>>>;
 pub struct Job {
     sils: Vec<Silhouette>,
     turntable: Option<(DiscEdges, PhotoPoints)>,
+    photo_check: Vec<recon::photo_check::PhotoFlag>,
 }
 
 #[wasm_bindgen]
 impl Job {
     #[wasm_bindgen(constructor)]
     pub fn new() -> Job {
-        Job { sils: Vec::new(), turntable: None }
+        Job { sils: Vec::new(), turntable: None, photo_check: Vec::new() }
     }
 
     /// Add the silhouette of the next photo (in photo order).
@@ -385,6 +406,16 @@ impl Job {
         Ok(())
     }
 
+    /// The photo check's flags (from `checkPhotos`), for the report.
+    #[wasm_bindgen(js_name = setPhotoCheck)]
+    pub fn set_photo_check(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "PhotoFlag[]")] flags: JsValue,
+    ) -> Result<(), JsValue> {
+        self.photo_check = from_js(flags, "photo check")?;
+        Ok(())
+    }
+
     pub fn reconstruct(
         &self,
         #[wasm_bindgen(unchecked_param_type = "PhotoInfo")] info: JsValue,
@@ -396,6 +427,7 @@ impl Job {
         let settings = settings_from_js(settings)?;
         let scene = pipeline::Scene {
             turntable: self.turntable.as_ref().map(|(e, per)| recon::calibrate::turntable::combine(e, per)),
+            photo_check: self.photo_check.clone(),
         };
         let out = pipeline::reconstruct_with(&self.sils, &info, &plan, &settings, &scene, &now).map_err(fail)?;
         Ok(Reconstruction { out, view: OnceCell::new() })

@@ -13,6 +13,7 @@ use recon::calibrate::turntable::DiscEdges;
 use recon::decode::{DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::overlay::Overlays;
+use recon::photo_check::{PhotoFlag, PhotoMeasures};
 use recon::report::Report;
 use recon::rig::Rig;
 use recon::segment::background::BackgroundMeta;
@@ -45,6 +46,8 @@ fn generate() -> BTreeMap<String, String> {
     Rig::export_all(&cfg).expect("export Rig");
     BackgroundMeta::export_all(&cfg).expect("export BackgroundMeta");
     DiscEdges::export_all(&cfg).expect("export DiscEdges");
+    PhotoMeasures::export_all(&cfg).expect("export PhotoMeasures");
+    PhotoFlag::export_all(&cfg).expect("export PhotoFlag");
     let mut files = BTreeMap::new();
     for entry in fs::read_dir(&dir).expect("read the generated folder") {
         let path = entry.expect("entry").path();

@@ -15,6 +15,7 @@ pub mod measure;
 pub mod mesh;
 pub mod method;
 pub mod overlay;
+pub mod photo_check;
 pub mod pipeline;
 pub mod prepare;
 pub mod radon;

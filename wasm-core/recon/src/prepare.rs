@@ -16,6 +16,7 @@ use crate::calibrate::turntable::{self, DiscEdges};
 use crate::decode::{self, DecodePlan, PhotoInfo};
 use crate::error::Result;
 use crate::grid::{Grey, Rgb};
+use crate::photo_check::{self, PhotoMeasures};
 use crate::segment::background::{self, BackgroundModel};
 use crate::segment::ThresholdMode;
 use crate::silhouette::{self, Silhouette};
@@ -33,6 +34,13 @@ pub struct Prepared {
     /// the background found the turntable): one entry per edge point of the
     /// learned background's, None where this photo does not show it.
     pub disc_points: Option<Vec<Option<[f64; 2]>>>,
+    /// What the photo check measured in it (when the model was found).
+    pub measures: Option<PhotoMeasures>,
+}
+
+/// The photo check's measures of a photo's luma and the silhouette found.
+fn measures(name: &str, info: &PhotoInfo, luma: &Grey, silhouette: &Result<Silhouette>) -> Option<PhotoMeasures> {
+    silhouette.as_ref().ok().map(|s| photo_check::measure(name, info, luma, &s.full_mask()))
 }
 
 /// The first pass: decode, segment the luma, keep a thumbnail.
@@ -41,7 +49,8 @@ pub fn prepare(bytes: &[u8], name: &str, plan: &DecodePlan, mode: ThresholdMode)
     let thumbnail = Some(background::thumbnail(&ycc));
     let grey = ycc.y;
     let silhouette = silhouette::from_grey(&grey, mode, name);
-    Ok(Prepared { info, silhouette, grey, thumbnail, disc_points: None })
+    let measures = measures(name, &info, &grey, &silhouette);
+    Ok(Prepared { info, silhouette, grey, thumbnail, disc_points: None, measures })
 }
 
 /// The second pass: segment the photo's difference from the learned
@@ -57,12 +66,14 @@ pub fn prepare_on(
 ) -> Result<Prepared> {
     let (info, ycc) = decode::decode_planned_ycc(bytes, name, plan)?;
     let rgb = ycc.to_rgb();
-    drop(ycc);
+    let luma = ycc.y;
     let grey = background::difference(&rgb, model, view)?;
     let silhouette = silhouette::from_grey(&grey, ThresholdMode::Auto, name);
+    let measures = measures(name, &info, &luma, &silhouette);
+    drop(luma);
     let disc_points = edges.map(|e| {
         let mask = silhouette.as_ref().ok().map(|s| s.full_mask());
         turntable::refine_in_photo(e, &rgb, mask.as_ref())
     });
-    Ok(Prepared { info, silhouette, grey, thumbnail: None, disc_points })
+    Ok(Prepared { info, silhouette, grey, thumbnail: None, disc_points, measures })
 }

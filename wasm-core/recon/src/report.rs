@@ -146,5 +146,9 @@ pub struct Report {
     pub rig: Rig,
     pub mesh: MeshReport,
     pub warnings: Vec<String>,
+    /// What the photo check found before the build, per flagged photo: its
+    /// file, place, message key (`photo_check.blurred`) and values. Empty
+    /// when every photo passed (or the check was not given).
+    pub photo_check: Vec<crate::photo_check::PhotoFlag>,
     pub timings_ms: BTreeMap<String, f64>,
 }

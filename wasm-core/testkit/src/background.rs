@@ -26,20 +26,29 @@ pub struct Backdrop {
     pub gradient: f64,
     /// Cloth texture strength: 0 a plain wall, 1 a typical woven sweep.
     pub cloth: f64,
+    /// A busy background, not plain: the share (0-1) of the backdrop
+    /// covered by a shelf's books and boxes of other shades (the photo
+    /// check's "background not plain"). The same in every photo of a set.
+    pub clutter: f64,
 }
 
 impl Backdrop {
     /// A plain, evenly lit grey wall at `level`.
     pub fn flat(level: f64) -> Self {
-        Backdrop { colour: [level; 3], gradient: 0.0, cloth: 0.0 }
+        Backdrop { colour: [level; 3], gradient: 0.0, cloth: 0.0, clutter: 0.0 }
     }
 
     /// The backdrop of a `width` x `height` photo.
     pub fn image(&self, width: usize, height: usize, seed: u64) -> BackdropImage {
         let colour = self.colour.map(|c| c as f32);
         let plain = self.gradient == 0.0 && self.cloth == 0.0;
-        if plain {
+        if plain && self.clutter <= 0.0 {
             return BackdropImage { width, height, colour, brightness: None };
+        }
+        if plain {
+            let mut brightness = vec![1f32; width * height];
+            self.add_clutter(&mut brightness, width, height, seed);
+            return BackdropImage { width, height, colour, brightness: Some(brightness) };
         }
         let mut rng = Rng::new(seed ^ 0x636C_6F74_685F_6261); // "cloth_ba"
         let (w, h) = (width as f64, height as f64);
@@ -87,7 +96,35 @@ impl Backdrop {
                 *px = (grad * (1.0 + self.cloth * (fold + weave))).max(0.0) as f32;
             }
         }
+        self.add_clutter(&mut brightness, width, height, seed);
         BackdropImage { width, height, colour, brightness: Some(brightness) }
+    }
+
+    /// Books on shelves: rows of upright blocks of random width and shade
+    /// over `clutter` of the backdrop (a block's brightness 0.3 to 3 times
+    /// the wall's).
+    fn add_clutter(&self, brightness: &mut [f32], width: usize, height: usize, seed: u64) {
+        if self.clutter <= 0.0 {
+            return;
+        }
+        let mut rng = Rng::new(seed ^ 0x7368_656C_665F_626B); // "shelf_bk"
+        let shelf = (height / 6).max(4);
+        for top in (0..height).step_by(shelf) {
+            let mut x = 0;
+            while x < width {
+                let w = ((0.01 + 0.04 * rng.uniform()) * width as f64).ceil() as usize;
+                if rng.uniform() < self.clutter {
+                    let f = (0.3 + 2.7 * rng.uniform()) as f32;
+                    let h = ((0.5 + 0.45 * rng.uniform()) * shelf as f64) as usize;
+                    for y in top + shelf - h.min(shelf)..(top + shelf).min(height) {
+                        for b in &mut brightness[y * width + x..y * width + (x + w).min(width)] {
+                            *b *= f;
+                        }
+                    }
+                }
+                x += w;
+            }
+        }
     }
 }
 

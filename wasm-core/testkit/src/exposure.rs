@@ -13,6 +13,9 @@ pub struct Exposure {
     pub gain: f64,
     /// Largest relative change of the red and of the blue gain (0.03: +-3 %).
     pub white_balance: f64,
+    /// The exposure of every photo (1: as lit; 0.2 under-exposed, 2.5
+    /// burnt out: the photo check's too dark and burnt out).
+    pub level: f64,
 }
 
 /// The gains of one photo.
@@ -49,17 +52,17 @@ impl PhotoGains {
 }
 
 impl Exposure {
-    pub const NONE: Exposure = Exposure { gain: 0.0, white_balance: 0.0 };
+    pub const NONE: Exposure = Exposure { gain: 0.0, white_balance: 0.0, level: 1.0 };
 
     /// The gains of photo `view` (seeded by the set's seed and the view, so
     /// independent of the thread count and of the other photos).
     pub fn photo(&self, seed: u64, view: usize) -> PhotoGains {
         if self.gain == 0.0 && self.white_balance == 0.0 {
-            return PhotoGains::ONE;
+            return PhotoGains { exposure: self.level, ..PhotoGains::ONE };
         }
         let mut rng = Rng::new(seed ^ 0x6578_706F_7375_7265 ^ (view as u64 + 1).wrapping_mul(0xA24B_AED4_963E_E407));
         let mut centred = |max: f64| 1.0 + max * (2.0 * rng.uniform() - 1.0);
-        let exposure = centred(self.gain);
+        let exposure = self.level * centred(self.gain);
         let red = centred(self.white_balance);
         let blue = centred(self.white_balance);
         PhotoGains { exposure, white_balance: [red, 1.0, blue] }

@@ -44,7 +44,7 @@ fn run(solid: &Solid, cam_h: f64, method: &str, levels: &[f64], direction: Direc
             silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
         })
         .collect();
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None };
+    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

@@ -46,7 +46,7 @@ fn photos(solid: &Solid) -> Vec<Silhouette> {
 }
 
 fn run(sils: &[Silhouette], typed: Option<f64>, levels: &[f64]) -> Output {
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None };
+    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

@@ -37,7 +37,7 @@ fn photos(solid: &Solid, pitch_deg: f64) -> Vec<Silhouette> {
 }
 
 fn run(sils: &[Silhouette], typed_h: f64, pitch: Option<f64>, levels: &[f64]) -> Output {
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None };
+    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

@@ -65,7 +65,7 @@ fn tape_length_and_volumes_from_the_reference_and_the_aop_round_trip_on_a_render
             silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
         })
         .collect();
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None };
+    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

@@ -114,8 +114,8 @@ fn neutral_clinic_settings_give_the_default_photos_byte_for_byte() {
 fn exposure_and_white_balance_gains_scale_the_photo_as_recorded() {
     let mut s = RenderSettings::new(camera());
     s.views = 6;
-    s.backdrop = Some(Backdrop { colour: [60.0, 120.0, 180.0], gradient: 0.0, cloth: 0.0 });
-    s.exposure = Exposure { gain: 0.1, white_balance: 0.03 };
+    s.backdrop = Some(Backdrop { colour: [60.0, 120.0, 180.0], gradient: 0.0, cloth: 0.0, clutter: 0.0 });
+    s.exposure = Exposure { gain: 0.1, white_balance: 0.03, level: 1.0 };
     let solid = Solid::Frustum(Frustum::new(50.0, 30.0, 220.0));
     let mut exposures = Vec::new();
     for view in 0..6 {
@@ -144,7 +144,7 @@ fn exposure_and_white_balance_gains_scale_the_photo_as_recorded() {
     // A grey photo of a grey scene takes the overall gain.
     let mut grey = RenderSettings::new(camera());
     grey.background = 100.0;
-    grey.exposure = Exposure { gain: 0.1, white_balance: 0.0 };
+    grey.exposure = Exposure { gain: 0.1, white_balance: 0.0, level: 1.0 };
     let g = render_view(&solid, &grey, 2);
     assert_eq!(g.get(0, 0) as f64, (100.0 * grey.photo_gains(2).exposure).round());
 }
@@ -244,9 +244,9 @@ fn clinic(camera: Camera) -> RenderSettings {
     s.shadows = true;
     s.light = Light::room(40.0, 50.0);
     s.ambient = 0.3;
-    s.backdrop = Some(Backdrop { colour: [90.0, 110.0, 150.0], gradient: 0.3, cloth: 1.0 });
+    s.backdrop = Some(Backdrop { colour: [90.0, 110.0, 150.0], gradient: 0.3, cloth: 1.0, clutter: 0.0 });
     s.vignette = 0.2;
-    s.exposure = Exposure { gain: 0.1, white_balance: 0.03 };
+    s.exposure = Exposure { gain: 0.1, white_balance: 0.03, level: 1.0 };
     s.model_colour = tint::SKIN;
     s.noise_sigma = 2.0;
     s.blur_sigma_px = 0.6;

@@ -328,7 +328,7 @@ fn the_backdrop_gradient_cloth_and_colour() {
     s.views = 4;
     // Nothing in view: the photo is the backdrop.
     let solid = Solid::Cylinder(Cylinder { radius: 1.0, height: 1.0, centre_xz: [5000.0, 0.0] });
-    s.backdrop = Some(Backdrop { colour: [60.0, 120.0, 180.0], gradient: 0.4, cloth: 0.0 });
+    s.backdrop = Some(Backdrop { colour: [60.0, 120.0, 180.0], gradient: 0.4, cloth: 0.0, clutter: 0.0 });
     let lin = render_scene(&solid, &s, 0);
     for (c, want) in [60.0, 120.0, 180.0].into_iter().enumerate() {
         for j in [0usize, 60, 119, 239] {
@@ -343,7 +343,7 @@ fn the_backdrop_gradient_cloth_and_colour() {
     }
     // Cloth: the same in every photo (nothing moved), a fine weave (pixel
     // to pixel) and soft folds (tens of pixels), around the colour.
-    s.backdrop = Some(Backdrop { colour: [150.0; 3], gradient: 0.0, cloth: 1.0 });
+    s.backdrop = Some(Backdrop { colour: [150.0; 3], gradient: 0.0, cloth: 1.0, clutter: 0.0 });
     let a = render_view_f32(&solid, &s, 0);
     let b = render_view_f32(&solid, &s, 3);
     assert_eq!(a, b, "the backdrop does not move between views");

@@ -16,4 +16,9 @@ orientation: number,
 /**
  * EXIF FocalLengthIn35mmFilm, mm, when present and non-zero.
  */
-focal_35mm: number | null, };
+focal_35mm: number | null, 
+/**
+ * EXIF Make and Model, when present ("Samsung SM-A135F"): the photo
+ * check names a photo taken with another camera.
+ */
+camera: string | null, };

@@ -4,6 +4,7 @@ import type { Band } from "./Band.js";
 import type { CameraReport } from "./CameraReport.js";
 import type { Level } from "./Level.js";
 import type { MeshReport } from "./MeshReport.js";
+import type { PhotoFlag } from "./PhotoFlag.js";
 import type { Rig } from "./Rig.js";
 
 export type Report = { tomolimb: string, method: string, views: number, direction: string, direction_source: string, height_mm: number, volume_ml: number, 
@@ -34,7 +35,13 @@ thresholds: Array<number>, photos: Array<string>, camera: CameraReport,
  * The set-up as the photos calibrated it, to be saved as a rig profile
  * (the app's "Save this set-up", the command line's `--save-rig`).
  */
-rig: Rig, mesh: MeshReport, warnings: Array<string>, timings_ms: { [key in string]: number }, levels: Array<Level>, 
+rig: Rig, mesh: MeshReport, warnings: Array<string>, 
+/**
+ * What the photo check found before the build, per flagged photo: its
+ * file, place, message key (`photo_check.blurred`) and values. Empty
+ * when every photo passed (or the check was not given).
+ */
+photo_check: Array<PhotoFlag>, timings_ms: { [key in string]: number }, levels: Array<Level>, 
 /**
  * Which end is distal: "top" (the model stood on its proximal cut) or
  * "bottom"; "given", or "from the shape" (the narrower end).

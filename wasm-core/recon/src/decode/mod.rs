@@ -40,6 +40,10 @@ pub struct PhotoInfo {
     pub orientation: u8,
     /// EXIF FocalLengthIn35mmFilm, mm, when present and non-zero.
     pub focal_35mm: Option<f64>,
+    /// EXIF Make and Model, when present ("Samsung SM-A135F"): the photo
+    /// check names a photo taken with another camera.
+    #[serde(default)]
+    pub camera: Option<String>,
 }
 
 impl PhotoInfo {
@@ -70,9 +74,9 @@ fn sniff(bytes: &[u8], name: &str) -> Result<Format> {
     Err(ReconError::input(name, "is not a JPEG or PNG image"))
 }
 
-fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>) {
+fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>, Option<String>) {
     let Ok(exif) = exif::Reader::new().read_raw(raw) else {
-        return (1, None);
+        return (1, None, None);
     };
     let orientation = exif
         .get_field(exif::Tag::Orientation, exif::In::PRIMARY)
@@ -84,7 +88,26 @@ fn exif_fields(raw: Vec<u8>) -> (u8, Option<f64>) {
         .and_then(|f| f.value.get_uint(0))
         .filter(|&f| f > 0)
         .map(|f| f as f64);
-    (orientation, focal)
+    let text = |tag| {
+        exif.get_field(tag, exif::In::PRIMARY).and_then(|f| match &f.value {
+            exif::Value::Ascii(v) => v.first().map(|b| String::from_utf8_lossy(b).trim().to_string()),
+            _ => None,
+        })
+    };
+    let camera = camera_name(text(exif::Tag::Make), text(exif::Tag::Model));
+    (orientation, focal, camera)
+}
+
+/// "Make Model", without the make repeated when the model starts with it
+/// ("Canon" + "Canon EOS 200D"), None when neither is given.
+fn camera_name(make: Option<String>, model: Option<String>) -> Option<String> {
+    let make = make.filter(|m| !m.is_empty());
+    let model = model.filter(|m| !m.is_empty());
+    match (make, model) {
+        (Some(a), Some(b)) if b.to_lowercase().starts_with(&a.to_lowercase()) => Some(b),
+        (Some(a), Some(b)) => Some(format!("{a} {b}")),
+        (a, b) => a.or(b),
+    }
 }
 
 fn check_pixels(name: &str, w: usize, h: usize) -> Result<()> {
@@ -126,25 +149,25 @@ fn jpeg_problem(e: impl std::fmt::Display) -> String {
 /// Read the headers (size, orientation, focal length) without decoding pixels.
 pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
     let format = sniff(bytes, name)?;
-    let (w, h, orientation, focal_35mm) = match format {
+    let (w, h, orientation, focal_35mm, camera) = match format {
         Format::Jpeg => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
             dec.decode_headers().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
             let (w, h) =
                 dec.dimensions().ok_or_else(|| ReconError::input(name, "is a damaged JPEG (no image size)"))?;
-            let (o, f) = dec.exif().map(|e| exif_fields(e.clone())).unwrap_or((1, None));
-            (w, h, o, f)
+            let (o, f, c) = dec.exif().map(|e| exif_fields(e.clone())).unwrap_or((1, None, None));
+            (w, h, o, f, c)
         }
         Format::Png => {
             let mut dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
                 .map_err(|e| ReconError::input(name, format!("is a damaged PNG ({e})")))?;
             let (w, h) = dec.dimensions();
-            let (o, f) = dec.exif_metadata().ok().flatten().map(exif_fields).unwrap_or((1, None));
-            (w as usize, h as usize, o, f)
+            let (o, f, c) = dec.exif_metadata().ok().flatten().map(exif_fields).unwrap_or((1, None, None));
+            (w as usize, h as usize, o, f, c)
         }
     };
     check_pixels(name, w, h)?;
-    let mut info = PhotoInfo { format, width: w, height: h, orientation, focal_35mm };
+    let mut info = PhotoInfo { format, width: w, height: h, orientation, focal_35mm, camera };
     if info.swaps_axes() {
         std::mem::swap(&mut info.width, &mut info.height);
     }

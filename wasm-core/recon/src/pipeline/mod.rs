@@ -56,6 +56,9 @@ pub struct Scene {
     /// The turntable disc's edges, combined over the photos (working px of
     /// the photo camera), when it was in view.
     pub turntable: Option<crate::calibrate::turntable::DiscEdges>,
+    /// The photo check's flags (photo_check::check over the photos'
+    /// measures), carried into the report.
+    pub photo_check: Vec<crate::photo_check::PhotoFlag>,
 }
 
 /// `reconstruct`, with what else the photos showed (the turntable).
@@ -161,6 +164,7 @@ pub fn reconstruct_with(
         camera: camera_report,
         mesh: MeshReport { vertices: mesh.positions.len(), triangles: mesh.triangles.len(), closed },
         warnings,
+        photo_check: scene.photo_check.clone(),
         timings_ms: timings,
     };
     let overlays = crate::overlay::overlays(&cal, scale);

@@ -31,11 +31,12 @@ clinic photos (each off unless given; the defaults above give the photos of befo
                     --angles-deg A0,A1,... (the exact angle of every view, counter-clockwise from above)
   background        --background L | R,G,B (grey level or RGB levels 0-255 at the middle of the photo)
                     --background-gradient G (top G/2 brighter, bottom G/2 darker, e.g. 0.3)  --cloth S (woven cloth with folds, 1 typical)
+                    --clutter C (not plain: a shelf of books and boxes over C of the backdrop, e.g. 0.6)
   turntable disc    --disc-radius-mm R (draws the disc; its top is the turntable plane)  --disc-thickness-mm 15
                     --disc-colour white|black|wood|grey|R,G,B (reflectance 0-1)  --disc-marks-deg 10 (ticks on the rim, red at 0)
   light             --light room --light-azimuth-deg 30 (from the camera's side towards the right) --light-elevation-deg 55
                     --light-size-deg 8 (angular size: soft shadows)  --shadows on|off (default on with a disc)
-  phone processing  --exposure E (each photo's gain within +-E, e.g. 0.1)  --white-balance W (red and blue gains within +-W, e.g. 0.03)
+  phone processing  --exposure E (each photo's gain within +-E, e.g. 0.1)  --exposure-level L (every photo's gain: 0.2 too dark, 2.5 burnt out)  --white-balance W (red and blue gains within +-W, e.g. 0.03)
 
 Photos are RGB when anything has colour (model, backdrop, disc, white balance), grey otherwise. truth.json has the exact truth,
 the calibration (pitch_deg, roll_deg, k1, k2, step_deg, angles_deg, angles_rad, ...), the render settings (backdrop, disc, light,
@@ -120,6 +121,7 @@ const FLAGS: &[&str] = &[
     "angles-deg",
     "background-gradient",
     "cloth",
+    "clutter",
     "disc-radius-mm",
     "disc-thickness-mm",
     "disc-colour",
@@ -130,6 +132,7 @@ const FLAGS: &[&str] = &[
     "shadows",
     "exposure",
     "white-balance",
+    "exposure-level",
 ];
 
 fn parse_args(args: &[String]) -> Result<(HashMap<String, String>, bool), Fail> {
@@ -260,6 +263,7 @@ fn flag_error(e: ReconError) -> Fail {
         "background colour" => "--background",
         "background gradient" => "--background-gradient",
         "cloth" => "--cloth",
+        "clutter" => "--clutter",
         "disc radius" => "--disc-radius-mm",
         "disc thickness" => "--disc-thickness-mm",
         "disc colour" => "--disc-colour",
@@ -430,6 +434,7 @@ fn run(args: &[String]) -> Result<String, Fail> {
     // Background: a grey level alone is the flat background of before.
     let gradient = within(&m, "background-gradient", -1.0, 1.0, "")?;
     let cloth = within(&m, "cloth", 0.0, 3.0, "")?;
+    let clutter = within(&m, "clutter", 0.0, 1.0, "")?;
     let background = m.get("background").map(String::as_str).unwrap_or("12");
     let rgb =
         if background.contains(',') { Some(triple("background", background, 255.0, "a grey level")?) } else { None };
@@ -437,11 +442,12 @@ fn run(args: &[String]) -> Result<String, Fail> {
         let v = within(&m, "background", 0.0, 255.0, "")?.unwrap_or(12.0);
         s.background = v;
     }
-    if rgb.is_some() || gradient.is_some() || cloth.is_some() {
+    if rgb.is_some() || gradient.is_some() || cloth.is_some() || clutter.is_some() {
         s.backdrop = Some(Backdrop {
             colour: rgb.unwrap_or([s.background; 3]),
             gradient: gradient.unwrap_or(0.0),
             cloth: cloth.unwrap_or(0.0),
+            clutter: clutter.unwrap_or(0.0),
         });
     }
     s.vignette = within(&m, "vignette", 0.0, 0.9, "")?.unwrap_or(0.0);
@@ -477,6 +483,7 @@ fn run(args: &[String]) -> Result<String, Fail> {
     s.exposure = Exposure {
         gain: within(&m, "exposure", 0.0, 0.5, " (a relative gain change)")?.unwrap_or(0.0),
         white_balance: within(&m, "white-balance", 0.0, 0.3, " (a relative gain change)")?.unwrap_or(0.0),
+        level: within(&m, "exposure-level", 0.01, 10.0, " (a gain)")?.unwrap_or(1.0),
     };
     s.noise_sigma = num(&m, "noise")?.unwrap_or(0.0);
     s.blur_sigma_px = num(&m, "blur")?.unwrap_or(0.0);
