@@ -13,6 +13,9 @@ import { loadSample } from './ui/sample.js';
 import { registerServiceWorker, setUpEdition } from './ui/offline.js';
 import { RigPicker } from './ui/rig-picker.js';
 import { PhotoCheckView } from './ui/photo-check.js';
+import { setUpGuide } from './ui/guide.js';
+import { setUpInstall } from './ui/install.js';
+import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
 import { $ } from './ui/dom.js';
 
@@ -106,6 +109,8 @@ idle(() => {
 });
 
 setUpEdition(edition);
+setUpGuide();
+setUpInstall(edition);
 if (edition === 'hosted' && import.meta.env.PROD) registerServiceWorker();
 
 // Tests and curious users: the app's state, read-only.
@@ -124,6 +129,10 @@ Object.assign(globalThis, {
       return builder.last?.settings ?? null;
     },
     crashWorker: () => cores.photos.crash(),
+    /** The page's words in another language (the language switch does this too). */
+    setLanguage: (lang: string) => {
+      if (isLanguage(lang)) setLanguage(lang);
+    },
     get busyWorkers() {
       return builder.busyWorkers;
     },

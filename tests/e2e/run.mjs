@@ -496,6 +496,173 @@ await test('a new version is offered and taken on request; old caches are delete
 });
 await context.close();
 
+// ---- the photo guide, the photo check, installing (issue 12) ------------------------
+const renderBin = join(root, 'wasm-core/target/release/tomolimb-render');
+/** A small rendered set (36 photos, 480 x 640) with photo 13 blurred: the photo check's case in the browser. */
+function renderBlurredSet() {
+  if (!existsSync(renderBin)) throw new Error(`${renderBin} is missing (npm test builds it)`);
+  const base = ['--shape', 'cylinder:r=40,h=220,x=25', '--views', '36', '--distance-mm', '750', '--focal-35mm', '50', '--width', '480', '--height', '640', '--camera-height-mm', '110', '--noise', '2', '--format', 'jpg', '--quality', '92', '--colour', 'plaster'];
+  const dirs = ['plain', 'blurred'].map((k) => mkdtempSync(join(tmpdir(), `tomolimb-e2e-${k}-`)));
+  for (const [i, extra] of [[], ['--blur', '3']].entries()) {
+    const r = spawnSync(renderBin, [...base, ...extra, '--out', dirs[i]], { encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`tomolimb-render failed: ${r.stderr}`);
+  }
+  cpSync(join(dirs[1], 'view_012.jpg'), join(dirs[0], 'view_012.jpg'));
+  rmSync(dirs[1], { recursive: true, force: true });
+  return { dir: dirs[0], files: readdirSync(dirs[0]).filter((f) => f.endsWith('.jpg')).sort().map((f) => join(dirs[0], f)) };
+}
+
+async function hostedPage() {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  await p.goto(url);
+  return { ctx, p };
+}
+
+await test('the photo guide opens before any photo, is drawn inline, works in another language and closes with Escape', async () => {
+  const { ctx, p } = await hostedPage();
+  try {
+    // What the page loads by itself (icon, manifest, worker) first: then nothing for the guide.
+    await p.waitForLoadState('networkidle');
+    const requests = [];
+    p.on('request', (r) => requests.push(r.url()));
+    check((await p.locator('#photo-list li').count()) === 0, 'no photos yet');
+    await p.focus('[data-testid=guide-open]');
+    await p.keyboard.press('Enter');
+    await p.waitForSelector('[data-testid=guide][open]');
+    const steps = await p.$$eval('[data-testid=guide] .guide-steps li', (ls) => ls.map((l) => ({ svg: !!l.querySelector('svg'), title: l.querySelector('h3').textContent, text: l.querySelector('p').textContent })));
+    check(steps.length === 7 && steps.every((s) => s.svg && s.title && s.text && !s.title.startsWith('guide.')), `seven drawn steps with their words: ${JSON.stringify(steps.map((s) => s.title))}`);
+    const all = await p.textContent('[data-testid=guide]');
+    for (const words of ['70 to 80 cm', 'centre of the turntable', 'top of the turntable', '36 photos', 'AE/AF', 'matt']) check(all.includes(words), `the guide says "${words}"`);
+    check(requests.length === 0, `the guide fetched ${requests.join(', ')}`);
+    check(await p.evaluate(() => document.activeElement?.closest('[data-testid=guide]') !== null), 'focus is in the guide');
+    // Another language: every step's words change, none is a bare key.
+    await p.evaluate(() => window.tomolimb.setLanguage('fr'));
+    const fr = await p.$$eval('[data-testid=guide] .guide-steps h3', (hs) => hs.map((h) => h.textContent));
+    check(fr[0] === 'Un fond uni' && fr.every((t, i) => t !== steps[i].title && !t.startsWith('guide.')), `French titles: ${fr.join(' | ')}`);
+    check((await p.textContent('#guide-title')) === 'Comment prendre les photos', 'the title in French');
+    await p.keyboard.press('Escape');
+    await p.waitForSelector('[data-testid=guide]:not([open])', { state: 'attached' });
+    check(await p.evaluate(() => document.activeElement?.dataset.testid === 'guide-open'), 'focus back on the button that opened it');
+    check((await p.textContent('[data-testid=guide-open]')) === 'Comment prendre les photos', 'the button in French too');
+    await p.evaluate(() => window.tomolimb.setLanguage('en'));
+  } finally {
+    await ctx.close();
+  }
+});
+
+await test('the photo check flags a blurred photo as soon as the photos are dropped, the build goes ahead, report.json carries the flag', async () => {
+  const set = renderBlurredSet();
+  const { ctx, p } = await hostedPage();
+  try {
+    await p.setInputFiles('[data-testid=photos]', set.files);
+    await p.waitForSelector('[data-testid=photo-check][data-state=done]', { timeout: 60_000 });
+    const flags = await p.$$eval('[data-testid=photo-flag]', (fs) => fs.map((f) => ({ key: f.dataset.flag, text: f.textContent, photo: f.closest('li').querySelector('.pname').textContent })));
+    check(flags.length === 1 && flags[0].key === 'photo_check.blurred' && flags[0].photo.includes('view_012.jpg'), `flags: ${JSON.stringify(flags)}`);
+    check(/^Retake photo 13: it is blurred/.test(flags[0].text) && /Hold the camera still/.test(flags[0].text), `the flag says what to do: ${flags[0].text}`);
+    check(/1 problem/.test(await p.textContent('[data-testid=photo-check]')), 'the summary counts it');
+    // In French, the same flag in French words.
+    await p.evaluate(() => window.tomolimb.setLanguage('fr'));
+    check(/^Refaites la photo 13/.test(await p.textContent('[data-testid=photo-flag]')), 'the flag in French');
+    await p.evaluate(() => window.tomolimb.setLanguage('en'));
+    // Built anyway, with the set-up typed now (the check's plan is not the build's: the build segments again).
+    await p.fill('[data-testid=distance-mm]', '750');
+    await p.fill('[data-testid=camera-height-mm]', '110');
+    const r = await buildAndWait(p);
+    check(r.state === 'done', `status: ${r.state}: ${r.text}`);
+    const rep = JSON.parse((await download(p, 'download-report')).toString('utf8'));
+    check(JSON.stringify(rep.photo_check.map((f) => [f.photo, f.key, f.values.number])) === JSON.stringify([['view_012.jpg', 'photo_check.blurred', 13]]), `report.json photo_check: ${JSON.stringify(rep.photo_check)}`);
+    check((await p.locator('[data-testid=photo-flag]').count()) === 1, 'the flag stays beside the photo after the build');
+    // Dropped again with the set-up typed: the build takes the checked photos as they are.
+    await p.setInputFiles('[data-testid=photos]', set.files);
+    await p.waitForSelector('[data-testid=photo-check][data-state=done]', { timeout: 60_000 });
+    const again = await buildAndWait(p);
+    check(again.state === 'done', `second build: ${again.text}`);
+    const rep2 = await p.evaluate(() => window.tomolimb.report);
+    check(rep2.timings_ms.decode_segment === 0, `the second build decoded again (${rep2.timings_ms.decode_segment} ms)`);
+    check(Math.abs(rep2.volume_ml - rep.volume_ml) < 1e-9 && rep2.photo_check.length === 1, 'the same model and flags from the checked photos');
+  } finally {
+    await ctx.close();
+    rmSync(set.dir, { recursive: true, force: true });
+  }
+});
+
+await test('the photo check finds nothing to retake in the sample', async () => {
+  const { ctx, p } = await hostedPage();
+  try {
+    await p.setInputFiles('[data-testid=photos]', photoFiles);
+    await p.waitForSelector('[data-testid=photo-check][data-state=done]', { timeout: 90_000 });
+    check((await p.locator('[data-testid=photo-flag]').count()) === 0, 'no flag on the sample');
+    check((await p.textContent('[data-testid=photo-check]')) === 'Photo check: nothing to retake.', await p.textContent('[data-testid=photo-check]'));
+  } finally {
+    await ctx.close();
+  }
+});
+
+await test('installable: the manifest has what Chromium asks for, and the Install button appears with beforeinstallprompt and asks its prompt', async () => {
+  const { ctx, p } = await hostedPage();
+  try {
+    const href = await p.getAttribute('link[rel=manifest]', 'href');
+    const m = await p.evaluate(async (h) => (await fetch(h)).json(), href);
+    check(m.name && m.short_name && m.start_url && m.scope && m.display === 'standalone', `manifest fields: ${JSON.stringify(m)}`);
+    for (const size of ['192x192', '512x512']) {
+      const icon = m.icons.find((i) => i.sizes === size && i.type === 'image/png');
+      check(icon, `a ${size} PNG icon`);
+      const got = await p.evaluate(async (src) => {
+        const r = await fetch(src);
+        const b = await createImageBitmap(await r.blob());
+        return { ok: r.ok, w: b.width, h: b.height };
+      }, icon.src);
+      check(got.ok && `${got.w}x${got.h}` === size, `${icon.src}: ${JSON.stringify(got)}`);
+    }
+    check(m.icons.some((i) => i.type === 'image/svg+xml' && i.sizes === 'any'), 'the SVG icon for any size');
+    check(!(await p.isVisible('[data-testid=install]')), 'no Install button before the browser offers it');
+    check(!(await p.isVisible('[data-testid=usb-note]')), 'the hosted edition has no USB note');
+    await p.evaluate(() => {
+      const e = new Event('beforeinstallprompt', { cancelable: true });
+      e.prompt = () => {
+        window.__prompted = (window.__prompted ?? 0) + 1;
+        return Promise.resolve({ outcome: 'accepted' });
+      };
+      window.dispatchEvent(e);
+      window.__prevented = e.defaultPrevented;
+    });
+    await p.waitForSelector('[data-testid=install]:visible');
+    check(await p.evaluate(() => window.__prevented), 'the browser’s own prompt is held back for the button');
+    check((await p.textContent('[data-testid=install]')) === 'Install tomolimb', 'the button says what it does');
+    await p.click('[data-testid=install]');
+    await p.waitForFunction(() => window.__prompted === 1);
+    await p.evaluate(() => window.dispatchEvent(new Event('appinstalled')));
+    await p.waitForSelector('#install-note:visible');
+    check(!(await p.isVisible('[data-testid=install]')), 'no Install button once installed');
+  } finally {
+    await ctx.close();
+  }
+});
+
+await test('the one-file edition says on its first screen that it works from a USB stick, and how to open it', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  try {
+    await p.goto(pathToFileURL(join(dist, 'tomolimb.html')).href);
+    await p.waitForSelector('[data-testid=usb-note]:visible');
+    const text = await p.textContent('[data-testid=usb-note]');
+    for (const words of ['USB', 'without internet', 'double-click', 'Ctrl+O']) check(text.includes(words), `the note says "${words}": ${text}`);
+    const box = await p.locator('[data-testid=usb-note]').boundingBox();
+    check(box && box.y + box.height <= 800, 'the note is on the first screen');
+    check(!(await p.isVisible('[data-testid=install]')), 'no Install button in the one-file edition');
+    await p.click('[data-testid=guide-open]');
+    await p.waitForSelector('[data-testid=guide][open]');
+    check((await p.locator('[data-testid=guide] svg').count()) === 7, 'the guide is drawn in the one-file edition too');
+  } finally {
+    await ctx.close();
+  }
+});
+
 await test('dist/tomolimb.html opened from file:// reconstructs the sample', async () => {
   const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   watch(ctx);

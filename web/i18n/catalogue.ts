@@ -3,5 +3,7 @@
 import { register } from './index.js';
 import common from './messages/common.js';
 import photoCheck from './messages/photo-check.js';
+import guide from './messages/guide.js';
+import install from './messages/install.js';
 
-for (const section of [common, photoCheck]) register(section);
+for (const section of [common, photoCheck, guide, install]) register(section);

@@ -89,7 +89,8 @@ export class PhotoCheckView {
       resolve(seg);
     } catch (e) {
       resolve(undefined);
-      if (abort.signal.aborted) return;
+      // Stopped (a new drop, the build, a cancel): nothing to say.
+      if (abort.signal.aborted || (e instanceof TomolimbError && e.kind === 'cancelled')) return this.setState('idle');
       this.error = e instanceof TomolimbError ? e.message : String((e as Error)?.message ?? e);
       this.setState('error');
     } finally {
