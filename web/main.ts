@@ -128,6 +128,10 @@ Object.assign(globalThis, {
     get settings() {
       return builder.last?.settings ?? null;
     },
+    /** The last build took the photo check's decoded photos. */
+    get segmentedEarlier() {
+      return builder.last?.result.segmentedEarlier ?? false;
+    },
     crashWorker: () => cores.photos.crash(),
     /** The page's words in another language (the language switch does this too). */
     setLanguage: (lang: string) => {

@@ -567,7 +567,7 @@ await test('the photo check flags a blurred photo as soon as the photos are drop
     await p.evaluate(() => window.tomolimb.setLanguage('fr'));
     check(/^Refaites la photo 13/.test(await p.textContent('[data-testid=photo-flag]')), 'the flag in French');
     await p.evaluate(() => window.tomolimb.setLanguage('en'));
-    // Built anyway, with the set-up typed now (the check's plan is not the build's: the build segments again).
+    // Built anyway, with the set-up typed now.
     await p.fill('[data-testid=distance-mm]', '750');
     await p.fill('[data-testid=camera-height-mm]', '110');
     const r = await buildAndWait(p);
@@ -581,7 +581,7 @@ await test('the photo check flags a blurred photo as soon as the photos are drop
     const again = await buildAndWait(p);
     check(again.state === 'done', `second build: ${again.text}`);
     const rep2 = await p.evaluate(() => window.tomolimb.report);
-    check(rep2.timings_ms.decode_segment === 0, `the second build decoded again (${rep2.timings_ms.decode_segment} ms)`);
+    check(await p.evaluate(() => window.tomolimb.segmentedEarlier), 'the second build decoded the photos again');
     check(Math.abs(rep2.volume_ml - rep.volume_ml) < 1e-9 && rep2.photo_check.length === 1, 'the same model and flags from the checked photos');
   } finally {
     await ctx.close();

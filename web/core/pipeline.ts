@@ -42,6 +42,8 @@ export interface Result extends Model {
   plan: DecodePlan;
   /** The background learned from the photos (unless a threshold was given). */
   background?: LearnedBackground;
+  /** The photos were decoded and segmented before the build (`options.segmented`). */
+  segmentedEarlier: boolean;
 }
 
 /** Luma at or below which a frame's border is a dark cloth (as the core's background learner, DARK_LUMA). */
@@ -295,11 +297,10 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   const names = photos.map((p) => p.name);
   const earlier = await opts.segmented?.(plan, threshold, names);
   const seg = earlier && sameSegmentation(earlier, plan, threshold, names) ? earlier : await segmentPhotos(photos, plan, threshold, opts);
-  if (seg === earlier) {
-    // Decoded while the user typed: nothing more to do for this stage.
-    progress({ stage: 'prepare', done: photos.length, total: photos.length });
-    timings.decode_segment = 0;
-  } else Object.assign(timings, seg.timings);
+  // Decoded earlier (while the user typed): nothing more to do for this
+  // stage; its timings are those of that work, under the same names.
+  if (seg === earlier) progress({ stage: 'prepare', done: photos.length, total: photos.length });
+  Object.assign(timings, seg.timings);
   const { prepared, turntable, background, photoCheck } = seg;
   checkAborted(opts.signal);
 
@@ -312,5 +313,5 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   progress({ stage: 'reconstruct', done: 1, total: 1 });
   timings.reconstruct_total = performance.now() - t;
   out.report.timings_ms = { ...timings, ...out.report.timings_ms };
-  return { ...out, csv: reportCsv(out.report), prepared, plan, background };
+  return { ...out, csv: reportCsv(out.report), prepared, plan, background, segmentedEarlier: seg === earlier };
 }

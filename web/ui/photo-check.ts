@@ -36,7 +36,11 @@ export class PhotoCheckView {
   private progress = { done: 0, total: 0 };
 
   constructor(private deps: PhotoCheckDeps) {
-    onLanguageChange(() => this.render());
+    onLanguageChange(() => {
+      this.render();
+      // The flags' words (the list keeps the flags, and draws their text).
+      this.deps.photos.render();
+    });
   }
 
   /** Check the set now in the list (a new drop). */

@@ -91,8 +91,15 @@ export class PhotoListView {
 
   /** The photo check's flags, shown under each photo. */
   setFlags(flags: Map<string, PhotoFlag[]>) {
+    const same = (a: Map<string, PhotoFlag[]>, b: Map<string, PhotoFlag[]>) => JSON.stringify([...a]) === JSON.stringify([...b]);
+    if (same(flags, this.flags)) return;
     this.flags = flags;
+    // The list is drawn again: keep the keyboard focus on the same control.
+    const active = document.activeElement as HTMLElement | null;
+    const li = active?.closest<HTMLLIElement>('#photo-list li');
+    const at = li ? [...li.querySelectorAll('button')].indexOf(active as HTMLButtonElement) : -1;
     this.render();
+    if (li && at >= 0) $('photo-list').querySelectorAll<HTMLLIElement>(`li[data-id="${li.dataset.id}"]`)[0]?.querySelectorAll('button')[at]?.focus();
   }
 
   /** An error next to one photo. */
