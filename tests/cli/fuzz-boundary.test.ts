@@ -55,6 +55,13 @@ describe('the core under hostile arguments', () => {
       survives(`segmentGrey ${r}`, () => core.segmentGrey(bytes(count()), n, m, 'p.jpg', pick(['auto', 'otsu', '128', '-3', 'x'])));
       survives(`probe ${r}`, () => core.probePhoto(rnd() < 0.5 ? bytes(count()) : photo.subarray(0, Math.floor(rnd() * photo.length)), 'p.jpg'));
       survives(`checkPhotoCount ${r}`, () => core.checkPhotoCount(n));
+      // The photo check's measures, as a worker could send them: wrong lengths, NaN, huge sizes, missing fields.
+      const measures = () => ({
+        name: 'p.jpg', width: n, height: m, camera: pick([null, 'A', '']), focal_35mm: pick([null, n]), work_width: m, work_height: pick([0, 3, 8, n]),
+        edge_px: pick([null, n, m]), model_p95: n, model_clipped: m, background_busy: n, cut: pick([[true, false, true, false], [false, false, false, false]]),
+        left: Array.from(floats(count())), right: Array.from(floats(count())),
+      });
+      survives(`checkPhotos ${r}`, () => core.checkPhotos(pick([[], [null], Array.from({ length: count() }, () => (rnd() < 0.2 ? null : measures())), [{ name: 3 }], 'x']) as never));
       survives(`checkSettings ${r}`, () => core.checkSettings({ distance_mm: n, views: m, levels_mm: [n, m], direction: pick(['ccw', '', 'up']) } as never));
       survives(`learnBackground ${r}`, () => core.learnBackground(bytes(count()), n, m, pick([1, 2, 0, 7]), pick([[], ['a.jpg'], ['a.jpg', 'b.jpg']])));
       survives(`Background.fromParts ${r}`, () => core.Background.fromParts({ width: n, height: m, dark: false } as never, Float32Array.from(floats(count())), bytes(count()), null));
