@@ -49,6 +49,12 @@ export const COMPARE_USAGE = `usage: tomolimb compare <a> <b> --out <dir> [--lev
   a is the earlier scan, b the later: every change is b minus a (positive: it grew).
   Writes <dir>/compare.json.`;
 
+export const CHECK_USAGE = `usage: tomolimb check <photo files or one folder> [--json] [the set-up flags of reconstruct]
+  The photo check alone, before a build: one line per photo to retake and how (blurred, too dark or
+  burnt out, cut by the frame, the base out of view, a busy background, a turn repeated or skipped,
+  another size, camera or zoom), then a summary. --json prints the flags as report.json's photo_check.
+  With the set-up flags the photos are checked at the working size a build would use.`;
+
 export class UsageError extends Error {}
 
 export interface ParsedCompare {
@@ -84,6 +90,8 @@ export function parseCompare(argv: string[]): ParsedCompare {
 }
 
 export interface Parsed {
+  /** `reconstruct`, or `check` (the photo check alone: no --out). */
+  command: 'reconstruct' | 'check';
   inputs: string[];
   out: string;
   settings: Settings;
@@ -97,6 +105,8 @@ export interface Parsed {
   saveRig?: string;
   /** Also write model.aop (`--aop`). */
   aop: boolean;
+  /** `check`: the flags as JSON (`--json`). */
+  json: boolean;
 }
 
 const KEYS = Object.keys(SETTING_KINDS) as SettingKey[];
@@ -144,7 +154,8 @@ function settingValue(flag: string, kind: Exclude<Kind, 'object'>, value: string
 
 export function parseArgs(argv: string[]): Parsed {
   if (argv[0] === '--help' || argv[0] === 'help') throw new UsageError('help');
-  if (argv[0] !== 'reconstruct') {
+  const check = argv[0] === 'check';
+  if (argv[0] !== 'reconstruct' && !check) {
     if (argv[0] === 'compare') throw new UsageError('compare is parsed by parseCompare');
     throw new UsageError(argv.length === 0 ? 'no command given' : `unknown command '${argv[0]}'`);
   }
@@ -156,6 +167,7 @@ export function parseArgs(argv: string[]): Parsed {
   let stats = false;
   let saveRig: string | undefined;
   let aop = false;
+  let json = false;
   const files: Partial<Record<SettingKey, string>> = {};
   for (let i = 1; i < argv.length; i++) {
     const a = argv[i];
@@ -175,6 +187,10 @@ export function parseArgs(argv: string[]): Parsed {
     }
     if (flag === '--progress') {
       progressLines = true;
+      continue;
+    }
+    if (flag === '--json' && check) {
+      json = true;
       continue;
     }
     if (flag === '--aop') {
@@ -198,6 +214,7 @@ export function parseArgs(argv: string[]): Parsed {
     } else out = value;
   }
   if (inputs.length === 0) throw new UsageError('no photos given: name the photo files or their folder');
-  if (!out) throw new UsageError('--out: give the folder to write model.stl and report.json to');
-  return { inputs, out, settings: settings as Settings, quiet, progressLines, stats, files, saveRig, aop };
+  if (check && (out || saveRig || aop)) throw new UsageError('check writes no files: --out, --save-rig and --aop belong to reconstruct');
+  if (!out && !check) throw new UsageError('--out: give the folder to write model.stl and report.json to');
+  return { command: check ? 'check' : 'reconstruct', inputs, out: out ?? '', settings: settings as Settings, quiet, progressLines, stats, files, saveRig, aop, json };
 }

@@ -8,7 +8,7 @@
 import { readdir, readFile, stat, mkdir, writeFile, rename, rm } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
-import { reconstruct } from '../web/core/pipeline.js';
+import { checkPhotoSet, reconstruct } from '../web/core/pipeline.js';
 import { summaryLine } from '../web/core/report.js';
 import { naturalSort, looksLikePhoto } from '../web/core/order.js';
 import { TomolimbError } from '../web/core/errors.js';
@@ -18,7 +18,7 @@ import { localRunner } from '../web/core/operations.js';
 import { rigText, savedRig } from '../web/core/rig.js';
 import type { PhotoInput, SettingKey } from '../web/core/types.js';
 import { nodeWorker } from './node-worker.js';
-import { COMPARE_USAGE, flagFor, parseArgs, parseCompare, UsageError, USAGE, type Parsed } from './args.js';
+import { CHECK_USAGE, COMPARE_USAGE, flagFor, parseArgs, parseCompare, UsageError, USAGE, type Parsed } from './args.js';
 import { loadWasm } from '../web/core/wasm.js';
 import { fromCore } from '../web/core/errors.js';
 import { readSettingFiles } from './setting-files.js';
@@ -135,7 +135,7 @@ export async function main(argv: string[]): Promise<number> {
   } catch (e) {
     if (e instanceof UsageError) {
       if (e.message === 'help') {
-        process.stdout.write(USAGE + '\n\n' + COMPARE_USAGE + '\n');
+        process.stdout.write(USAGE + '\n\n' + CHECK_USAGE + '\n\n' + COMPARE_USAGE + '\n');
         return 0;
       }
       process.stderr.write(`tomolimb: ${e.message} (tomolimb reconstruct --help lists the options)\n`);
@@ -158,6 +158,15 @@ export async function main(argv: string[]): Promise<number> {
     // The init message makes each worker load its core now, while the headers are read.
     pool = new WorkerPool(Math.max(1, Math.min(availableParallelism(), 4)), () => nodeWorker(workerUrl), { init: async () => ({ op: 'init' }) });
     pool.warm();
+    if (parsed.command === 'check') {
+      const flags = await checkPhotoSet(photos, settings, { photos: pool });
+      if (parsed.json) process.stdout.write(JSON.stringify(flags, null, 2) + '\n');
+      else {
+        for (const f of flags) process.stdout.write(`${f.photo}: ${t(f.key, f.values as Values, 'en')}\n`);
+        process.stdout.write(`tomolimb: photo check of ${photos.length} photos: ${flags.length ? `${flags.length} to look at` : 'nothing to retake'}\n`);
+      }
+      return 0;
+    }
     // On a terminal, one line updated in place; with --progress (for logs), a
     // line per stage. Otherwise stderr stays for warnings and errors.
     const tty = process.stderr.isTTY;

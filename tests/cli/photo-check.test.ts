@@ -110,6 +110,18 @@ describe('photo check on rendered photos', () => {
     expect(zoom.find((f) => f.key === 'photo_check.other_zoom')?.values).toMatchObject({ focal_mm: 40, set_focal_mm: 50 });
   });
 
+  it('tomolimb check says what to retake, and --json gives the flags', () => {
+    const dir = withPhotos(['--exposure-level', '0.25'], [4]);
+    const r = tomolimb(['check', dir]);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toContain('view_004.jpg: Retake photo 5: the model is too dark.');
+    expect(r.stdout).toMatch(/photo check of 36 photos: 1 to look at/);
+    const j = tomolimb(['check', dir, '--json', '--distance-mm', '750', '--camera-height-mm', '110']);
+    expect(j.status, j.stderr).toBe(0);
+    expect(JSON.parse(j.stdout).map((f: PhotoFlag) => f.key)).toEqual(['photo_check.too_dark']);
+    expect(tomolimb(['check', dir, '--out', 'x']).status).toBe(2);
+  });
+
   it('carries the flags into the command line report.json, and says them', async () => {
     const dir = withPhotos(['--blur', '3'], [12]);
     const out = tempDir('check-out');
