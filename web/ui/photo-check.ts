@@ -63,7 +63,8 @@ export class PhotoCheckView {
       // Headers in the workers (the page never reads the photos' bytes).
       const infos: PhotoInfo[] = await Promise.all(items.map((p) => photos.call('probe', { photo: p.file, name: p.name }, p.name)));
       if (abort.signal.aborted) return resolve(undefined);
-      const settings = (await this.deps.settings()) ?? {};
+      // The set-up as typed so far (a field not yet valid is left out of the plan).
+      const settings = (await this.deps.settings().catch(() => null)) ?? {};
       const threshold = settings.threshold ?? 'auto';
       const plan = await this.plan(infos[0], settings);
       if (infos.some((i) => i.width !== infos[0].width || i.height !== infos[0].height)) {
@@ -188,6 +189,8 @@ export class PhotoCheckView {
     const el = $('photo-check');
     el.dataset.state = this.state;
     el.hidden = this.state === 'idle';
+    // A screen reader hears the result, not every photo counted on the way.
+    el.setAttribute('aria-busy', String(this.state === 'running'));
     el.classList.toggle('has-flags', this.state === 'done' && this.flags.length > 0);
     el.textContent =
       this.state === 'running'
