@@ -16,6 +16,10 @@ import { BuildController, sayStatusAgain, setStatus, type Built } from './ui/bui
 import { loadSample } from './ui/sample.js';
 import { registerServiceWorker, setUpEdition } from './ui/offline.js';
 import { RigPicker } from './ui/rig-picker.js';
+import { PhotoCheckView } from './ui/photo-check.js';
+import { setUpGuide } from './ui/guide.js';
+import { setUpInstall } from './ui/install.js';
+import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
 import { $ } from './ui/dom.js';
 
@@ -41,9 +45,21 @@ const photos: PhotoListView = new PhotoListView({
   onTaken: async () => {
     form.hasPhotos = photos.list.length > 0;
     form.setExifFocal(await exifFocal());
-    // Start the workers and their cores now, while the user types.
+    // Start the workers and their cores now, while the user types, and
+    // check the photos in them.
     cores.photos.warm();
     cores.model.warm();
+    void check.run();
+  },
+  onReorder: () => void check.reorder(),
+});
+
+const check: PhotoCheckView = new PhotoCheckView({
+  cores,
+  photos,
+  settings: async () => {
+    const page = await cores.page;
+    return form.parse((settings) => page.check({ settings })).settings;
   },
 });
 
@@ -82,7 +98,7 @@ const inspector: Inspector = new Inspector({
   rebuild: () => void builder.build(),
 });
 
-const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs });
+const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
 results.onHeight = (h) => builder.setReference(h);
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
@@ -100,6 +116,8 @@ idle(() => {
 
 setUpEdition(edition);
 sayStatusAgain();
+setUpGuide();
+setUpInstall(edition);
 if (edition === 'hosted' && import.meta.env.PROD) registerServiceWorker();
 
 // Tests and curious users: the app's state, read-only.
@@ -117,7 +135,15 @@ Object.assign(globalThis, {
     get settings() {
       return builder.last?.settings ?? null;
     },
+    /** The last build took the photo check's decoded photos. */
+    get segmentedEarlier() {
+      return builder.last?.result.segmentedEarlier ?? false;
+    },
     crashWorker: () => cores.photos.crash(),
+    /** The page's words in another language (the language switch does this too). */
+    setLanguage: (lang: string) => {
+      if (isLanguage(lang)) setLanguage(lang);
+    },
     get busyWorkers() {
       return builder.busyWorkers;
     },

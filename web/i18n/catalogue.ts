@@ -3,6 +3,9 @@
 import { register } from './index.js';
 import common from './messages/common.js';
 import background from './messages/background.js';
+import photoCheck from './messages/photo-check.js';
+import guide from './messages/guide.js';
+import install from './messages/install.js';
 import page from './messages/page.js';
 import build from './messages/build.js';
 import form from './messages/form.js';
@@ -14,4 +17,4 @@ import rigs from './messages/rigs.js';
 import core from './messages/core.js';
 import errors from './messages/errors.js';
 
-for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors]) register(section);
+for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors, photoCheck, guide, install]) register(section);

@@ -17,6 +17,7 @@ import type { RigPicker } from './rig-picker.js';
 import { onLanguageChange, t } from '../i18n/index.js';
 import { length, onUnitChange, unit } from '../app/units.js';
 import { errorText } from '../app/core-text.js';
+import type { PhotoCheckView } from './photo-check.js';
 import { $ } from './dom.js';
 
 export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
@@ -62,6 +63,8 @@ export interface BuildParts {
   results: ResultsView;
   inspector: Inspector;
   rigs: RigPicker;
+  /** The photo check: its segmented photos for the build, the build's flags for it. */
+  check?: PhotoCheckView;
 }
 
 export class BuildController {
@@ -192,6 +195,7 @@ export class BuildController {
         keepGrey: false,
         marks: this.p.inspector.marks.toCore(),
         signal: abort.signal,
+        segmented: this.p.check?.forBuild,
         onProgress: (pr) => {
           // Nothing from a run that has ended (an error, a cancel) reaches the page.
           if (abort.signal.aborted || this.abort !== abort) return;
@@ -210,6 +214,7 @@ export class BuildController {
       this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.rigs.offerSave(result.report.rig);
+      this.p.check?.showBuilt(result.report.photo_check);
       const seconds = (performance.now() - t0) / 1000;
       setStatus('done', () => doneStatus(result.report, seconds));
       // The 3D view and inspector after the status, each in its own task.

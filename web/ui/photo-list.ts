@@ -5,6 +5,8 @@ import { PhotoList, angleText, countText, loadMessage, rejectedMessage, unsuppor
 import { onLanguageChange, t } from '../i18n/index.js';
 import { filesFromDrop, type Picked } from '../app/drop.js';
 import { $ } from './dom.js';
+import type { PhotoFlag } from '../core/types.js';
+import { flagText } from '../app/photo-check.js';
 
 export interface PhotoListDeps {
   /** A build is running: the list is frozen. */
@@ -13,6 +15,8 @@ export interface PhotoListDeps {
   onTaken(): Promise<void>;
   /** The user asked what the app saw in this photo. */
   onInspect(name: string): void;
+  /** The photos' order changed (sorted, reversed, moved, removed). */
+  onReorder?(): void;
 }
 
 const THUMB_WIDTH = 96;
@@ -23,6 +27,9 @@ export class PhotoListView {
   private photoErrors = new Map<string, () => string>();
   /** The error about the photo set, as the function that says it. */
   private setError: (() => string) | null = null;
+  /** The photo check's flags by photo name. */
+  private flags = new Map<string, PhotoFlag[]>();
+  private order = '';
   private thumbQueue: PhotoEntry[] = [];
   private thumbBusy = false;
   /** What the last load said, to say it again in another language. */
@@ -63,6 +70,7 @@ export class PhotoListView {
     $('clear-photos').addEventListener('click', () => {
       this.list.clear();
       this.thumbs.clear();
+      this.flags = new Map();
       $('photos-msg').textContent = '';
       this.loaded = null;
       this.render();
@@ -79,6 +87,9 @@ export class PhotoListView {
   async take(files: Picked[], source: PhotoSource) {
     if (this.deps.busy()) return;
     const r = this.list.set(files);
+    // A new set: its check starts afresh (not as a new order of the last one).
+    this.order = '';
+    this.flags = new Map();
     this.clearErrors();
     this.thumbs.clear();
     this.note(() => loadMessage(r, source));
@@ -95,6 +106,19 @@ export class PhotoListView {
     const text = this.setError?.() ?? '';
     el.textContent = text;
     el.hidden = !text;
+  }
+
+  /** The photo check's flags, shown under each photo. */
+  setFlags(flags: Map<string, PhotoFlag[]>) {
+    const same = (a: Map<string, PhotoFlag[]>, b: Map<string, PhotoFlag[]>) => JSON.stringify([...a]) === JSON.stringify([...b]);
+    if (same(flags, this.flags)) return;
+    this.flags = flags;
+    // The list is drawn again: keep the keyboard focus on the same control.
+    const active = document.activeElement as HTMLElement | null;
+    const li = active?.closest<HTMLLIElement>('#photo-list li');
+    const at = li ? [...li.querySelectorAll('button')].indexOf(active as HTMLButtonElement) : -1;
+    this.render();
+    if (li && at >= 0) $('photo-list').querySelectorAll<HTMLLIElement>(`li[data-id="${li.dataset.id}"]`)[0]?.querySelectorAll('button')[at]?.focus();
   }
 
   /** An error next to one photo. */
@@ -120,6 +144,12 @@ export class PhotoListView {
     $('photo-tools').hidden = n === 0;
     $('photo-count').textContent = countText(this.list);
     $('photo-list').replaceChildren(...this.list.items.map((p, i) => this.item(p, i, n)));
+    const order = this.list.items.map((p) => p.id).join(',');
+    if (order !== this.order) {
+      const taken = this.order === '';
+      this.order = order;
+      if (!taken && n) this.deps.onReorder?.();
+    }
   }
 
   private item(p: PhotoEntry, i: number, n: number): HTMLLIElement {
@@ -172,6 +202,18 @@ export class PhotoListView {
       }),
     );
     li.append(c, label, angle, tools);
+    const flags = this.flags.get(p.name) ?? [];
+    if (flags.length) {
+      li.classList.add('has-flag');
+      for (const f of flags) {
+        const e = document.createElement('p');
+        e.className = 'photo-flag';
+        e.dataset.testid = 'photo-flag';
+        e.dataset.flag = f.key;
+        e.textContent = flagText(f);
+        li.append(e);
+      }
+    }
     const err = this.photoErrors.get(p.name);
     if (err) {
       li.classList.add('has-error');

@@ -16,6 +16,7 @@ pub mod mesh;
 pub mod messages;
 pub mod method;
 pub mod overlay;
+pub mod photo_check;
 pub mod pipeline;
 pub mod prepare;
 pub mod radon;

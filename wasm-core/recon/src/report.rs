@@ -151,5 +151,9 @@ pub struct Report {
     /// The same warnings, index for index, as message keys with values, for
     /// the app to put in the user's language (recon's messages.rs).
     pub messages: Vec<Message>,
+    /// What the photo check found before the build, per flagged photo: its
+    /// file, place, message key (`photo_check.blurred`) and values. Empty
+    /// when every photo passed (or the check was not given).
+    pub photo_check: Vec<crate::photo_check::PhotoFlag>,
     pub timings_ms: BTreeMap<String, f64>,
 }

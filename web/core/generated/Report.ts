@@ -5,6 +5,7 @@ import type { CameraReport } from "./CameraReport.js";
 import type { Level } from "./Level.js";
 import type { MeshReport } from "./MeshReport.js";
 import type { Message } from "./Message.js";
+import type { PhotoFlag } from "./PhotoFlag.js";
 import type { Rig } from "./Rig.js";
 
 export type Report = { tomolimb: string, method: string, views: number, direction: string, direction_source: string, height_mm: number, volume_ml: number, 
@@ -44,7 +45,13 @@ warnings: Array<string>,
  * The same warnings, index for index, as message keys with values, for
  * the app to put in the user's language (recon's messages.rs).
  */
-messages: Array<Message>, timings_ms: { [key in string]: number }, levels: Array<Level>, 
+messages: Array<Message>, 
+/**
+ * What the photo check found before the build, per flagged photo: its
+ * file, place, message key (`photo_check.blurred`) and values. Empty
+ * when every photo passed (or the check was not given).
+ */
+photo_check: Array<PhotoFlag>, timings_ms: { [key in string]: number }, levels: Array<Level>, 
 /**
  * Which end is distal: "top" (the model stood on its proximal cut) or
  * "bottom"; "given", or "from the shape" (the narrower end).
