@@ -44,7 +44,7 @@ describe('photo check words', () => {
     expect(flagText(ALL[0])).toBe('Retake photo 1: it is blurred (its outline is 7.3 px soft, the others 3.2 px). Hold the camera still, use the timer, and let it focus on the model.');
     setLanguage('fr');
     expect(flagText(ALL[0])).toMatch(/^Refaites la photo 1 : elle est floue \(son contour est flou sur 7,3 px/);
-    expect(flagText(ALL[10])).toContain('4\u202f000 × 3\u202f000');
+    expect(flagText(ALL[10])).toContain('4000 × 3000'); // grouped from five digits only, as the app writes 1830 ml
   });
 
   it('groups the flags by photo, in order, and counts them', () => {
