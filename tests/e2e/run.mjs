@@ -952,6 +952,49 @@ await test('on a grey wall the learned background is shown, and a background mar
   }
 });
 
+await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, in French, the one-file edition)', async () => {
+  // axe-core from node_modules, evaluated in the page (the app's CSP allows no
+  // inline script, and nothing is fetched).
+  const axeSource = readFileSync(join(root, 'node_modules/axe-core/axe.min.js'), 'utf8');
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  const found = [];
+  const scan = async (screen) => {
+    await p.evaluate(axeSource);
+    const r = await p.evaluate(async () => await window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'] }));
+    for (const v of r.violations) if (v.impact === 'serious' || v.impact === 'critical') found.push(`${screen}: ${v.id} (${v.impact}) on ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`);
+    return r.violations.length;
+  };
+  try {
+    await p.goto(url);
+    await scan('start');
+    await p.click('[data-testid=guide-open]');
+    await scan('the photo guide');
+    await p.keyboard.press('Escape');
+    await p.setInputFiles('[data-testid=photos]', photoFiles);
+    await fillCalibration(p);
+    await p.waitForSelector('[data-testid=photo-check]:not([hidden])', { timeout: 60_000 }).catch(() => {});
+    await scan('photos dropped');
+    const b = await buildAndWait(p);
+    check(b.state === 'done', `the build: ${b.text}`);
+    await p.waitForFunction(() => document.getElementById('slice-canvas').width > 1, null, { timeout: 10_000 });
+    await scan('built');
+    await p.selectOption('[data-testid=language]', 'fr');
+    await p.selectOption('[data-testid=units]', 'cm');
+    await scan('built, in French and centimetres');
+    const single = await ctx.newPage();
+    await single.goto(pathToFileURL(join(dist, 'tomolimb.html')).href);
+    await single.evaluate(axeSource);
+    const r = await single.evaluate(async () => await window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa', 'best-practice'] }));
+    for (const v of r.violations) if (v.impact === 'serious' || v.impact === 'critical') found.push(`one-file edition: ${v.id} (${v.impact})`);
+  } finally {
+    await ctx.close();
+  }
+  check(found.length === 0, `axe-core: ${found.join('; ')}`);
+});
+
 await test('no request went to any other origin', async () => {
   check(foreign.length === 0, `${foreign.length} requests to other origins: ${foreign.slice(0, 5).join(', ')}`);
 });
