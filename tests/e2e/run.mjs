@@ -935,7 +935,7 @@ await test('on a grey wall the learned background is shown, and a background mar
     check((await p.locator('#marks-list li').count()) === 1, 'the mark is listed');
     check(/every photo/.test(await p.textContent('#marks-list')), 'a background mark counts in every photo');
     await p.click('[data-testid=marks-rebuild]');
-    await p.waitForSelector('[data-testid=status][data-state=running]', { timeout: 10_000 }).catch(() => {});
+    await p.waitForSelector('[data-testid=status][data-state=running]', { timeout: 10_000 });
     await p.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout: 240_000 });
     const after = JSON.parse((await download(p, 'download-report')).toString('utf8'));
     console.log(`       height ${before.height_mm.toFixed(1)} mm (truth ${t.height_mm.toFixed(1)}), ${after.height_mm.toFixed(1)} mm with a background mark over the top`);
@@ -975,7 +975,7 @@ await test('accessibility: axe-core finds no serious or critical violation on an
     await p.keyboard.press('Escape');
     await p.setInputFiles('[data-testid=photos]', photoFiles);
     await fillCalibration(p);
-    await p.waitForSelector('[data-testid=photo-check]:not([hidden])', { timeout: 60_000 }).catch(() => {});
+    await p.waitForSelector('[data-testid=photo-check]:not([hidden])', { timeout: 60_000 });
     await scan('photos dropped');
     const b = await buildAndWait(p);
     check(b.state === 'done', `the build: ${b.text}`);
