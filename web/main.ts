@@ -41,6 +41,8 @@ const photos: PhotoListView = new PhotoListView({
     if (k < 0) return;
     inspector.select(k);
     $('inspector').scrollIntoView({ block: 'start', behavior: 'smooth' });
+    // The keyboard follows: the photo picker, then Tab to the photo itself.
+    $('photo-index').focus({ preventScroll: true });
   },
   onTaken: async () => {
     form.hasPhotos = photos.list.length > 0;
@@ -143,6 +145,14 @@ Object.assign(globalThis, {
     /** The page's words in another language (the language switch does this too). */
     setLanguage: (lang: string) => {
       if (isLanguage(lang)) setLanguage(lang);
+    },
+    /** The 3D view's camera: position, the point it turns about, and the distance between them (mm). */
+    get camera() {
+      return results.camera;
+    },
+    /** What the app saw: the photo shown (0-based), the keyboard cursor on it, the marks. */
+    get inspector() {
+      return { photo: inspector.shown, cursor: inspector.cursorAt, marks: inspector.marks.toCore() };
     },
     get busyWorkers() {
       return builder.busyWorkers;

@@ -883,18 +883,24 @@ await test('the library in the browser: iradonStack spread over two module Worke
   }
 });
 
-await test('on a grey wall the learned background is shown, and a background mark over the model’s top cuts it in every photo', async () => {
-  // A small rendered set on a grey wall with a white turntable: a cylinder
-  // off the axis, so that it moves across the photos as the table turns.
-  const render = join(root, 'wasm-core/target/release/tomolimb-render');
-  check(existsSync(render), `${render} is missing (npm test builds it)`);
+/**
+ * A small rendered set on a grey wall with a white turntable (36 photos,
+ * 800 x 600): a cylinder off the axis, so that it moves across the photos as
+ * the table turns. The background is learned from it, so marks work on it.
+ */
+function renderGreyWall() {
+  check(existsSync(renderBin), `${renderBin} is missing (npm test builds it)`);
   const dir = mkdtempSync(join(tmpdir(), 'tomolimb-wall-'));
-  const r = spawnSync(render, ['--shape', 'cylinder:r=40,h=200,x=30', '--views', '36', '--distance-mm', '750', '--focal-35mm', '28', '--width', '800', '--height', '600',
+  const r = spawnSync(renderBin, ['--shape', 'cylinder:r=40,h=200,x=30', '--views', '36', '--distance-mm', '750', '--focal-35mm', '28', '--width', '800', '--height', '600',
     '--camera-height-mm', '130', '--pitch-deg', '3', '--light', 'room', '--background', '150,150,148', '--disc-radius-mm', '160', '--disc-colour', 'white',
     '--colour', 'plaster', '--noise', '2', '--blur', '0.5', '--quality', '90', '--levels-mm', '40,80,120,160', '--out', dir], { encoding: 'utf8' });
   check(r.status === 0, `the renderer failed: ${r.stderr}`);
-  const t = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8'));
-  const files = readdirSync(dir).filter((f) => f.endsWith('.jpg')).sort().map((f) => join(dir, f));
+  const truth = JSON.parse(readFileSync(join(dir, 'truth.json'), 'utf8'));
+  return { dir, truth, files: readdirSync(dir).filter((f) => f.endsWith('.jpg')).sort().map((f) => join(dir, f)) };
+}
+
+await test('on a grey wall the learned background is shown, and a background mark over the model’s top cuts it in every photo', async () => {
+  const { dir, truth: t, files } = renderGreyWall();
   const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
   watch(ctx);
   const p = await ctx.newPage();
@@ -946,6 +952,172 @@ await test('on a grey wall the learned background is shown, and a background mar
     await buildAndWait(p, 240_000);
     const again = JSON.parse((await download(p, 'download-report')).toString('utf8'));
     check(Math.abs(again.height_mm - before.height_mm) < 0.01, `without the mark the height is back: ${again.height_mm} vs ${before.height_mm}`);
+  } finally {
+    await ctx.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+// ---- keyboard only (issue 12, item 5) -----------------------------------------------
+/** What has the focus, for messages. */
+const focusedName = (p) => p.evaluate(() => {
+  const a = document.activeElement;
+  return !a || a === document.body ? 'nothing' : `${a.tagName.toLowerCase()}${a.id ? `#${a.id}` : ''}${a.dataset.testid ? `[data-testid=${a.dataset.testid}]` : ''} "${(a.textContent ?? '').trim().slice(0, 30)}"`;
+});
+/** Whether the focus is on `selector`. */
+const focusOn = (p, selector) => p.evaluate((s) => document.activeElement?.matches(s) ?? false, selector);
+/**
+ * Tab (Shift+Tab with `back`) until the focus is on `selector`, at most `max`
+ * presses: an element the keyboard cannot reach fails the test here.
+ */
+async function tabTo(p, selector, { back = false, max = 30 } = {}) {
+  for (let i = 0; i <= max; i++) {
+    if (i > 0 || !(await focusOn(p, selector))) await p.keyboard.press(back ? 'Shift+Tab' : 'Tab');
+    if (await focusOn(p, selector)) return i + 1;
+  }
+  throw new Error(`${selector} is not reached by ${back ? 'Shift+Tab' : 'Tab'} in ${max + 1} presses (the focus is on ${await focusedName(p)})`);
+}
+/** Type into the focused field, replacing what it holds. */
+async function typeHere(p, text) {
+  await p.keyboard.press('Control+A');
+  await p.keyboard.press('Delete');
+  await p.keyboard.type(text);
+}
+
+await test('keyboard only: photos chosen, set-up typed, built, the 3D view turned and zoomed, the reference level set, the inspector and its marks, the STL saved; no mouse', async () => {
+  // No .click(), no mouse, no page.fill or focus() on the app's controls:
+  // only keys, and the focus checked at each step.
+  const { dir, truth: t, files } = renderGreyWall();
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  try {
+    await p.goto(url);
+    // The photos: Tab to the input behind "Choose photos…", Space opens the file chooser.
+    await tabTo(p, '[data-testid=photos]', { max: 8 });
+    check(await p.evaluate(() => getComputedStyle(document.querySelector('label[for=photos-input]')).outlineStyle !== 'none'), '"Choose photos…" shows the focus');
+    const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Space')]);
+    check(chooser.isMultiple(), 'the chooser takes several photos');
+    await chooser.setFiles(files);
+    await p.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, files.length);
+    // Past the list (four buttons a photo) to the set-up, and its fields in order.
+    await tabTo(p, '#skip-photos', { max: 8 });
+    check(await p.evaluate(() => document.getElementById('skip-photos').checkVisibility() && document.getElementById('skip-photos').getBoundingClientRect().width > 20), 'the skip link shows while it has the focus');
+    await p.keyboard.press('Enter');
+    check(await focusOn(p, '#h-cal'), `after the skip link the set-up's heading has the focus, not ${await focusedName(p)}`);
+    await p.keyboard.press('Tab');
+    check(await focusOn(p, '[data-testid=rig-select]'), `then the saved set-up, not ${await focusedName(p)}`);
+    for (const [sel, value] of [['[data-testid=distance-mm]', '750'], ['[data-testid=camera-height-mm]', String(Math.round(t.calibration.camera_height_mm))], ['[data-testid=focal-px]', String(t.calibration.focal_px)], ['[data-testid=levels-mm]', '40,80,120,160']]) {
+      await tabTo(p, sel, { max: 8 });
+      await typeHere(p, value);
+      check((await p.evaluate(() => document.activeElement.value)) === value, `${sel} reads ${await p.evaluate(() => document.activeElement.value)}, typed ${value}`);
+    }
+    // Build with Space; the focus goes to Cancel while it runs and comes back.
+    await tabTo(p, '[data-testid=reconstruct]', { max: 10 });
+    await p.keyboard.press('Space');
+    await p.waitForSelector('[data-testid=status][data-state=running]', { timeout: 10_000 });
+    check(await focusOn(p, '#cancel'), `while building, Cancel has the focus, not ${await focusedName(p)}`);
+    await p.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout: 240_000 });
+    check((await p.getAttribute('[data-testid=status]', 'data-state')) === 'done', `the build: ${await p.textContent('[data-testid=status]')}`);
+    check(await focusOn(p, '[data-testid=reconstruct]'), `after the build the focus is back on Build, not ${await focusedName(p)}`);
+    const built = await p.evaluate(() => window.tomolimb.report);
+    // The 3D view: the next stop after Build. Arrows turn it, + and - zoom.
+    await p.waitForSelector('#viewer canvas', { timeout: 10_000 });
+    await tabTo(p, '#viewer', { max: 3 });
+    const cam0 = await p.evaluate(() => window.tomolimb.camera);
+    check(cam0, 'the 3D view has a camera');
+    for (const k of ['ArrowLeft', 'ArrowLeft', 'ArrowUp']) await p.keyboard.press(k);
+    const cam1 = await p.evaluate(() => window.tomolimb.camera);
+    const moved = Math.hypot(...cam1.position.map((v, i) => v - cam0.position[i]));
+    check(moved > cam0.distance * 0.2 && Math.abs(cam1.distance - cam0.distance) < 1e-6 * cam0.distance, `the arrows turn the view: moved ${moved.toFixed(1)} mm, distance ${cam0.distance.toFixed(1)} -> ${cam1.distance.toFixed(1)} mm`);
+    check(JSON.stringify(cam1.target) === JSON.stringify(cam0.target), 'turning keeps the point it turns about');
+    await p.keyboard.press('+');
+    await p.keyboard.press('+');
+    const cam2 = await p.evaluate(() => window.tomolimb.camera);
+    check(Math.abs(cam2.distance / cam1.distance - 0.85 ** 2) < 1e-6, `+ zooms in: ${cam1.distance.toFixed(1)} -> ${cam2.distance.toFixed(1)} mm`);
+    await p.keyboard.press('-');
+    const cam3 = await p.evaluate(() => window.tomolimb.camera);
+    check(Math.abs(cam3.distance / cam2.distance - 1 / 0.85) < 1e-6, `- zooms out: ${cam2.distance.toFixed(1)} -> ${cam3.distance.toFixed(1)} mm`);
+    // The reference level: back to its field, typed, Enter measures the same model again.
+    await tabTo(p, '[data-testid=reference-mm]', { back: true, max: 12 });
+    await typeHere(p, '150');
+    await p.keyboard.press('Enter');
+    await p.waitForFunction(() => window.tomolimb.report?.reference_mm === 150, null, { timeout: 20_000 });
+    check(/measured again/i.test(await p.textContent('[data-testid=status]')), `the status says it measured again: ${await p.textContent('[data-testid=status]')}`);
+    const ref = await p.evaluate(() => window.tomolimb.report);
+    check(ref.volume_ml === built.volume_ml && ref.levels.some((l) => typeof l.below_reference_mm === 'number'), 'the same model, measured from the reference');
+    // The inspector from the photo list: the last photo's name opens it, its photo picker has the focus.
+    await tabTo(p, '#photo-list li:last-child .pname', { back: true, max: 16 });
+    await p.keyboard.press('Enter');
+    check(await focusOn(p, '#photo-index'), `the photo's name leads to the inspector's photo picker, not ${await focusedName(p)}`);
+    check((await p.evaluate(() => window.tomolimb.inspector.photo)) === files.length - 1, 'the inspector shows the photo asked for');
+    await tabTo(p, '#photo-next', { max: 2 });
+    await p.keyboard.press('Enter');
+    await p.keyboard.press('Space');
+    check((await p.evaluate(() => window.tomolimb.inspector.photo)) === 1, `Next photo twice from the last: photo ${await p.evaluate(() => window.tomolimb.inspector.photo)}`);
+    // The photo itself: a cross moved by the arrows, marks by Enter and Shift+Enter, Delete removes the nearest.
+    const whites = () => p.evaluate(() => {
+      const c = document.getElementById('photo-canvas');
+      const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] === 255 && d[i + 1] === 255 && d[i + 2] === 255) n++;
+      return n;
+    });
+    const unfocused = await whites();
+    await tabTo(p, '#photo-canvas', { max: 2 });
+    check((await whites()) > unfocused + 20, 'the cross shows while the photo has the focus');
+    const said = () => p.textContent('[data-testid=photo-cursor]');
+    const c0 = await p.evaluate(() => window.tomolimb.inspector.cursor);
+    check(/^Cross at \d+, \d+, (inside|outside) the outline$/.test(await said()), `the cross is said where it is: ${await said()}`);
+    await p.keyboard.press('ArrowRight');
+    const c1 = await p.evaluate(() => window.tomolimb.inspector.cursor);
+    await p.keyboard.press('Shift+ArrowDown');
+    const c2 = await p.evaluate(() => window.tomolimb.inspector.cursor);
+    const step = c1.x - c0.x;
+    check(step >= 1 && c1.y === c0.y && c2.x === c1.x && c2.y - c1.y === 10 * step, `arrow and Shift+arrow move the cross: ${JSON.stringify([c0, c1, c2])}`);
+    check((await said()).startsWith(`Cross at ${Math.round(c2.x)}, ${Math.round(c2.y)}, `), `the live region follows the cross: ${await said()}`);
+    // To the top left corner of the part shown (a margin round the model): outside the outline.
+    for (let i = 0; i < 30; i++) await p.keyboard.press('Shift+ArrowUp');
+    for (let i = 0; i < 30; i++) await p.keyboard.press('Shift+ArrowLeft');
+    const c3 = await p.evaluate(() => window.tomolimb.inspector.cursor);
+    check(c3.x < c2.x && c3.y < c2.y && (await said()) === `Cross at ${Math.round(c3.x)}, ${Math.round(c3.y)}, outside the outline`, `in the corner, outside the outline: ${await said()}`);
+    await p.keyboard.press('Enter');
+    check((await said()) === `Background marked at ${Math.round(c3.x)}, ${Math.round(c3.y)} (every photo)`, `Enter marks the background: ${await said()}`);
+    await p.keyboard.press('Shift+Enter');
+    check(/^The model marked at \d+, \d+ \(this photo\)$/.test(await said()), `Shift+Enter marks the model: ${await said()}`);
+    let marks = await p.evaluate(() => window.tomolimb.inspector.marks);
+    check(marks.length === 2 && !marks[0].model && marks[1].model && marks[1].view === 1 && marks[0].x === c3.x && marks[0].y === c3.y, `the marks: ${JSON.stringify(marks)}`);
+    check((await p.locator('#marks-list li').count()) === 2, 'both marks are listed');
+    if (shots) await p.locator('.insp-grid').screenshot({ path: join(shots, 'keyboard-marks.png') });
+    await p.keyboard.press('Delete');
+    check(/^The model mark at \d+, \d+ removed$/.test(await said()), `Delete removes the nearest (the later of two at one place): ${await said()}`);
+    marks = await p.evaluate(() => window.tomolimb.inspector.marks);
+    check(marks.length === 1 && !marks[0].model, `one background mark left: ${JSON.stringify(marks)}`);
+    // Page Down: the next photo; the background mark is drawn there too.
+    await p.keyboard.press('PageDown');
+    check((await p.evaluate(() => window.tomolimb.inspector.photo)) === 2 && /^Photo 3 of 36: /.test(await said()), `Page Down shows the next photo: ${await said()}`);
+    // In French, the live region speaks French.
+    await p.evaluate(() => window.tomolimb.setLanguage('fr'));
+    await p.keyboard.press('ArrowLeft');
+    check(/^Croix en \d+, \d+, hors du contour$/.test(await said()), `in French: ${await said()}`);
+    await p.evaluate(() => window.tomolimb.setLanguage('en'));
+    // The rebuild with the marks is reachable and on; the mark then goes with Delete.
+    await tabTo(p, '[data-testid=marks-rebuild]', { max: 12 });
+    check(!(await p.isDisabled('[data-testid=marks-rebuild]')), '"Build again with these marks" is on');
+    await tabTo(p, '#photo-canvas', { back: true, max: 12 });
+    await p.keyboard.press('Delete');
+    await p.keyboard.press('Delete');
+    check((await said()) === 'No mark on this photo to remove' && (await p.evaluate(() => window.tomolimb.inspector.marks.length)) === 0, `no marks left: ${await said()}`);
+    // The STL, by Enter on its button.
+    await tabTo(p, '[data-testid=download-stl]', { back: true, max: 30 });
+    const [d] = await Promise.all([p.waitForEvent('download'), p.keyboard.press('Enter')]);
+    check(d.suggestedFilename() === 'model.stl', `saved as ${d.suggestedFilename()}`);
+    const stl = readFileSync(await d.path());
+    const m = core.readStl(new Uint8Array(stl), 'model.stl');
+    check(m.closed && Math.abs(rel(m.volumeMl, built.volume_ml)) < 0.001, `the STL saved by keyboard: closed ${m.closed}, ${m.volumeMl} ml for ${built.volume_ml} ml`);
+    m.free();
+    if (shots) await p.screenshot({ path: join(shots, 'keyboard-walk.png'), fullPage: true });
   } finally {
     await ctx.close();
     rmSync(dir, { recursive: true, force: true });

@@ -22,4 +22,18 @@ describe('marks on the photos', () => {
     m.clear();
     expect(m.on(5)).toEqual([]);
   });
+  it('find the mark nearest the keyboard cursor among those drawn on the photo', () => {
+    const m = new Marks();
+    expect(m.nearest(0, 10, 10)).toBe(-1);
+    m.add('background', 0, 100, 100, 'medium', 1000);
+    m.add('model', 2, 12, 12, 'medium', 1000);
+    m.add('model', 1, 50, 50, 'medium', 1000);
+    // The model mark of photo 2 is not on photo 1: the background mark and photo 1's own are.
+    expect(m.nearest(1, 10, 10)).toBe(2);
+    expect(m.nearest(2, 10, 10)).toBe(1);
+    expect(m.nearest(0, 90, 90)).toBe(0);
+    // Two at the same place: the later goes first.
+    m.add('background', 0, 100, 100, 'small', 1000);
+    expect(m.nearest(0, 100, 100)).toBe(3);
+  });
 });

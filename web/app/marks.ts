@@ -43,6 +43,25 @@ export class Marks {
     return this.list.filter((m) => !m.model || m.view === view);
   }
 
+  /**
+   * The index (in `all`) of the mark drawn on photo `view` nearest to working
+   * pixel (x, y), or -1 when none is drawn there: the one Delete removes at
+   * the keyboard cursor. Of two equally near, the later.
+   */
+  nearest(view: number, x: number, y: number): number {
+    let best = -1;
+    let bestD = Infinity;
+    this.list.forEach((m, i) => {
+      if (m.model && m.view !== view) return;
+      const d = Math.hypot(m.x - x, m.y - y);
+      if (d <= bestD) {
+        best = i;
+        bestD = d;
+      }
+    });
+    return best;
+  }
+
   /** For the core (copies: the build may outlive later edits). */
   toCore(): SegmentMark[] {
     return this.list.map((m) => ({ ...m }));

@@ -128,8 +128,13 @@ export class BuildController {
   }
 
   private setBusy(busy: boolean) {
-    $<HTMLButtonElement>('build').disabled = busy;
-    $('cancel').hidden = !busy;
+    const build = $<HTMLButtonElement>('build'), cancel = $<HTMLButtonElement>('cancel');
+    // The keyboard's place follows the button: from Build (disabled while it
+    // runs) to Cancel, and back when the run ends, rather than lost to the page.
+    const follow = document.activeElement === (busy ? build : cancel);
+    build.disabled = busy;
+    cancel.hidden = !busy;
+    if (follow) (busy ? cancel : build).focus();
     $<HTMLButtonElement>('load-sample').disabled = busy;
     this.p.photos.setBusy(busy);
   }

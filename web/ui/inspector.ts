@@ -6,7 +6,7 @@
 import type { Overlays, Prepared, Report, Settings, SilhouetteMeta, SliceGrid } from '../core/types.js';
 import { showCameraCheck } from './camera-view.js';
 import { BackgroundView } from './background-view.js';
-import { Marks, type MarkKind, type MarkSize } from '../app/marks.js';
+import { MARK_SIZES, Marks, type MarkKind, type MarkSize } from '../app/marks.js';
 import { errorText } from '../app/core-text.js';
 import { TomolimbError } from '../core/errors.js';
 import { num, onLanguageChange, t as tr } from '../i18n/index.js';
@@ -73,6 +73,12 @@ export class Inspector {
   private greyToken = 0;
   /** The part of the working images around the model (all views), with a margin. */
   private crop = { x: 0, y: 0, w: 1, h: 1 };
+  /**
+   * The keyboard cursor on the photo, in working pixels: the arrow keys move
+   * it, Enter marks there. It stays put from photo to photo (the background
+   * does not turn).
+   */
+  private cursor: { x: number; y: number } | null = null;
 
   constructor(private deps: InspectorDeps) {
     $('photo-prev').addEventListener('click', () => this.select(this.index - 1));
@@ -85,8 +91,17 @@ export class Inspector {
     });
     $('slice').addEventListener('input', () => this.drawSlice());
     $('use-threshold').addEventListener('click', () => deps.useThreshold(Number($<HTMLInputElement>('live-threshold').value)));
-    $('photo-canvas').addEventListener('click', (e) => this.mark(e));
+    const canvas = $('photo-canvas');
+    canvas.addEventListener('click', (e) => this.mark(e));
+    canvas.addEventListener('keydown', (e) => this.key(e));
+    // The cross shows while the photo has the keyboard's focus.
+    canvas.addEventListener('focus', () => {
+      this.sayCursor();
+      this.drawPhoto();
+    });
+    canvas.addEventListener('blur', () => this.drawPhoto());
     $('marks-rebuild').addEventListener('click', () => deps.rebuild());
+    $('mark-size').addEventListener('change', () => this.drawPhoto());
     $('marks-clear').addEventListener('click', () => {
       this.marks.clear();
       this.renderMarks();
@@ -117,7 +132,7 @@ export class Inspector {
     return v === 'background' || v === 'model' ? v : null;
   }
 
-  /** A click on the photo, in the mode chosen: a mark at that working pixel. */
+  /** A click on the photo, in the mode chosen: a mark at that working pixel (and the keyboard cursor there). */
   private mark(e: MouseEvent) {
     const kind = this.markMode();
     const p = this.prepared[this.index];
@@ -127,10 +142,96 @@ export class Inspector {
     if (box.width <= 0 || box.height <= 0) return;
     const x = this.crop.x + ((e.clientX - box.left) * c.width) / box.width;
     const y = this.crop.y + ((e.clientY - box.top) * c.height) / box.height;
+    this.cursor = { x, y };
+    this.addMark(kind, x, y);
+  }
+
+  private addMark(kind: MarkKind, x: number, y: number) {
+    const p = this.prepared[this.index];
     const size = $<HTMLSelectElement>('mark-size').value as MarkSize;
     this.marks.add(kind, this.index, x, y, size, p.silhouette.width);
     this.renderMarks();
     this.drawPhoto();
+  }
+
+  /** The cursor at the middle of the part shown, unless it is already on it. */
+  private placeCursor() {
+    const c = this.crop, k = this.cursor;
+    if (!k || k.x < c.x || k.y < c.y || k.x >= c.x + c.w || k.y >= c.y + c.h) this.cursor = { x: Math.round(c.x + c.w / 2), y: Math.round(c.y + c.h / 2) };
+  }
+
+  /** Whether working pixel (x, y) of the photo shown is inside the outline the build used. */
+  private inside(x: number, y: number): boolean {
+    const p = this.prepared[this.index];
+    if (!p) return false;
+    const s = p.silhouette;
+    const u = Math.floor(x) - s.x0, v = Math.floor(y) - s.y0;
+    return u >= 0 && v >= 0 && u < s.w && v < s.h && !!p.mask[v * s.w + u];
+  }
+
+  /** The live region under the photo: what the keyboard did there. */
+  private say(text: string) {
+    $('photo-cursor').textContent = text;
+  }
+
+  private sayCursor() {
+    this.placeCursor();
+    const k = this.cursor!;
+    this.say(tr(this.inside(k.x, k.y) ? 'marks.cursor.inside' : 'marks.cursor.outside', { x: Math.round(k.x), y: Math.round(k.y) }));
+  }
+
+  /**
+   * The photo by keyboard: the arrows move the cross (Shift: ten times as
+   * far), Enter marks the background there, Shift+Enter the model, Delete
+   * (or Backspace) removes the mark nearest the cross, Page Up and Page Down
+   * show the previous and next photo.
+   */
+  private key(e: KeyboardEvent) {
+    if (!this.prepared.length || e.altKey || e.ctrlKey || e.metaKey) return;
+    this.placeCursor();
+    const k = this.cursor!;
+    const c = this.crop;
+    const step = Math.max(1, Math.round(c.w / 100)) * (e.shiftKey ? 10 : 1);
+    const move: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+    if (e.key in move) {
+      const [dx, dy] = move[e.key];
+      k.x = Math.min(c.x + c.w - 1, Math.max(c.x, k.x + dx * step));
+      k.y = Math.min(c.y + c.h - 1, Math.max(c.y, k.y + dy * step));
+      this.sayCursor();
+      this.drawPhoto();
+    } else if (e.key === 'Enter') {
+      if (!this.learned) this.say(tr('marks.dark'));
+      else {
+        const kind: MarkKind = e.shiftKey ? 'model' : 'background';
+        this.addMark(kind, k.x, k.y);
+        this.say(tr(kind === 'model' ? 'marks.added.model' : 'marks.added.background', { x: Math.round(k.x), y: Math.round(k.y) }));
+      }
+    } else if (e.key === 'Delete' || e.key === 'Backspace') {
+      const i = this.marks.nearest(this.index, k.x, k.y);
+      if (i < 0) this.say(tr('marks.none_to_remove'));
+      else {
+        const m = this.marks.all[i];
+        const values = { x: Math.round(m.x), y: Math.round(m.y) };
+        this.marks.remove(i);
+        this.renderMarks();
+        this.drawPhoto();
+        this.say(tr(m.model ? 'marks.removed.model' : 'marks.removed.background', values));
+      }
+    } else if (e.key === 'PageUp' || e.key === 'PageDown') {
+      this.select(this.index + (e.key === 'PageUp' ? -1 : 1));
+      this.say(tr('marks.photo', { n: this.index + 1, count: this.prepared.length, name: this.names[this.index] ?? '' }));
+    } else return;
+    e.preventDefault();
+  }
+
+  /** Test hook: the keyboard cursor on the photo, in working pixels. */
+  get cursorAt(): { x: number; y: number } | null {
+    return this.cursor ? { ...this.cursor } : null;
+  }
+
+  /** Test hook: the photo shown (0-based). */
+  get shown(): number {
+    return this.index;
   }
 
   /** The marks' texts and list, in the page's language. */
@@ -147,6 +248,7 @@ export class Inspector {
     set('mark-size-large', 'marks.large');
     set('marks-rebuild', 'marks.rebuild');
     set('marks-clear', 'marks.clear');
+    set('marks-keys', 'marks.keys');
     set('marks-help', this.learned || !this.prepared.length ? 'marks.help' : 'marks.dark');
     for (const r of document.querySelectorAll<HTMLInputElement>('input[name=mark-mode]')) r.disabled = !this.learned && r.value !== '';
     const list = $('marks-list');
@@ -211,6 +313,8 @@ export class Inspector {
       y1 = Math.min(H, y1 + m);
       this.crop = x1 > x0 && y1 > y0 ? { x: x0, y: y0, w: x1 - x0, h: y1 - y0 } : { x: 0, y: 0, w: W, h: H };
     }
+    this.placeCursor();
+    this.say('');
     $('inspector-empty').hidden = true;
     $('inspector-body').hidden = false;
     const sel = $<HTMLSelectElement>('photo-index');
@@ -367,6 +471,26 @@ export class Inspector {
       ctx.stroke();
     }
     ctx.setLineDash([]);
+    // The keyboard cursor, while the photo has the focus: a cross, black
+    // under white so it shows on any photo, and the circle a mark there takes.
+    if (this.cursor && document.activeElement === c) {
+      const { x, y } = this.cursor;
+      const arm = 12 * r;
+      const radius = Math.max(2, MARK_SIZES[$<HTMLSelectElement>('mark-size').value as MarkSize] * width);
+      for (const [colour, w] of [['rgb(0,0,0)', 4 * r], ['rgb(255,255,255)', 2 * r]] as const) {
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = w;
+        ctx.beginPath();
+        ctx.moveTo(x - arm, y);
+        ctx.lineTo(x + arm, y);
+        ctx.moveTo(x, y - arm);
+        ctx.lineTo(x, y + arm);
+        ctx.moveTo(x + radius, y);
+        ctx.arc(x, y, radius, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+      ctx.lineWidth = r * 1.5;
+    }
     const row = Number($<HTMLInputElement>('sino-row').value);
     ctx.strokeStyle = 'rgba(255,60,160,0.9)';
     ctx.beginPath();

@@ -65,6 +65,11 @@ export class PhotoListView {
       const dt = (e as DragEvent).dataTransfer;
       if (dt) void this.take(await filesFromDrop(dt), 'drop');
     });
+    // Past the list to the set-up: its heading takes the focus, so the next Tab is the set-up's first field.
+    $('skip-photos').addEventListener('click', (e) => {
+      e.preventDefault();
+      $('h-cal').focus();
+    });
     $('sort-name').addEventListener('click', () => (this.list.sortByName(), this.render()));
     $('reverse').addEventListener('click', () => (this.list.reverse(), this.render()));
     $('clear-photos').addEventListener('click', () => {

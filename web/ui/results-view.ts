@@ -75,6 +75,11 @@ export class ResultsView {
     $('print-views').replaceChildren(...pics.map((src, i) => Object.assign(document.createElement('img'), { src, alt: alts[i] ?? '' })));
   }
 
+  /** The 3D view's camera (test hook), or null without a view. */
+  get camera() {
+    return this.view?.cameraState() ?? null;
+  }
+
   get hasView() {
     return !!this.view;
   }

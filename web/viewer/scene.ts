@@ -231,7 +231,15 @@ export class ModelView {
     } else this.hover(level);
   }
 
+  /** Where the camera is and what it looks at, in mm (a test hook: the keys move it). */
+  cameraState(): { position: number[]; target: number[]; distance: number } {
+    return { position: this.camera.position.toArray(), target: this.controls.target.toArray(), distance: this.camera.position.distanceTo(this.controls.target) };
+  }
+
+  /** The keyboard: arrows turn the model (left-right about the axis, up-down over it), + and - zoom. */
   private key(e: KeyboardEvent) {
+    // Ctrl with + or - is the browser's own zoom.
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
     const t = this.controls.target;
     const off = this.camera.position.clone().sub(t);
     const sph = new THREE.Spherical().setFromVector3(off);
