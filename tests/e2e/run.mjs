@@ -973,7 +973,16 @@ const focusOn = (p, selector) => p.evaluate((s) => document.activeElement?.match
 async function tabTo(p, selector, { back = false, max = 30 } = {}) {
   for (let i = 0; i <= max; i++) {
     if (i > 0 || !(await focusOn(p, selector))) await p.keyboard.press(back ? 'Shift+Tab' : 'Tab');
-    if (await focusOn(p, selector)) return i + 1;
+    if (await focusOn(p, selector)) {
+      // Where the focus is must show (a visually hidden file input shows it on its label).
+      const shown = await p.evaluate(() => {
+        const a = document.activeElement;
+        const el = a.classList.contains('visually-hidden') && a.labels?.length ? a.labels[0] : a;
+        return getComputedStyle(el).outlineStyle !== 'none';
+      });
+      check(shown, `${selector} has the focus but shows no focus outline`);
+      return i + 1;
+    }
   }
   throw new Error(`${selector} is not reached by ${back ? 'Shift+Tab' : 'Tab'} in ${max + 1} presses (the focus is on ${await focusedName(p)})`);
 }
@@ -996,7 +1005,6 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
     await p.goto(url);
     // The photos: Tab to the input behind "Choose photos…", Space opens the file chooser.
     await tabTo(p, '[data-testid=photos]', { max: 8 });
-    check(await p.evaluate(() => getComputedStyle(document.querySelector('label[for=photos-input]')).outlineStyle !== 'none'), '"Choose photos…" shows the focus');
     const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Space')]);
     check(chooser.isMultiple(), 'the chooser takes several photos');
     await chooser.setFiles(files);
