@@ -4,6 +4,13 @@
 //   cargo run --release -p testkit --example clinic_run -- DIR [key=value ...]
 // keys: distance_mm, camera_height_mm, focal_px, pitch_deg, k1, step_deg,
 // turntable_diameter_mm (JSON numbers), direction (ccw|cw|auto).
+// Environment: DUMP=dir writes the learned background, the disc edges and,
+// for the views in DUMP_VIEWS (default 0,9), the mask, the difference image
+// and the signed distance (128 + 16 px); OUTLINES=file the level outlines;
+// SILS_FROM=dir carves the silhouettes of the same set rendered on black
+// with this set's calibration (segmentation errors apart from calibration
+// errors); SILS_CMP=dir lists, per view, the rows whose edges differ from
+// the black set's by more than 3 px.
 use recon::decode::{self, PhotoInfo};
 use recon::pipeline;
 use recon::prepare::{prepare, prepare_on};
@@ -162,7 +169,18 @@ fn main() {
             std::fs::write(format!("{dir}/edges.json"), json).unwrap();
         }
     }
-    let sils: Vec<_> = if model.meta.dark {
+    // SILS_FROM=dir: the silhouettes of the same set rendered on black (grey
+    // segmentation), the calibration from this set: splits segmentation
+    // errors from calibration errors.
+    let sils: Vec<_> = if let Ok(black) = std::env::var("SILS_FROM") {
+        files
+            .iter()
+            .map(|f| {
+                let b = std::fs::read(format!("{black}/{f}")).expect("black photo");
+                prepare(&b, f, &plan, ThresholdMode::Auto).expect("prepare").silhouette.expect("silhouette")
+            })
+            .collect()
+    } else if model.meta.dark {
         first.into_iter().map(|p| p.silhouette.expect("silhouette")).collect()
     } else {
         bytes
@@ -181,8 +199,25 @@ fn main() {
         sils[0].low_threshold
     );
     if let Ok(out) = std::env::var("DUMP") {
-        for k in [0usize, 9] {
+        let views: Vec<usize> = std::env::var("DUMP_VIEWS")
+            .map(|v| v.split(',').filter_map(|k| k.parse().ok()).collect())
+            .unwrap_or(vec![0, 9]);
+        for k in views {
             let s = &sils[k];
+            let mut sd = vec![0u8; s.width * s.height];
+            for r in 0..s.h {
+                for c in 0..s.w {
+                    sd[(s.y0 + r) * s.width + s.x0 + c] = (128.0 + 16.0 * s.sdf[r * s.w + c]).clamp(1.0, 255.0) as u8;
+                }
+            }
+            image::save_buffer(
+                format!("{out}/sdf{k}.png"),
+                &sd,
+                s.width as u32,
+                s.height as u32,
+                image::ExtendedColorType::L8,
+            )
+            .unwrap();
             let m = s.full_mask();
             let img: Vec<u8> = m.data.iter().map(|v| v * 255).collect();
             image::save_buffer(
@@ -204,6 +239,33 @@ fn main() {
                 )
                 .unwrap();
             }
+        }
+    }
+    // SILS_CMP=dir: each silhouette against the same view rendered on black.
+    if let Ok(black) = std::env::var("SILS_CMP") {
+        for (k, f) in files.iter().enumerate() {
+            let b = std::fs::read(format!("{black}/{f}")).expect("black photo");
+            let r = prepare(&b, f, &plan, ThresholdMode::Auto).expect("prepare").silhouette.expect("silhouette");
+            let s = &sils[k];
+            let (top, bot) = r.row_range();
+            let (stop, sbot) = s.row_range();
+            let mut bad = Vec::new();
+            for y in top.min(stop)..=bot.max(sbot) {
+                match (s.row_extent(y), r.row_extent(y)) {
+                    (Some(p), Some(q)) => {
+                        let (dl, dr) = (q.0 as f64 - p.0 as f64, p.1 as f64 - q.1 as f64);
+                        if dl.abs() > 3.0 || dr.abs() > 3.0 {
+                            bad.push(format!("{y}:{dl:+.0}/{dr:+.0}"));
+                        }
+                    }
+                    (None, Some(_)) => bad.push(format!("{y}:missing")),
+                    (Some(_), None) => bad.push(format!("{y}:extra")),
+                    _ => {}
+                }
+            }
+            let n = bad.len();
+            bad.truncate(12);
+            eprintln!("view {k:2}: rows {top}-{bot} (clinic {stop}-{sbot}); {n} rows off >3 px: {}", bad.join(" "));
         }
     }
     let mut tc: Vec<f32> = sils.iter().filter_map(|s| s.top_contrast).collect();
