@@ -253,7 +253,7 @@ fn main() {
             for y in top.min(stop)..=bot.max(sbot) {
                 match (s.row_extent(y), r.row_extent(y)) {
                     (Some(p), Some(q)) => {
-                        let (dl, dr) = (q.0 as f64 - p.0 as f64, p.1 as f64 - q.1 as f64);
+                        let (dl, dr) = (q.0 - p.0, p.1 - q.1);
                         if dl.abs() > 3.0 || dr.abs() > 3.0 {
                             bad.push(format!("{y}:{dl:+.0}/{dr:+.0}"));
                         }
