@@ -17,7 +17,7 @@
 //! typed distance then corrects the focal length instead.
 
 use crate::camera::{Camera, Projection, ViewPose};
-use crate::segment::background::BackgroundModel;
+use crate::segment::background::{dist, BackgroundModel};
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
@@ -380,7 +380,7 @@ fn disc_region(model: &BackgroundModel) -> Option<Region> {
         let like: Vec<bool> = (0..w * h)
             .map(|p| {
                 let c = &model.rgb[p * 3..p * 3 + 3];
-                disc[p] && (colour_dist(c, &top) <= DISC_LIKE * norm(&top) || shade_of(c, &top))
+                disc[p] && (dist(c, &top) <= DISC_LIKE * dist(&top, &[0.0; 3]) || shade_of(c, &top))
             })
             .collect();
         let like = crate::segment::background::fill_holes(&like, w, h);
@@ -394,14 +394,6 @@ fn disc_region(model: &BackgroundModel) -> Option<Region> {
 
 /// A turntable colour within this share of its brightness is the turntable's.
 const DISC_LIKE: f32 = 0.3;
-
-fn colour_dist(a: &[f32], b: &[f32; 3]) -> f32 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-}
-
-fn norm(a: &[f32; 3]) -> f32 {
-    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
-}
 
 /// `c` is `top` in shade: the same chromaticity, darker (the disc's side).
 fn shade_of(c: &[f32], top: &[f32; 3]) -> bool {

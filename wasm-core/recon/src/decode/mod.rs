@@ -236,7 +236,9 @@ pub fn bt601(r: u8, g: u8, b: u8) -> u8 {
     ((299 * r as u32 + 587 * g as u32 + 114 * b as u32 + 500) / 1000) as u8
 }
 
-fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
+/// A PNG decoded whole, its size checked before the pixels are allocated;
+/// a damaged header and a truncated body each get their own sentence.
+fn png_image(bytes: &[u8], name: &str) -> Result<(image::DynamicImage, usize, usize)> {
     let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
         .map_err(|e| ReconError::input(name, msg!(messages::PNG_DAMAGED, detail = e.to_string())))?;
     let (w, h) = dec.dimensions();
@@ -244,6 +246,11 @@ fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
     check_pixels(name, w, h)?;
     let img = image::DynamicImage::from_decoder(dec)
         .map_err(|e| ReconError::input(name, msg!(messages::PNG_TRUNCATED, detail = e.to_string())))?;
+    Ok((img, w, h))
+}
+
+fn png_grey(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
+    let (img, w, h) = png_image(bytes, name)?;
     let grey: Vec<u8> = match img {
         image::DynamicImage::ImageLuma8(g) => g.into_raw(),
         image::DynamicImage::ImageLumaA8(g) => g.pixels().map(|p| p.0[0]).collect(),
@@ -451,13 +458,7 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
 }
 
 fn png_rgb(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
-    let dec = image::codecs::png::PngDecoder::new(Cursor::new(bytes))
-        .map_err(|e| ReconError::input(name, msg!(messages::PNG_DAMAGED, detail = e.to_string())))?;
-    let (w, h) = dec.dimensions();
-    let (w, h) = (w as usize, h as usize);
-    check_pixels(name, w, h)?;
-    let img = image::DynamicImage::from_decoder(dec)
-        .map_err(|e| ReconError::input(name, msg!(messages::PNG_TRUNCATED, detail = e.to_string())))?;
+    let (img, w, h) = png_image(bytes, name)?;
     Ok((img.to_rgb8().into_raw(), w, h))
 }
 

@@ -228,7 +228,8 @@ fn to_segment(p: &[f32], a: &[f32; 3], b: &[f32; 3]) -> f32 {
 }
 
 #[inline]
-fn dist(a: &[f32], b: &[f32]) -> f32 {
+/// Euclidean distance between two RGB colours.
+pub(crate) fn dist(a: &[f32], b: &[f32]) -> f32 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
