@@ -247,6 +247,38 @@ await test('the 3D view, the table, the plot and the inspector show the model', 
   if (shots) await page.screenshot({ path: join(shots, 'inspector.png'), fullPage: true });
 });
 
+await test('Save for CAD/CAM writes an AOP of the model; shift+click on the model sets the reference level there and measures again without building', async () => {
+  // The AOP: AAOP1, cylindrical, CRLF, and read back by the core as a closed shape of the model's volume
+  // (72 spokes every 3 mm lose a little of it at the ends).
+  const aop = (await download(page, 'download-aop')).toString('latin1');
+  check(aop.startsWith('AAOP1\r\n'), `the AOP does not start with AAOP1 and CRLF: ${JSON.stringify(aop.slice(0, 20))}`);
+  check(/\r\nCYLINDRICAL\r\n/.test(aop) && /\r\nEND COMMENTS\r\n/.test(aop), 'the AOP lacks its CYLINDRICAL or END COMMENTS line');
+  const back = core.readAop(new TextEncoder().encode(aop), 'model.aop');
+  check(back.closed, 'the AOP read back is not a closed shape');
+  check(Math.abs(rel(back.volumeMl, hostedReport.volume_ml)) < 0.03, `AOP volume ${back.volumeMl.toFixed(1)} ml, report ${hostedReport.volume_ml.toFixed(1)} ml`);
+  back.free();
+  check((await page.textContent('#aop-msg')).trim() === '', `a saved AOP left a message: ${await page.textContent('#aop-msg')}`);
+  // Shift+click on the model in the 3D view: the reference is where the click met it.
+  await page.locator('#viewer canvas').scrollIntoViewIfNeeded();
+  const box = await page.locator('#viewer canvas').boundingBox();
+  check(box && box.width > 0, 'the 3D view has no canvas');
+  await page.locator('#viewer canvas').click({ modifiers: ['Shift'], position: { x: box.width / 2, y: box.height / 2 } });
+  await page
+    .waitForFunction(() => typeof window.tomolimb.report?.reference_mm === 'number', null, { timeout: 20_000 })
+    .catch(async () => {
+      throw new Error(`shift+click on the model set no reference level (the status says: ${await page.textContent('[data-testid=status]')})`);
+    });
+  const ref = await page.evaluate(() => window.tomolimb.report);
+  check(ref.reference_mm > 0 && ref.reference_mm < hostedReport.height_mm, `the reference ${ref.reference_mm} mm is not on the model (0-${hostedReport.height_mm.toFixed(1)} mm)`);
+  check(Math.abs(Number(await page.inputValue('[data-testid=reference-mm]')) - ref.reference_mm) < 0.06, 'the reference field does not show the level clicked');
+  check(ref.volume_ml === hostedReport.volume_ml, 'shift+click built a new model instead of measuring the same one');
+  check(ref.levels.length > 0 && ref.levels.every((l) => typeof l.below_reference_mm === 'number'), 'the levels are not measured from the reference');
+  // Cleared, the levels are the turntable's again (later tests read them).
+  await page.fill('[data-testid=reference-mm]', '');
+  await page.press('[data-testid=reference-mm]', 'Enter');
+  await page.waitForFunction((n) => window.tomolimb.report?.reference_mm == null && window.tomolimb.report.levels.length === n, hostedReport.levels.length, { timeout: 20_000 });
+});
+
 // ---- languages and units (issue 12) ---------------------------------------------
 // A few of each language's own words (web/i18n/messages/*), to know the page switched.
 const WORDS = {
