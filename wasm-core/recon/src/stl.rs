@@ -4,6 +4,7 @@
 
 use crate::grid::Mesh;
 use crate::{ReconError, Result};
+use glam::Vec3;
 use std::collections::HashMap;
 
 /// Binary STL: 80-byte header, u32 count, 50 bytes per facet (normal, three
@@ -30,13 +31,14 @@ pub fn write_binary(mesh: &Mesh, header: &str) -> Vec<u8> {
     out
 }
 
+/// The unit normal by the right-hand rule: the edges as f32 differences of
+/// the corners, the cross product in f64; zero for a degenerate facet.
 fn facet_normal(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> [f32; 3] {
-    let d = |p: [f32; 3], q: [f32; 3]| [(q[0] - p[0]) as f64, (q[1] - p[1]) as f64, (q[2] - p[2]) as f64];
-    let (u, v) = (d(a, b), d(a, c));
-    let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-    let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+    let (a, b, c) = (Vec3::from(a), Vec3::from(b), Vec3::from(c));
+    let n = (b - a).as_dvec3().cross((c - a).as_dvec3());
+    let len = n.length();
     if len > 0.0 {
-        [(n[0] / len) as f32, (n[1] / len) as f32, (n[2] / len) as f32]
+        (n / len).as_vec3().to_array()
     } else {
         [0.0; 3]
     }

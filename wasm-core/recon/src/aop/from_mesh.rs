@@ -13,6 +13,7 @@ use crate::error::{ReconError, Result};
 use crate::grid::Mesh;
 use crate::measure::{self, polygon};
 use crate::settings::{DistalEnd, Side};
+use glam::DVec3;
 
 /// What to write.
 #[derive(Clone, Debug)]
@@ -32,26 +33,26 @@ pub struct ExportOptions {
 /// the first slice.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
-    pub origin: [f64; 3],
-    pub x: [f64; 3],
+    pub origin: DVec3,
+    pub x: DVec3,
     /// Along the axis, from the distal end towards the proximal.
-    pub axis: [f64; 3],
-    pub z: [f64; 3],
+    pub axis: DVec3,
+    pub z: DVec3,
     /// Where along the axis the first slice is.
     pub start: f64,
 }
 
 impl Frame {
-    pub fn apply(&self, p: [f64; 3]) -> [f64; 3] {
-        let d = [p[0] - self.origin[0], p[1] - self.origin[1], p[2] - self.origin[2]];
-        [dot(self.x, d), dot(self.axis, d) - self.start, dot(self.z, d)]
+    pub fn apply(&self, p: DVec3) -> DVec3 {
+        let d = p - self.origin;
+        DVec3::new(self.x.dot(d), self.axis.dot(d) - self.start, self.z.dot(d))
     }
     pub fn transform(&self, mesh: &Mesh) -> Mesh {
         Mesh {
             positions: mesh
                 .positions
                 .iter()
-                .map(|p| self.apply([p[0] as f64, p[1] as f64, p[2] as f64]).map(|v| v as f32))
+                .map(|&p| self.apply(DVec3::from(p.map(f64::from))).as_vec3().to_array())
                 .collect(),
             triangles: mesh.triangles.clone(),
         }
@@ -69,17 +70,8 @@ pub struct Export {
     pub trimmed_proximal_mm: f64,
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    let n = dot(a, a).sqrt();
-    [a[0] / n, a[1] / n, a[2] / n]
+fn unit(a: DVec3) -> DVec3 {
+    a / a.length()
 }
 
 /// Centroids (x, z) of the sections every 5 mm between a tenth and nine
@@ -126,14 +118,17 @@ pub fn from_mesh(mesh: &Mesh, opts: &ExportOptions) -> Result<Export> {
     let fail = |why: String| ReconError::reconstruction(crate::msg!(crate::messages::AOP_CANNOT_WRITE, why = why));
     let height = measure::height_mm(mesh, 0.0);
     let [a, b, c, d] = fit_axis(mesh, height).ok_or_else(|| fail("it is too small to fit an axis".into()))?;
-    let up = unit([b, 1.0, d]);
+    // The fitted line's direction, per unit of height.
+    let rise = DVec3::new(b, 1.0, d);
+    let up = unit(rise);
     let axis = match opts.distal {
-        DistalEnd::Top => [-up[0], -up[1], -up[2]],
+        DistalEnd::Top => -up,
         DistalEnd::Bottom => up,
     };
-    let x = unit([1.0 - axis[0] * axis[0], -axis[0] * axis[1], -axis[0] * axis[2]]);
-    let z = cross(x, axis);
-    let origin = [a, 0.0, c];
+    // The model's x with its part along the axis taken out.
+    let x = unit(DVec3::X - axis * axis.x);
+    let z = x.cross(axis);
+    let origin = DVec3::new(a, 0.0, c);
     let mut frame = Frame { origin, x, axis, z, start: 0.0 };
     let local = frame.transform(mesh);
     let (t_min, t_max) = local
@@ -150,7 +145,7 @@ pub fn from_mesh(mesh: &Mesh, opts: &ExportOptions) -> Result<Export> {
         })
         .collect();
     // Model height of a point of the slice at t: to keep off the base cap.
-    let model_y = |p: [f64; 2], t: f64| origin[1] + p[0] * x[1] + t * axis[1] + p[1] * z[1];
+    let model_y = |p: [f64; 2], t: f64| origin.y + p[0] * x.y + t * axis.y + p[1] * z.y;
     const CLEAR_OF_BASE_MM: f64 = 0.5;
     let slice = |t: f64| -> Slice {
         let loops = measure::section_loops(&local, t);
@@ -213,7 +208,7 @@ pub fn from_mesh(mesh: &Mesh, opts: &ExportOptions) -> Result<Export> {
     }
     frame.start = t0;
     let last = t0 + heights[heights.len() - 1];
-    let tilt_deg = up[1].clamp(-1.0, 1.0).acos().to_degrees();
+    let tilt_deg = up.y.clamp(-1.0, 1.0).acos().to_degrees();
     let (trimmed_distal_mm, trimmed_proximal_mm) = (t0 - t_min, t_max - last);
     let spacing = 360.0 / opts.spokes as f64;
     let side = super::side_word(opts.side);
@@ -234,7 +229,7 @@ pub fn from_mesh(mesh: &Mesh, opts: &ExportOptions) -> Result<Export> {
     ];
     if let Some((name, y)) = &opts.reference {
         // Where the axis crosses the reference's plane, along the axis.
-        let h = y * dot(axis, [b, 1.0, d]) - t0;
+        let h = y * axis.dot(rise) - t0;
         comments.push(format!(
             "reference {name}: {y:.1} mm above the turntable, about {h:.1} mm from the distal end along the axis"
         ));

@@ -3,6 +3,7 @@
 //! levels from a reference landmark. All sums in f64.
 
 use crate::grid::Mesh;
+use glam::DVec3;
 
 pub mod clinic;
 pub mod levels;
@@ -28,16 +29,11 @@ pub(crate) fn p64(m: &Mesh, i: u32) -> [f64; 3] {
 /// the first vertex so large coordinates do not cost precision.
 pub fn volume_mm3(mesh: &Mesh) -> f64 {
     let Some(&o) = mesh.positions.first() else { return 0.0 };
-    let o = [o[0] as f64, o[1] as f64, o[2] as f64];
+    let o = DVec3::from(o.map(f64::from));
     let mut six_v = 0.0f64;
     for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| {
-            let p = p64(mesh, i);
-            [p[0] - o[0], p[1] - o[1], p[2] - o[2]]
-        });
-        six_v += a[0] * (b[1] * c[2] - b[2] * c[1])
-            + a[1] * (b[2] * c[0] - b[0] * c[2])
-            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        let [a, b, c] = t.map(|i| DVec3::from(p64(mesh, i)) - o);
+        six_v += a.dot(b.cross(c)); // six times the signed tetrahedron (o, a, b, c)
     }
     six_v / 6.0
 }

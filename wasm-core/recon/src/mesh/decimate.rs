@@ -6,77 +6,70 @@
 //! flips), and base-plane vertices only merge with each other, in the plane.
 
 use crate::grid::Mesh;
+use glam::{DMat3, DVec3};
 
-/// Area-weighted plane quadric: sum of w (n.x + d)^2 as a symmetric 4x4.
-#[derive(Clone, Copy, Default)]
+/// Area-weighted plane quadric: the sum of w (n.p + d)^2 over planes, as
+/// p.(A p) + 2 b.p + c with A = sum w n n^T, b = sum w d n, c = sum w d^2.
+#[derive(Clone, Copy)]
 struct Quadric {
-    a: [f64; 10], // xx xy xz xd yy yz yd zz zd dd
+    a: DMat3,
+    b: DVec3,
+    c: f64,
     w: f64,
 }
 
+impl Default for Quadric {
+    fn default() -> Self {
+        Quadric { a: DMat3::ZERO, b: DVec3::ZERO, c: 0.0, w: 0.0 }
+    }
+}
+
 impl Quadric {
-    fn plane(n: [f64; 3], d: f64, w: f64) -> Self {
-        let [x, y, z] = n;
-        Quadric { a: [x * x, x * y, x * z, x * d, y * y, y * z, y * d, z * z, z * d, d * d].map(|v| v * w), w }
+    fn plane(n: DVec3, d: f64, w: f64) -> Self {
+        let nnt = DMat3::from_cols(n * n.x, n * n.y, n * n.z);
+        Quadric { a: nnt * w, b: n * d * w, c: d * d * w, w }
     }
     fn add(&self, o: &Quadric) -> Quadric {
-        let mut a = self.a;
-        for (x, y) in a.iter_mut().zip(o.a.iter()) {
-            *x += y;
-        }
-        Quadric { a, w: self.w + o.w }
+        Quadric { a: self.a + o.a, b: self.b + o.b, c: self.c + o.c, w: self.w + o.w }
     }
-    /// Mean squared distance to the planes, per unit weight.
-    fn eval(&self, p: [f64; 3]) -> f64 {
-        let [x, y, z] = p;
-        let a = &self.a;
-        let e = a[0] * x * x
-            + 2.0 * a[1] * x * y
-            + 2.0 * a[2] * x * z
-            + 2.0 * a[3] * x
-            + a[4] * y * y
-            + 2.0 * a[5] * y * z
-            + 2.0 * a[6] * y
-            + a[7] * z * z
-            + 2.0 * a[8] * z
-            + a[9];
+    /// Mean squared distance to the planes, per unit weight: p.(A p) +
+    /// 2 b.p + c, expanded term by term rather than written with glam's
+    /// products. The cost is compared with thresholds, so the order of the
+    /// sum decides ties: `p.dot(a * p)` rounds differently, and on a test
+    /// limb it kept 16 more of 150 000 triangles.
+    fn eval(&self, p: DVec3) -> f64 {
+        let (m, q) = (&self.a, &self.b);
+        let (x, y, z) = (p.x, p.y, p.z);
+        let e = m.x_axis.x * x * x
+            + 2.0 * m.y_axis.x * x * y
+            + 2.0 * m.z_axis.x * x * z
+            + 2.0 * q.x * x
+            + m.y_axis.y * y * y
+            + 2.0 * m.z_axis.y * y * z
+            + 2.0 * q.y * y
+            + m.z_axis.z * z * z
+            + 2.0 * q.z * z
+            + self.c;
         e.max(0.0) / self.w.max(1e-300)
     }
-    /// The minimiser, if the system is well conditioned.
-    fn optimum(&self) -> Option<[f64; 3]> {
-        let a = &self.a;
-        let m = [[a[0], a[1], a[2]], [a[1], a[4], a[5]], [a[2], a[5], a[7]]];
-        let r = [-a[3], -a[6], -a[8]];
-        let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-        let scale = (m[0][0] + m[1][1] + m[2][2]).powi(3);
+    /// The minimiser (A p = -b), if the system is well conditioned.
+    fn optimum(&self) -> Option<DVec3> {
+        let det = self.a.determinant();
+        let scale = (self.a.x_axis.x + self.a.y_axis.y + self.a.z_axis.z).powi(3);
         if det.abs() <= 1e-6 * scale || det.is_nan() {
             return None;
         }
-        let col = |c: usize| {
-            let mut n = m;
-            for i in 0..3 {
-                n[i][c] = r[i];
-            }
-            n[0][0] * (n[1][1] * n[2][2] - n[1][2] * n[2][1]) - n[0][1] * (n[1][0] * n[2][2] - n[1][2] * n[2][0])
-                + n[0][2] * (n[1][0] * n[2][1] - n[1][1] * n[2][0])
-        };
-        Some([col(0) / det, col(1) / det, col(2) / det])
+        Some(self.a.inverse() * -self.b)
     }
 }
 
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
-    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-}
-fn dot(u: [f64; 3], v: [f64; 3]) -> f64 {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+/// Twice the area vector of triangle (a, b, c): its normal by the right-hand rule.
+fn area_normal(a: DVec3, b: DVec3, c: DVec3) -> DVec3 {
+    (b - a).cross(c - a)
 }
 
 struct State {
-    p: Vec<[f64; 3]>,
+    p: Vec<DVec3>,
     tris: Vec<[u32; 3]>,
     alive: Vec<bool>,
     vt: Vec<Vec<u32>>,
@@ -102,7 +95,7 @@ const MAX_VALENCE: usize = 10;
 pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) -> Option<(Mesh, Vec<bool>)> {
     let nv = mesh.positions.len();
     let mut s = State {
-        p: mesh.positions.iter().map(|q| q.map(|x| x as f64)).collect(),
+        p: mesh.positions.iter().map(|&q| DVec3::from(q.map(f64::from))).collect(),
         tris: mesh.triangles.clone(),
         alive: vec![true; mesh.triangles.len()],
         vt: vec![Vec::new(); nv],
@@ -117,13 +110,13 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
     };
     for (i, t) in s.tris.iter().enumerate() {
         let [a, b, c] = t.map(|v| s.p[v as usize]);
-        let n = cross(sub(b, a), sub(c, a));
-        let len = dot(n, n).sqrt();
+        let n = area_normal(a, b, c);
+        let len = n.length();
         if len == 0.0 {
             continue;
         }
-        let u = n.map(|x| x / len);
-        let pq = Quadric::plane(u, -dot(u, a), 0.5 * len);
+        let u = n / len;
+        let pq = Quadric::plane(u, -u.dot(a), 0.5 * len);
         for &v in t {
             s.q[v as usize] = s.q[v as usize].add(&pq);
             s.vt[v as usize].push(i as u32);
@@ -162,7 +155,7 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
         for (k, &v) in t.iter().enumerate() {
             if remap[v as usize] == u32::MAX {
                 remap[v as usize] = out.positions.len() as u32;
-                out.positions.push(s.p[v as usize].map(|x| x as f32));
+                out.positions.push(s.p[v as usize].as_vec3().to_array());
                 cap.push(s.cap[v as usize]);
             }
             nt[k] = remap[v as usize];
@@ -173,20 +166,20 @@ pub(super) fn decimate(mesh: &Mesh, on_cap: &[bool], base_y: f64, spacing: f64) 
 }
 
 /// Cost and position of collapsing edge (a, b) into a.
-fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, [f64; 3])> {
+fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, DVec3)> {
     let (ca, cb) = (s.cap[a as usize], s.cap[b as usize]);
     if ca != cb {
         return None; // keeps the rim and cap exactly in the base plane
     }
     let q = s.q[a as usize].add(&s.q[b as usize]);
     let (pa, pb) = (s.p[a as usize], s.p[b as usize]);
-    let mid = [(pa[0] + pb[0]) / 2.0, (pa[1] + pb[1]) / 2.0, (pa[2] + pb[2]) / 2.0];
-    let el2 = dot(sub(pa, pb), sub(pa, pb));
-    let mut best: Option<(f64, [f64; 3])> = None;
-    let mut consider = |mut p: [f64; 3]| {
+    let mid = (pa + pb) / 2.0;
+    let el2 = pa.distance_squared(pb);
+    let mut best: Option<(f64, DVec3)> = None;
+    let mut consider = |mut p: DVec3| {
         // Cap vertices stay in the base plane; nothing goes below it.
-        if ca || p[1] < s.base_y {
-            p[1] = s.base_y;
+        if ca || p.y < s.base_y {
+            p.y = s.base_y;
         }
         let c = q.eval(p);
         if best.is_none_or(|(bc, _)| c < bc) {
@@ -195,7 +188,7 @@ fn candidate(s: &State, a: u32, b: u32) -> Option<(f64, [f64; 3])> {
     };
     if let Some(o) = q.optimum() {
         // A far-away optimum means a badly conditioned quadric.
-        if dot(sub(o, mid), sub(o, mid)) <= el2 {
+        if o.distance_squared(mid) <= el2 {
             consider(o);
         }
     }
@@ -224,7 +217,7 @@ fn neighbours(s: &mut State, v: u32, n: &mut Vec<u32>) -> u32 {
     st
 }
 
-fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
+fn collapse(s: &mut State, a: u32, b: u32, p: DVec3) -> bool {
     let (mut na, mut nb) = (std::mem::take(&mut s.na), std::mem::take(&mut s.nb));
     let sa = neighbours(s, a, &mut na);
     let sb = neighbours(s, b, &mut nb);
@@ -242,7 +235,7 @@ fn collapse(s: &mut State, a: u32, b: u32, p: [f64; 3]) -> bool {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], common: usize) -> bool {
+fn collapse_ok(s: &State, a: u32, b: u32, p: DVec3, na: &[u32], nb: &[u32], common: usize) -> bool {
     // Link condition: a and b share exactly the two vertices opposite the edge.
     if common != 2 || na.len() < 4 || nb.len() < 4 {
         return false;
@@ -252,12 +245,7 @@ fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], c
     if na.len() + nb.len() - 4 > MAX_VALENCE {
         return false;
     }
-    let far = |w: &u32| {
-        *w != a && *w != b && {
-            let d = sub(s.p[*w as usize], p);
-            dot(d, d) > s.max_len2
-        }
-    };
+    let far = |w: &u32| *w != a && *w != b && s.p[*w as usize].distance_squared(p) > s.max_len2;
     if na.iter().chain(nb.iter()).any(far) {
         return false;
     }
@@ -270,9 +258,9 @@ fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], c
             }
             let old = tri.map(|w| s.p[w as usize]);
             let new = tri.map(|w| if w == v { p } else { s.p[w as usize] });
-            let n0 = cross(sub(old[1], old[0]), sub(old[2], old[0]));
-            let n1 = cross(sub(new[1], new[0]), sub(new[2], new[0]));
-            if dot(n0, n1) <= 0.3 * dot(n0, n0).sqrt() * dot(n1, n1).sqrt() {
+            let n0 = area_normal(old[0], old[1], old[2]);
+            let n1 = area_normal(new[0], new[1], new[2]);
+            if n0.dot(n1) <= 0.3 * n0.length() * n1.length() {
                 return false;
             }
         }
@@ -280,7 +268,7 @@ fn collapse_ok(s: &State, a: u32, b: u32, p: [f64; 3], na: &[u32], nb: &[u32], c
     true
 }
 
-fn apply(s: &mut State, a: u32, b: u32, p: [f64; 3]) {
+fn apply(s: &mut State, a: u32, b: u32, p: DVec3) {
     let moved = std::mem::take(&mut s.vt[b as usize]);
     for t in moved {
         let tu = t as usize;

@@ -11,6 +11,7 @@
 
 use crate::grid::{Field, Mesh};
 use crate::{ReconError, Result};
+use glam::{DVec3, Vec3};
 
 /// Keeps vertices off the edge ends so neighbouring edge vertices never
 /// coincide (no zero-area triangles when a node value is exactly 0).
@@ -148,14 +149,14 @@ impl<'a> Extractor<'a> {
         v
     }
 
-    fn pos(&self, n: usize, y: f64) -> [f64; 3] {
+    fn pos(&self, n: usize, y: f64) -> DVec3 {
         let (ix, iz) = (n % self.nxp, n / self.nxp);
         let h = self.f.spacing;
-        [self.f.origin[0] + h * (ix as f64 - 1.0), y, self.f.origin[2] + h * (iz as f64 - 1.0)]
+        DVec3::new(self.f.origin[0] + h * (ix as f64 - 1.0), y, self.f.origin[2] + h * (iz as f64 - 1.0))
     }
 
-    fn push(&mut self, p: [f64; 3], cap: bool) -> u32 {
-        self.mesh.positions.push([p[0] as f32, p[1] as f32, p[2] as f32]);
+    fn push(&mut self, p: DVec3, cap: bool) -> u32 {
+        self.mesh.positions.push(p.as_vec3().to_array());
         self.on_cap.push(cap);
         (self.mesh.positions.len() - 1) as u32
     }
@@ -186,11 +187,11 @@ impl<'a> Extractor<'a> {
         let (a, b) = (v.0 as f64, v.1 as f64);
         let s = (a / (a - b)).clamp(END_GAP, 1.0 - END_GAP);
         let (p0, p1) = (self.pos(n0, y.0), self.pos(n1, y.1));
-        let mut p = [p0[0] + s * (p1[0] - p0[0]), p0[1] + s * (p1[1] - p0[1]), p0[2] + s * (p1[2] - p0[2])];
+        let mut p = p0 + s * (p1 - p0);
         // Edges within the base layer stay exactly in the plane.
         let in_plane = base && d & 2 == 0 && l0 == 0;
         if in_plane {
-            p[1] = y.0;
+            p.y = y.0;
         }
         let id = self.push(p, in_plane);
         if d & 2 == 0 {
@@ -290,7 +291,7 @@ impl<'a> Extractor<'a> {
                 // Split the quad along its shorter diagonal.
                 let d2 = |s: &Self, i: u32, j: u32| {
                     let (p, r) = (s.mesh.positions[i as usize], s.mesh.positions[j as usize]);
-                    (0..3).map(|a| ((p[a] - r[a]) as f64).powi(2)).sum::<f64>()
+                    (Vec3::from(p) - Vec3::from(r)).as_dvec3().length_squared()
                 };
                 if d2(self, q[0], q[2]) <= d2(self, q[1], q[3]) {
                     vec![[q[0], q[1], q[2]], [q[0], q[2], q[3]]]

@@ -5,6 +5,7 @@
 
 use crate::grid::Mesh;
 use crate::measure::volume_mm3;
+use glam::DVec3;
 
 const LAMBDA: f64 = 0.5;
 const MU: f64 = -0.53;
@@ -16,7 +17,7 @@ pub(super) fn taubin(mesh: &mut Mesh, on_cap: &[bool], iterations: usize) {
     let nv = mesh.positions.len();
     let (start, nbr) = neighbours(mesh);
     let v0 = volume_mm3(mesh);
-    let mut p: Vec<[f64; 3]> = mesh.positions.iter().map(|q| q.map(|x| x as f64)).collect();
+    let mut p: Vec<DVec3> = mesh.positions.iter().map(|&q| DVec3::from(q.map(f64::from))).collect();
     let mut next = p.clone();
     for _ in 0..iterations {
         for factor in [LAMBDA, MU] {
@@ -25,26 +26,20 @@ pub(super) fn taubin(mesh: &mut Mesh, on_cap: &[bool], iterations: usize) {
                 if ns.is_empty() {
                     continue;
                 }
-                let mut m = [0.0f64; 3];
-                for &j in ns {
-                    for a in 0..3 {
-                        m[a] += p[j as usize][a];
-                    }
-                }
-                let k = 1.0 / ns.len() as f64;
-                for a in 0..3 {
-                    if a == 1 && on_cap.get(i).copied().unwrap_or(false) {
-                        continue; // stays in the base plane
-                    }
-                    next[i][a] = p[i][a] + factor * (m[a] * k - p[i][a]);
-                }
+                let mean = ns.iter().fold(DVec3::ZERO, |m, &j| m + p[j as usize]) * (1.0 / ns.len() as f64);
+                let moved = p[i] + factor * (mean - p[i]);
+                next[i] = if on_cap.get(i).copied().unwrap_or(false) {
+                    DVec3::new(moved.x, p[i].y, moved.z) // stays in the base plane
+                } else {
+                    moved
+                };
             }
             std::mem::swap(&mut p, &mut next);
             next.copy_from_slice(&p);
         }
     }
     for (q, r) in mesh.positions.iter_mut().zip(&p) {
-        *q = r.map(|x| x as f32);
+        *q = r.as_vec3().to_array();
     }
     restore_volume(mesh, v0);
 }

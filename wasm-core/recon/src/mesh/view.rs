@@ -4,6 +4,7 @@
 //! Only for the 3D view; the STL and every measurement keep the full mesh.
 
 use crate::grid::Mesh;
+use glam::Vec3;
 use std::borrow::Cow;
 use std::collections::HashMap;
 
@@ -40,7 +41,7 @@ pub fn for_view(mesh: &Mesh, max_triangles: usize) -> Cow<'_, Mesh> {
 }
 
 fn dist(a: [f32; 3], b: [f32; 3]) -> f64 {
-    (0..3).map(|k| ((a[k] - b[k]) as f64).powi(2)).sum::<f64>().sqrt()
+    (Vec3::from(a) - Vec3::from(b)).as_dvec3().length()
 }
 
 fn cluster(mesh: &Mesh, lo: [f32; 3], cell: f64) -> Mesh {
