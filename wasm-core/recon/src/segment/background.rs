@@ -200,11 +200,18 @@ pub(crate) fn shadow_distance(p: &[f32], b: &[f32; 3]) -> Option<f32> {
 /// `o`, when `p` is that (see `shadow_distance`): a pixel on the turntable's
 /// far rim, where the shadow ends at the rim and the wall begins.
 fn shadow_across(p: &[f32], t: &[f32; 3], o: &[f32]) -> Option<f32> {
+    const SHADOW_MIX_MIN_LEVEL: f32 = 40.0;
     let mut best: Option<f32> = None;
     // p = s (alpha t) + (1 - s) o, over the share s of the turntable.
     for si in 1..=8 {
         let s = si as f32 / 8.0;
         let q = [(p[0] - (1.0 - s) * o[0]) / s, (p[1] - (1.0 - s) * o[1]) / s, (p[2] - (1.0 - s) * o[2]) / s];
+        // A shadow share this dark has no chromaticity left to tell: the
+        // shaded side of a skin-coloured model over a beige wall splits into
+        // wall and "a deep shadow" within the tolerance.
+        if dist(&q, &[0.0; 3]) < SHADOW_MIX_MIN_LEVEL {
+            continue;
+        }
         if let Some(d) = shadow_distance(&q, t) {
             let d = d * s;
             best = Some(best.map_or(d, |b: f32| b.min(d)));
@@ -985,6 +992,26 @@ mod tests {
             let plaster = [light, 0.97 * light, 0.9 * light];
             assert!(shadow_across(&mix(plaster, cloth, 0.75), &WOOD, &cloth).is_none(), "plaster at {light}");
         }
+    }
+
+    /// The shaded side of a skin-coloured model where it crosses the far
+    /// rim, in front of a beige cloth (as rendered): read as a quarter wall
+    /// and three quarters of a very deep shadow, whose colour is too dark
+    /// to tell; it is the model.
+    #[test]
+    fn a_dark_model_side_on_the_rim_is_not_a_shadow_mix() {
+        let beige = [182.0f32, 163.0, 129.0];
+        for p in [[60.0f32, 48.0, 42.0], [50.0, 41.0, 36.0], [70.0, 57.0, 49.0]] {
+            assert!(shadow_across(&p, &WOOD, &beige).is_none(), "{p:?} taken for the rim's shadow");
+        }
+        // A real half shadow on the rim still is one.
+        let s = 0.5f32;
+        let p = [
+            0.4 * WOOD[0] * s + (1.0 - s) * beige[0],
+            0.4 * WOOD[1] * s + (1.0 - s) * beige[1],
+            0.4 * WOOD[2] * s + (1.0 - s) * beige[2],
+        ];
+        assert!(shadow_across(&p, &WOOD, &beige).is_some());
     }
 
     /// A background with a sharp vertical edge (dark left, light right)

@@ -451,5 +451,29 @@ pub fn signed_distance_subpixel(grey: &Grey, seg: &Segmentation) -> Vec<f32> {
             out[i] = -(d2 as f32).sqrt() + out[s];
         }
     });
+    not_inside_mask(&mut out, &seg.mask);
     out
+}
+
+/// How far the sub-pixel edge may lie inside the final mask's edge, px.
+/// On a faint edge (a skin-coloured model against a beige cloth, ten grey
+/// levels apart) the grey profile can cross its midpoint several pixels
+/// in, and the feature transform carries that into a notch as deep as the
+/// search in one photo, which the hull keeps. The mask is cut at the local
+/// midpoint, at or inside the true edge, so the edge is not let further in
+/// than a pixel and a half. (Outwards it is left alone: under a window's
+/// light the dim rim reaches well beyond the cut.)
+const EDGE_IN_PX: f32 = 1.5;
+
+/// Bounds the sub-pixel map from below by the binary map of `mask` less
+/// EDGE_IN_PX. Both are 1-Lipschitz, so the result is too (the hull's
+/// pruning relies on it).
+fn not_inside_mask(out: &mut [f32], mask: &Mask) {
+    if !valid(mask) || mask.data.len() != out.len() {
+        return;
+    }
+    let bin = signed_distance(mask);
+    for (v, b) in out.iter_mut().zip(&bin) {
+        *v = v.max(b - EDGE_IN_PX);
+    }
 }
