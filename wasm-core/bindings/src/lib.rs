@@ -586,12 +586,13 @@ fn iradon_options(
 // caller's loop over slices pays for the filter, the FFT plans and the
 // tables once. A few of each, within a memory budget.
 thread_local! {
-    static IRADON_PLANS: RefCell<PlanCache<radon::IradonPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
+    static IRADON_PLANS: RefCell<PlanCache<radon::CallPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
     static STACK_PLANS: RefCell<PlanCache<radon::FbpPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
 }
 
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
-/// Bit for bit the reference implementation (recon::radon::iradon).
+/// The reference (recon::radon::iradon) to f64 precision: linear inside the
+/// detector runs the fast loop (within 1e-12), anything else is bit for bit.
 #[wasm_bindgen]
 pub fn iradon(
     sinogram: &[f64],
@@ -606,7 +607,7 @@ pub fn iradon(
     let opts = iradon_options(filter, interpolation, circle, output_size)?;
     IRADON_PLANS.with_borrow_mut(|cache| {
         let plan = cache
-            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::IradonPlan::new(n_det, thetas_deg, &opts))
+            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::CallPlan::new(n_det, thetas_deg, &opts))
             .map_err(fail)?;
         let o = plan.output_size();
         let mut out = vec![0.0; o * o];

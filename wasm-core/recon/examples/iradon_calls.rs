@@ -1,8 +1,9 @@
 //! Per-call iradon on the thesis geometry: the reference (everything built
-//! per call) against a kept IradonPlan, interleaved so load affects both.
+//! per call) against a kept IradonPlan (bit for bit) and the library's kept
+//! CallPlan (the f64 fast loop), interleaved so load affects all three.
 //!
 //!     cargo run --release -p recon --example iradon_calls
-use recon::radon::{iradon, IradonOptions, IradonPlan};
+use recon::radon::{iradon, CallPlan, IradonOptions, IradonPlan};
 use std::time::Instant;
 
 fn main() -> recon::Result<()> {
@@ -17,8 +18,9 @@ fn main() -> recon::Result<()> {
         .collect();
     let o = IradonOptions::default();
     let mut plan = IradonPlan::new(n, &thetas, &o)?;
+    let mut call = CallPlan::new(n, &thetas, &o)?;
     let mut out = vec![0.0; n * n];
-    let (mut a, mut b) = (f64::INFINITY, f64::INFINITY);
+    let (mut a, mut b, mut c) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for _ in 0..20 {
         let t = Instant::now();
         let _ = iradon(&sino, n, &thetas, &o)?;
@@ -26,7 +28,16 @@ fn main() -> recon::Result<()> {
         let t = Instant::now();
         plan.reconstruct(&sino, &mut out)?;
         b = b.min(t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        call.reconstruct(&sino, &mut out)?;
+        c = c.min(t.elapsed().as_secs_f64());
     }
-    println!("reference {:.2} ms, kept plan {:.2} ms (best of 20)", a * 1e3, b * 1e3);
+    println!(
+        "reference {:.2} ms, kept IradonPlan {:.2} ms, kept CallPlan (fast: {}) {:.2} ms (best of 20)",
+        a * 1e3,
+        b * 1e3,
+        call.is_fast(),
+        c * 1e3
+    );
     Ok(())
 }

@@ -1,9 +1,10 @@
-//! FbpPlan (f32, reusable) against the f64 reference iradon, and the API's
-//! handling of bad input: errors, never panics.
+//! FbpPlan (f32, reusable) and the library's per-call CallPlan (f64)
+//! against the f64 reference iradon, and the API's handling of bad input:
+//! errors, never panics.
 
 mod fbp_common;
 use fbp_common::*;
-use recon::radon::{iradon, radon, FbpPlan, Filter, Interpolation, IradonOptions};
+use recon::radon::{iradon, radon, CallPlan, FbpPlan, Filter, Interpolation, IradonOptions};
 
 fn compare(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> f64 {
     let image = random_circle(n, seed);
@@ -40,6 +41,48 @@ fn plan_agrees_with_iradon() {
     for (k, (n, thetas, o)) in cases.iter().enumerate() {
         let e = compare(*n, thetas, o, 100 + k as u64);
         assert!(e < 1e-4, "case {k} ({n}, {o:?}): relative error {e:e}");
+    }
+}
+
+/// CallPlan against the reference: the largest difference relative to the
+/// largest |reference| value, and whether it ran the fast loop.
+fn compare_call(n: usize, thetas: &[f64], o: &IradonOptions, seed: u64) -> (f64, bool) {
+    let image = random_circle(n, seed);
+    let (sino, n_det) = radon(&image, n, thetas, o.circle).unwrap();
+    let (want, size) = iradon(&sino, n_det, thetas, o).unwrap();
+    let mut plan = CallPlan::new(n_det, thetas, o).unwrap();
+    assert_eq!(plan.output_size(), size);
+    let mut out = vec![f64::NAN; size * size];
+    for _ in 0..2 {
+        plan.reconstruct(&sino, &mut out).unwrap();
+    }
+    let d = out.iter().zip(&want).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    (d / max_abs(&want), plan.is_fast())
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn call_plan_is_the_reference_to_f64_precision() {
+    // The fast loop sums in another order (opposite views first combined),
+    // so it is not bit for bit; f64 rounding leaves it within 1e-12.
+    let turntable: Vec<f64> = (0..36).map(|k| k as f64 * 10.0).collect();
+    let odd: Vec<f64> = (0..23).map(|k| k as f64 * 360.0 / 23.0 + 1.5).collect();
+    let cases: Vec<(usize, Vec<f64>, IradonOptions, bool)> = vec![
+        (309, turntable.clone(), IradonOptions::default(), true),
+        (41, turntable.clone(), IradonOptions::default(), true),
+        (40, turntable.clone(), IradonOptions::default(), true),
+        (40, turntable.clone(), opts(Filter::Hann, Interpolation::Linear, true, None), true),
+        (40, turntable.clone(), opts(Filter::Hamming, Interpolation::Linear, true, Some(31)), true),
+        (33, turntable.clone(), opts(Filter::Ramp, Interpolation::Linear, false, None), false),
+        (32, linspace180(45), opts(Filter::Cosine, Interpolation::Linear, true, Some(50)), false),
+        (37, odd, opts(Filter::None, Interpolation::Linear, true, None), true),
+        (32, turntable.clone(), opts(Filter::SheppLogan, Interpolation::Nearest, true, None), false),
+        (30, linspace180(17), opts(Filter::Ramp, Interpolation::Cubic, false, Some(25)), false),
+    ];
+    for (k, (n, thetas, o, fast)) in cases.iter().enumerate() {
+        let (e, was_fast) = compare_call(*n, thetas, o, 300 + k as u64);
+        assert_eq!(was_fast, *fast, "case {k} ({n}, {o:?}): fast loop {was_fast}");
+        assert!(e < 1e-12, "case {k} ({n}, {o:?}): relative error {e:e}");
     }
 }
 

@@ -16,6 +16,7 @@
 //! cost; the FFTs are about 4% of it.
 
 mod cache;
+mod call;
 mod exact;
 mod filter;
 mod forward;
@@ -23,11 +24,12 @@ mod iradon;
 mod plan;
 
 pub use cache::{PlanBytes, PlanCache, PlanKey};
+pub use call::CallPlan;
 pub use exact::IradonPlan;
 pub use filter::fourier_filter;
 pub use forward::radon;
 pub use iradon::iradon;
-pub use plan::FbpPlan;
+pub use plan::{FbpPlan, FbpPlanOf, Real};
 
 use crate::error::{ReconError, Result};
 

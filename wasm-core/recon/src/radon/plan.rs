@@ -1,15 +1,61 @@
-//! Fast f32 filtered back-projection for stacks of slices sharing one
-//! geometry (the thesis stack: 232 slices of 309 detectors, 36 views).
-//! Everything that depends only on the geometry is computed once; a slice
-//! costs one complex FFT pair per two projections and a back-projection that
-//! touches only pixels inside the circle.
+//! Fast filtered back-projection for stacks of slices sharing one geometry
+//! (the thesis stack: 232 slices of 309 detectors, 36 views), in f32 for
+//! `iradonStack` and the thesis method, in f64 for the library's per-call
+//! `iradon` (within 1e-12 of the reference; the reference's own summation
+//! order is what this reorders). Everything that depends only on the
+//! geometry is computed once; a slice costs one complex FFT pair per two
+//! projections and a back-projection that touches only pixels inside the
+//! circle.
 
 use super::filter::{fourier_filter, symmetrised};
 use super::{Geometry, Interpolation, IradonOptions};
 use crate::error::{ReconError, Result};
-use rustfft::{num_complex::Complex, Fft, FftPlanner};
+use rustfft::{num_complex::Complex, Fft, FftNum, FftPlanner};
 use std::f64::consts::PI;
+use std::ops::{AddAssign, MulAssign};
 use std::sync::Arc;
+
+/// The float type a plan works in: f32 (stacks) or f64 (per-call iradon).
+pub trait Real: FftNum + PartialOrd + AddAssign + MulAssign {
+    /// 1.5 * 2^(mantissa bits): adding it leaves round(u) in the low bits.
+    const MAGIC: Self;
+    fn of_f64(v: f64) -> Self;
+    fn as_f64(self) -> f64;
+    /// The low 22 bits of the representation: the index `MAGIC` left there.
+    fn low_bits(self) -> usize;
+}
+
+impl Real for f32 {
+    const MAGIC: f32 = 12_582_912.0;
+    #[inline(always)]
+    fn of_f64(v: f64) -> f32 {
+        v as f32
+    }
+    #[inline(always)]
+    fn as_f64(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn low_bits(self) -> usize {
+        (self.to_bits() & 0x3f_ffff) as usize
+    }
+}
+
+impl Real for f64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    #[inline(always)]
+    fn of_f64(v: f64) -> f64 {
+        v
+    }
+    #[inline(always)]
+    fn as_f64(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn low_bits(self) -> usize {
+        (self.to_bits() & 0x3f_ffff) as usize
+    }
+}
 
 /// Groups accumulated per pass over an output row.
 const PASS: usize = 3;
@@ -20,9 +66,9 @@ const MARGIN: usize = 2;
 
 /// Projections back-projected together: an angle and, when present, its
 /// opposite (theta + 180 degrees), whose detector axis is the mirror image.
-struct Group {
-    cos: f32,
-    sin: f32,
+struct Group<T> {
+    cos: T,
+    sin: T,
     /// (projection index, mirrored)
     members: Vec<(usize, bool)>,
 }
@@ -37,32 +83,35 @@ enum Mode {
     Exact,
 }
 
-pub struct FbpPlan {
+/// The f32 plan of `iradonStack` and the thesis method.
+pub type FbpPlan = FbpPlanOf<f32>;
+
+pub struct FbpPlanOf<T: Real> {
     g: Geometry,
     interpolation: Interpolation,
     mode: Mode,
-    fwd: Arc<dyn Fft<f32>>,
-    inv: Arc<dyn Fft<f32>>,
-    scratch: Vec<Complex<f32>>,
-    buf: Vec<Complex<f32>>,
+    fwd: Arc<dyn Fft<T>>,
+    inv: Arc<dyn Fft<T>>,
+    scratch: Vec<Complex<T>>,
+    buf: Vec<Complex<T>>,
     /// Symmetrised filter divided by the FFT length (rustfft does not normalise).
-    filter: Vec<f32>,
+    filter: Vec<T>,
     /// Filtered projections, angle-major, `n_rows` each.
-    filtered: Vec<f32>,
-    groups: Vec<Group>,
+    filtered: Vec<T>,
+    groups: Vec<Group<T>>,
     /// Combined columns, `stride` each, sample k at `MARGIN + k`.
-    columns: Vec<f32>,
+    columns: Vec<T>,
     /// Per combined column and sample interval, (b, s) with value `b + t s`.
-    lines: Vec<[f32; 2]>,
+    lines: Vec<[T; 2]>,
     /// The same for each combined column mirrored about t = 0, so the pixel
     /// at (-x, -y), which sees -t, reuses the index computed at (x, y).
-    mirror_lines: Vec<[f32; 2]>,
+    mirror_lines: Vec<[T; 2]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
 }
 
-impl FbpPlan {
+impl<T: Real> FbpPlanOf<T> {
     pub fn new(n_det: usize, thetas_deg: &[f64], opts: &IradonOptions) -> Result<Self> {
         let g = Geometry::new(n_det, thetas_deg, opts)?;
         let size = g.output_size;
@@ -89,35 +138,29 @@ impl FbpPlan {
                 (lo, hi)
             })
             .collect();
-        // Largest |t| any reconstructed pixel can see.
-        let far = radius.max(size as isize - 1 - radius) as f64;
-        let t_max = if opts.circle { radius as f64 } else { far * std::f64::consts::SQRT_2 };
-        let half = (g.n_rows / 2) as f64;
-        let top = (g.n_rows - 1) as f64 - half;
-        // One sample of slack covers f32 rounding of the position.
-        let fast = opts.interpolation == Interpolation::Linear && t_max + 1.0 < half.min(top);
+        let fast = fast_geometry(&g, opts);
         let mode = if fast { Mode::Fast } else { Mode::Exact };
-        let groups = group_angles(&g.angles_rad, fast);
+        let groups = group_angles::<T>(&g.angles_rad, fast);
         let stride = g.n_rows + 2 * MARGIN;
         let norm = 1.0 / g.fft_len as f64;
-        let filter = symmetrised(&fourier_filter(g.fft_len, opts.filter)).iter().map(|h| (h * norm) as f32).collect();
+        let filter = symmetrised(&fourier_filter(g.fft_len, opts.filter)).iter().map(|h| T::of_f64(h * norm)).collect();
         let mut planner = FftPlanner::new();
         let fwd = planner.plan_fft_forward(g.fft_len);
         let inv = planner.plan_fft_inverse(g.fft_len);
         let scratch_len = fwd.get_inplace_scratch_len().max(inv.get_inplace_scratch_len());
         let n_angles = g.angles_rad.len();
-        Ok(FbpPlan {
+        Ok(FbpPlanOf {
             interpolation: opts.interpolation,
             mode,
             fwd,
             inv,
-            scratch: vec![Complex::new(0.0, 0.0); scratch_len],
-            buf: vec![Complex::new(0.0, 0.0); g.fft_len],
+            scratch: vec![Complex::new(T::zero(), T::zero()); scratch_len],
+            buf: vec![Complex::new(T::zero(), T::zero()); g.fft_len],
             filter,
-            filtered: vec![0.0; g.n_rows * n_angles],
-            columns: vec![0.0; stride * groups.len()],
-            lines: vec![[0.0; 2]; stride * groups.len()],
-            mirror_lines: vec![[0.0; 2]; stride * groups.len()],
+            filtered: vec![T::zero(); g.n_rows * n_angles],
+            columns: vec![T::zero(); stride * groups.len()],
+            lines: vec![[T::zero(); 2]; stride * groups.len()],
+            mirror_lines: vec![[T::zero(); 2]; stride * groups.len()],
             groups,
             stride,
             spans,
@@ -129,9 +172,16 @@ impl FbpPlan {
         self.g.output_size
     }
 
+    /// Linear interpolation with every pixel's detector position inside the
+    /// projection (the thesis geometry): the paired, mirrored fast loop.
+    pub fn is_fast(&self) -> bool {
+        matches!(self.mode, Mode::Fast)
+    }
+
     /// Reconstructs one `n_det x n_angles` row-major sinogram into `out`
-    /// (`output_size^2`, row-major), matching [`super::iradon`] to f32 precision.
-    pub fn reconstruct(&mut self, sinogram: &[f32], out: &mut [f32]) -> Result<()> {
+    /// (`output_size^2`, row-major), matching [`super::iradon`] to the
+    /// precision of `T`.
+    pub fn reconstruct(&mut self, sinogram: &[T], out: &mut [T]) -> Result<()> {
         self.g.check_sinogram(sinogram.len())?;
         let size = self.g.output_size;
         if out.len() != size * size {
@@ -141,7 +191,7 @@ impl FbpPlan {
             ));
         }
         self.filter_projections(sinogram);
-        out.fill(0.0);
+        out.fill(T::zero());
         match self.mode {
             Mode::Fast => {
                 self.combine_columns();
@@ -149,7 +199,7 @@ impl FbpPlan {
             }
             Mode::Exact => self.backproject_exact(out),
         }
-        let scale = (PI / (2 * self.g.angles_rad.len()) as f64) as f32;
+        let scale = T::of_f64(PI / (2 * self.g.angles_rad.len()) as f64);
         for v in out.iter_mut() {
             *v *= scale;
         }
@@ -158,20 +208,20 @@ impl FbpPlan {
 
     /// Two real projections ride in one complex FFT (real and imaginary
     /// parts); exact because the filter is symmetric, see `symmetrised`.
-    fn filter_projections(&mut self, sinogram: &[f32]) {
+    fn filter_projections(&mut self, sinogram: &[T]) {
         let g = &self.g;
         let n_angles = g.angles_rad.len();
         let mut a = 0;
         while a < n_angles {
             let pair = a + 1 < n_angles;
-            self.buf.fill(Complex::new(0.0, 0.0));
+            self.buf.fill(Complex::new(T::zero(), T::zero()));
             for (d, row) in sinogram.chunks_exact(n_angles).enumerate() {
-                let im = if pair { row[a + 1] } else { 0.0 };
+                let im = if pair { row[a + 1] } else { T::zero() };
                 self.buf[g.pad_before + d] = Complex::new(row[a], im);
             }
             self.fwd.process_with_scratch(&mut self.buf, &mut self.scratch);
             for (b, h) in self.buf.iter_mut().zip(&self.filter) {
-                *b *= *h;
+                *b = *b * *h;
             }
             self.inv.process_with_scratch(&mut self.buf, &mut self.scratch);
             let n = g.n_rows;
@@ -194,19 +244,19 @@ impl FbpPlan {
     fn combine_columns(&mut self) {
         let n = self.g.n_rows;
         let twice_half = 2 * (n / 2);
-        self.columns.fill(0.0);
+        self.columns.fill(T::zero());
         for (group, col) in self.groups.iter().zip(self.columns.chunks_exact_mut(self.stride)) {
             let col = &mut col[MARGIN..MARGIN + n];
             for &(a, mirrored) in &group.members {
                 let p = &self.filtered[a * n..(a + 1) * n];
                 if mirrored {
                     for (k, c) in col.iter_mut().enumerate() {
-                        if let Some(v) = twice_half.checked_sub(k).and_then(|m| p.get(m)) {
+                        if let Some(&v) = twice_half.checked_sub(k).and_then(|m| p.get(m)) {
                             *c += v;
                         }
                     }
                 } else {
-                    for (c, v) in col.iter_mut().zip(p) {
+                    for (c, &v) in col.iter_mut().zip(p) {
                         *c += v;
                     }
                 }
@@ -227,7 +277,7 @@ impl FbpPlan {
     /// sample interval k holds (b, s) with value b + t s on it, so a pixel
     /// costs one truncation, one paired load and one multiply-add, and its
     /// point mirror (-x, -y) reuses the truncation.
-    fn backproject_fast(&self, out: &mut [f32]) {
+    fn backproject_fast(&self, out: &mut [T]) {
         let size = self.g.output_size;
         let r = size / 2;
         // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
@@ -260,12 +310,12 @@ impl FbpPlan {
 
     /// One output row's span (and its point mirror, written in reverse),
     /// three groups per pass so the rows are loaded and stored a third as often.
-    fn row(&self, i: usize, row: &mut [f32], mut mirror: Option<&mut [f32]>) {
-        let radius = (self.g.output_size / 2) as f32;
-        let centre = (self.g.n_rows / 2 + MARGIN) as f32;
+    fn row(&self, i: usize, row: &mut [T], mut mirror: Option<&mut [T]>) {
+        let radius = T::of_f64((self.g.output_size / 2) as f64);
+        let centre = T::of_f64((self.g.n_rows / 2 + MARGIN) as f64);
         let j0 = self.spans[i].0;
-        let x = i as f32 - radius;
-        let y0 = j0 as f32 - radius;
+        let x = T::of_f64(i as f64) - radius;
+        let y0 = T::of_f64(j0 as f64) - radius;
         let stride = self.stride;
         let lines = &self.lines;
         let mlines = &self.mirror_lines;
@@ -273,9 +323,9 @@ impl FbpPlan {
         while g < self.groups.len() {
             let n = (self.groups.len() - g).min(PASS);
             let gs = &self.groups[g..g + n];
-            let t0 = |q: &Group| y0 * q.cos - x * q.sin;
-            let ts: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, t0));
-            let cs: [f32; PASS] = std::array::from_fn(|k| gs.get(k).map_or(0.0, |q| q.cos));
+            let t0 = |q: &Group<T>| y0 * q.cos - x * q.sin;
+            let ts: [T; PASS] = std::array::from_fn(|k| gs.get(k).map_or(T::zero(), t0));
+            let cs: [T; PASS] = std::array::from_fn(|k| gs.get(k).map_or(T::zero(), |q| q.cos));
             match (n, mirror.as_deref_mut()) {
                 (PASS, Some(m)) => accumulate_pair(
                     row,
@@ -301,19 +351,22 @@ impl FbpPlan {
     }
 
     /// skimage's per-pixel arithmetic in f64 over the f32 filtered projections.
-    fn backproject_exact(&self, out: &mut [f32]) {
+    fn backproject_exact(&self, out: &mut [T]) {
         let size = self.g.output_size;
         let n = self.g.n_rows;
         let radius = (size / 2) as isize;
         let half = (n / 2) as isize;
         let lo = -half as f64;
         let hi = (n as isize - 1 - half) as f64;
-        // Cubic: each projection's spline second derivatives.
+        // Cubic: each projection (in f64) and its spline second derivatives.
         let mut m = Vec::new();
+        let mut col_f64: Vec<f64> = Vec::new();
         for (a, angle) in self.g.angles_rad.iter().enumerate() {
             let col = &self.filtered[a * n..(a + 1) * n];
             if self.interpolation == Interpolation::Cubic {
-                super::iradon::spline_second_derivatives(col, &mut m);
+                col_f64.clear();
+                col_f64.extend(col.iter().map(|v| v.as_f64()));
+                super::iradon::spline_second_derivatives(&col_f64, &mut m);
             }
             let (s, c) = (angle.sin(), angle.cos());
             for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
@@ -327,17 +380,17 @@ impl FbpPlan {
                     let k = (k0 as isize + half) as usize;
                     let v = match self.interpolation {
                         Interpolation::Linear => match (col.get(k), col.get(k + 1)) {
-                            (Some(&v0), Some(&v1)) => (v1 - v0) as f64 * (t - k0) + v0 as f64,
-                            (Some(&v0), None) => v0 as f64,
+                            (Some(&v0), Some(&v1)) => (v1 - v0).as_f64() * (t - k0) + v0.as_f64(),
+                            (Some(&v0), None) => v0.as_f64(),
                             _ => 0.0,
                         },
                         Interpolation::Nearest => {
                             let k = if t > k0 + 0.5 { k + 1 } else { k };
-                            col.get(k).map_or(0.0, |&v| v as f64)
+                            col.get(k).map_or(0.0, |&v| v.as_f64())
                         }
-                        Interpolation::Cubic => super::iradon::interp_cubic(col, &m, half, t),
+                        Interpolation::Cubic => super::iradon::interp_cubic(&col_f64, &m, half, t),
                     };
-                    *acc += v as f32;
+                    *acc += T::of_f64(v);
                 }
             }
         }
@@ -345,9 +398,23 @@ impl FbpPlan {
     }
 }
 
+/// Linear, and every reconstructed pixel's detector position inside the
+/// projection: the fast loop needs no range test.
+pub(crate) fn fast_geometry(g: &Geometry, opts: &IradonOptions) -> bool {
+    let size = g.output_size;
+    let radius = (size / 2) as isize;
+    // Largest |t| any reconstructed pixel can see.
+    let far = radius.max(size as isize - 1 - radius) as f64;
+    let t_max = if opts.circle { radius as f64 } else { far * std::f64::consts::SQRT_2 };
+    let half = (g.n_rows / 2) as f64;
+    let top = (g.n_rows - 1) as f64 - half;
+    // One sample of slack covers f32 rounding of the position.
+    opts.interpolation == Interpolation::Linear && t_max + 1.0 < half.min(top)
+}
+
 /// Pairs each angle with an unpaired opposite (theta + 180 degrees) when
 /// `pair` is set; otherwise one group per angle.
-fn group_angles(angles: &[f64], pair: bool) -> Vec<Group> {
+fn group_angles<T: Real>(angles: &[f64], pair: bool) -> Vec<Group<T>> {
     let mut used = vec![false; angles.len()];
     let mut groups = Vec::new();
     for a in 0..angles.len() {
@@ -367,7 +434,7 @@ fn group_angles(angles: &[f64], pair: bool) -> Vec<Group> {
             }
         }
         let (s, c) = angles[a].sin_cos();
-        groups.push(Group { cos: c as f32, sin: s as f32, members });
+        groups.push(Group { cos: T::of_f64(c), sin: T::of_f64(s), members });
     }
     groups
 }
@@ -375,64 +442,62 @@ fn group_angles(angles: &[f64], pair: bool) -> Vec<Group> {
 /// Adds N groups' interpolated values along one output row: pixel j of the
 /// row sees t = t0 + j cos in each group.
 #[inline(always)]
-fn accumulate<const N: usize>(row: &mut [f32], t0: [f32; N], cos: [f32; N], lines: [&[[f32; 2]]; N], centre: f32) {
-    // Adding 1.5 * 2^23 leaves round(u - 1/2) = floor(u) in the low mantissa
-    // bits, cheaper than a saturating cast; at a knot it may pick the left
-    // interval, which has the same value there. Two additions because
-    // 1.5 * 2^23 + (centre - 1/2) is not representable in f32.
-    const MAGIC: f32 = 12_582_912.0;
-    let below = centre - 0.5;
-    let mut jf = 0.0f32;
+fn accumulate<T: Real, const N: usize>(row: &mut [T], t0: [T; N], cos: [T; N], lines: [&[[T; 2]]; N], centre: T) {
+    // Adding 1.5 * 2^23 (f32; 2^52 for f64) leaves round(u - 1/2) = floor(u)
+    // in the low mantissa bits, cheaper than a saturating cast; at a knot it
+    // may pick the left interval, which has the same value there. Two
+    // additions because 1.5 * 2^23 + (centre - 1/2) is not representable in f32.
+    let below = centre - T::of_f64(0.5);
+    let mut jf = T::zero();
     for acc in row.iter_mut() {
-        let mut sum = 0.0f32;
+        let mut sum = T::zero();
         for n in 0..N {
             let t = t0[n] + jf * cos[n];
-            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let k = (t + below + T::MAGIC).low_bits();
             let l = lines[n];
             let [b, s] = l[k.min(l.len() - 1)];
             sum += b + t * s;
         }
         *acc += sum;
-        jf += 1.0;
+        jf += T::one();
     }
 }
 
-fn table(v: &[[f32; 2]], g: usize, stride: usize) -> &[[f32; 2]] {
+fn table<T>(v: &[[T; 2]], g: usize, stride: usize) -> &[[T; 2]] {
     &v[g * stride..(g + 1) * stride]
 }
 
 /// Fills `lines[k]` with (b, s) such that `b + t s` interpolates the samples
 /// `value(k)`, `value(k + 1)` for t = u - centre in [k, k + 1] (u = k + frac).
-fn line_table(centre: usize, lines: &mut [[f32; 2]], value: impl Fn(usize) -> Option<f32>) {
+fn line_table<T: Real>(centre: usize, lines: &mut [[T; 2]], value: impl Fn(usize) -> Option<T>) {
     for (k, line) in lines.iter_mut().enumerate() {
-        let v0 = value(k).unwrap_or(0.0) as f64;
-        let slope = value(k + 1).unwrap_or(0.0) as f64 - v0;
+        let v0 = value(k).map_or(0.0, T::as_f64);
+        let slope = value(k + 1).map_or(0.0, T::as_f64) - v0;
         let tk = k as f64 - centre as f64;
-        *line = [(v0 - tk * slope) as f32, slope as f32];
+        *line = [T::of_f64(v0 - tk * slope), T::of_f64(slope)];
     }
 }
 
 /// As [`accumulate`], and also adds to the point-mirrored row (`mirror`,
 /// walked backwards): it sees -t, read from the mirrored table at the same index.
 #[inline(always)]
-fn accumulate_pair<const N: usize>(
-    row: &mut [f32],
-    mirror: &mut [f32],
-    t0: [f32; N],
-    cos: [f32; N],
-    lines: [&[[f32; 2]]; N],
-    mirror_lines: [&[[f32; 2]]; N],
-    centre: f32,
+fn accumulate_pair<T: Real, const N: usize>(
+    row: &mut [T],
+    mirror: &mut [T],
+    t0: [T; N],
+    cos: [T; N],
+    lines: [&[[T; 2]]; N],
+    mirror_lines: [&[[T; 2]]; N],
+    centre: T,
 ) {
-    const MAGIC: f32 = 12_582_912.0;
-    let below = centre - 0.5;
-    let mut jf = 0.0f32;
+    let below = centre - T::of_f64(0.5);
+    let mut jf = T::zero();
     for (acc, macc) in row.iter_mut().zip(mirror.iter_mut().rev()) {
-        let mut sum = 0.0f32;
-        let mut msum = 0.0f32;
+        let mut sum = T::zero();
+        let mut msum = T::zero();
         for n in 0..N {
             let t = t0[n] + jf * cos[n];
-            let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+            let k = (t + below + T::MAGIC).low_bits();
             let (l, m) = (lines[n], mirror_lines[n]);
             let [b, s] = l[k.min(l.len() - 1)];
             let [mb, ms] = m[k.min(m.len() - 1)];
@@ -441,27 +506,28 @@ fn accumulate_pair<const N: usize>(
         }
         *acc += sum;
         *macc += msum;
-        jf += 1.0;
+        jf += T::one();
     }
 }
 
 /// The mirrored half of [`accumulate_pair`] alone, for leftover groups.
-fn mirror_only(mirror: &mut [f32], t0: f32, cos: f32, mirror_lines: &[[f32; 2]], centre: f32) {
-    const MAGIC: f32 = 12_582_912.0;
-    let below = centre - 0.5;
-    let mut jf = 0.0f32;
+fn mirror_only<T: Real>(mirror: &mut [T], t0: T, cos: T, mirror_lines: &[[T; 2]], centre: T) {
+    let below = centre - T::of_f64(0.5);
+    let mut jf = T::zero();
     for macc in mirror.iter_mut().rev() {
         let t = t0 + jf * cos;
-        let k = ((t + below + MAGIC).to_bits() & 0x3f_ffff) as usize;
+        let k = (t + below + T::MAGIC).low_bits();
         let [mb, ms] = mirror_lines[k.min(mirror_lines.len() - 1)];
         *macc += mb + t * ms;
-        jf += 1.0;
+        jf += T::one();
     }
 }
 
-impl super::cache::PlanBytes for FbpPlan {
+impl<T: Real> super::cache::PlanBytes for FbpPlanOf<T> {
     fn bytes(&self) -> usize {
-        4 * (self.filter.capacity() + self.filtered.capacity() + self.columns.capacity())
-            + 8 * (self.scratch.capacity() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
+        let s = std::mem::size_of::<T>();
+        s * (self.filter.capacity() + self.filtered.capacity() + self.columns.capacity())
+            + 2 * s
+                * (self.scratch.capacity() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
     }
 }
