@@ -10,7 +10,8 @@ import { fileURLToPath } from 'node:url';
 
 const root = dirname(fileURLToPath(import.meta.url));
 const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
-const wasmFile = join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm');
+// The core's two builds (SIMD and plain; web/core/simd.ts chooses).
+const wasmFiles = { simd: join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm'), plain: join(root, 'wasm-core/pkg/tomolimb_bindings_plain_bg.wasm') };
 
 const HOSTED_CSP = [
   "default-src 'self'",
@@ -48,12 +49,13 @@ function walk(dir: string): string[] {
   });
 }
 
-/** The .wasm as base64 for the one-file edition. */
+/** Both builds of the .wasm as base64 for the one-file edition (only the chosen one is decoded). */
 function wasmBase64(): Plugin {
+  const b64 = (f: string) => JSON.stringify(readFileSync(f).toString('base64'));
   return {
     name: 'tomolimb-wasm-base64',
     resolveId: (id) => (id === 'virtual:wasm-base64' ? '\0wasm-base64' : null),
-    load: (id) => (id === '\0wasm-base64' ? `export default ${JSON.stringify(readFileSync(wasmFile).toString('base64'))};` : null),
+    load: (id) => (id === '\0wasm-base64' ? `export const simd = ${b64(wasmFiles.simd)};\nexport const plain = ${b64(wasmFiles.plain)};` : null),
   };
 }
 

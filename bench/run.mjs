@@ -3,8 +3,9 @@
 //  1. The command line on 36 photos of 12 megapixels (the OpenLimbTT mean
 //     limb rendered by tomolimb-render): per-stage times, total, peak memory.
 //  2. The library's iradon, iradonStack and radon on the thesis-size stack
-//     (232 slices, 309 detectors, 36 views over 360 degrees), next to
-//     scikit-image's on the same data in the same run when Python has it.
+//     (232 slices, 309 detectors, 36 views over 360 degrees), on the SIMD
+//     and the plain build of the core side by side, next to scikit-image's
+//     on the same data in the same run when Python has it.
 //  3. The browser run (bench/browser.mjs) when it exists.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
@@ -104,10 +105,11 @@ const best = async (runs, f) => {
   return b;
 };
 
-// The library as a user calls it (import from 'tomolimb'), next to
-// scikit-image in the same run: iradon and radon one call per slice on one
-// thread, and iradonStack on one thread and spread over two workers.
-async function fbpRun() {
+// The library as a user calls it (import from 'tomolimb'), on the build
+// of the core that TOMOLIMB_WASM names (simd or plain): iradon and radon one
+// call per slice on one thread, and iradonStack on one thread and spread
+// over two workers. Run in a child process per build (--lib-times).
+async function libTimes() {
   const lib = await import(pathToFileURL(join(root, 'build/lib/index.js')).href);
   const { SLICES, N, VIEWS, sinos, thetas } = thesisStack();
   const per = N * VIEWS;
@@ -117,7 +119,7 @@ async function fbpRun() {
   let checksum = 0;
   let radonChecksum = 0;
   await lib.iradon(sinos64[0], N, thetas); // loads the core
-  const perCall = await best(2, async () => {
+  const perCall = await best(3, async () => {
     checksum = 0;
     for (const s of sinos64) checksum += (await lib.iradon(s, N, thetas))[c * N + c];
   });
@@ -128,29 +130,52 @@ async function fbpRun() {
   let out;
   const stack1 = await best(3, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 0 })));
   await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 }); // starts the two workers
-  const stack2 = await best(3, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 })));
+  const stack2 = await best(5, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 })));
   lib.closeWorkers();
   let stackChecksum = 0;
   for (let z = 0; z < SLICES; z++) stackChecksum += out[z * N * N + c * N + c];
+  return { build: lib.wasmBuild(), SLICES, N, VIEWS, perCall, radonCalls, stack1, stack2, checksum, radonChecksum, stackChecksum };
+}
+
+// Both builds of the core side by side, next to scikit-image in the same run.
+async function fbpRun() {
+  const times = {};
+  for (const build of ['simd', 'plain']) {
+    const r = spawnSync(process.execPath, [fileURLToPath(import.meta.url), '--lib-times'], { encoding: 'utf8', cwd: root, env: { ...process.env, TOMOLIMB_WASM: build } });
+    if (r.status !== 0) throw new Error(`the library benchmark (${build}) failed: ${r.stderr}`);
+    times[build] = JSON.parse(r.stdout.trim().split('\n').pop());
+    if (times[build].build !== build) throw new Error(`TOMOLIMB_WASM=${build} loaded the ${times[build].build} build`);
+  }
+  const { SLICES, N, VIEWS } = times.simd;
   console.log(`\n2. The library on the thesis-size stack: ${SLICES} slices x ${N} detectors x ${VIEWS} views over 360 degrees (ramp, linear, circle), Node ${process.versions.node}`);
   const py = spawnSync('python3', [join(root, 'bench/skimage_fbp.py')], { encoding: 'utf8' });
   const sk = py.status === 0 ? JSON.parse(py.stdout.trim().split('\n').pop()) : null;
   const rows = [
-    ['iradon, one call per slice, one thread', perCall, sk?.seconds, 20],
-    ['iradonStack, one thread', stack1, sk?.seconds, null],
-    ['iradonStack, two workers', stack2, sk?.seconds, 40],
-    ['radon, one call per slice, one thread', radonCalls, sk?.radon_seconds, null],
+    ['iradon, one call per slice, one thread', 'perCall', sk?.seconds, 20],
+    ['iradonStack, one thread', 'stack1', sk?.seconds, null],
+    ['iradonStack, two workers', 'stack2', sk?.seconds, 40],
+    ['radon, one call per slice, one thread', 'radonCalls', sk?.radon_seconds, null],
   ];
-  console.log(`   ${''.padEnd(42)} tomolimb   scikit-image ${sk?.skimage ?? ''}  speed-up`);
-  for (const [name, ms, skSec, target] of rows) {
-    const vs = skSec ? `${fmt(skSec * 1000).padStart(9)}   ${(skSec * 1000 / ms).toFixed(1).padStart(6)}x` : '        -';
-    const goal = skSec && target ? `  (target ${target}x: ${skSec * 1000 / ms >= target ? 'met' : `MISSED, ${(ms / (skSec * 1000 / target)).toFixed(1)}x too slow`})` : '';
-    console.log(`   ${name.padEnd(42)} ${fmt(ms).padStart(8)} ${vs}${goal}`);
+  const x = (skSec, ms) => (skSec ? `${(skSec * 1000 / ms).toFixed(1)}x` : '-');
+  console.log(`   ${''.padEnd(40)}     simd    plain  scikit-image ${sk?.skimage ?? ''}  speed-up simd, plain`);
+  for (const [name, key, skSec, target] of rows) {
+    const [a, b] = [times.simd[key], times.plain[key]];
+    const vs = skSec ? `${fmt(skSec * 1000).padStart(9)}         ${x(skSec, a).padStart(6)} ${x(skSec, b).padStart(6)}` : '        -';
+    const goal = skSec && target ? `  (target ${target}x: ${skSec * 1000 / a >= target ? 'met' : `MISSED, ${(a / (skSec * 1000 / target)).toFixed(1)}x too slow`})` : '';
+    console.log(`   ${name.padEnd(40)} ${fmt(a).padStart(8)} ${fmt(b).padStart(8)} ${vs}${goal}`);
   }
-  console.log(`   per call: iradon ${(perCall / SLICES).toFixed(1)} ms, radon ${(radonCalls / SLICES).toFixed(1)} ms${sk ? ` (scikit-image ${(sk.seconds * 1000 / SLICES).toFixed(1)} ms, ${(sk.radon_seconds * 1000 / SLICES).toFixed(1)} ms)` : ''}`);
+  const ms = (t) => `${(t.perCall / SLICES).toFixed(2)} ms, radon ${(t.radonCalls / SLICES).toFixed(1)} ms`;
+  console.log(`   per call: iradon simd ${ms(times.simd)}; plain ${ms(times.plain)}${sk ? `; scikit-image ${(sk.seconds * 1000 / SLICES).toFixed(1)} ms, ${(sk.radon_seconds * 1000 / SLICES).toFixed(1)} ms` : ''}`);
   if (!sk) console.log('   scikit-image not available (pip install scikit-image to compare)');
   // The same values as scikit-image: the centre pixel summed over the slices, and the sinograms' sum.
-  console.log(`   check: iradon centre sum ${checksum.toFixed(6)}${sk ? ` (scikit-image ${sk.checksum})` : ''}, iradonStack ${stackChecksum.toFixed(4)}, radon sum ${radonChecksum.toFixed(3)}${sk ? ` (scikit-image ${sk.radon_checksum})` : ''}`);
+  for (const t of [times.simd, times.plain]) {
+    console.log(`   check (${t.build}): iradon centre sum ${t.checksum.toFixed(6)}${sk ? ` (scikit-image ${sk.checksum})` : ''}, iradonStack ${t.stackChecksum.toFixed(4)}, radon sum ${t.radonChecksum.toFixed(3)}${sk ? ` (scikit-image ${sk.radon_checksum})` : ''}`);
+  }
+}
+
+if (args.has('--lib-times')) {
+  console.log(JSON.stringify(await libTimes()));
+  process.exit(0);
 }
 
 try {

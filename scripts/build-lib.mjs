@@ -8,7 +8,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const wasm = join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm');
+// Both builds of the core (SIMD and plain); web/core/wasm.ts picks one at load time.
+const wasms = ['tomolimb_bindings_bg.wasm', 'tomolimb_bindings_plain_bg.wasm'];
 const common = { bundle: true, format: 'esm', target: 'es2022', sourcemap: true, logLevel: 'warning' };
 
 await build({ ...common, entryPoints: [join(root, 'web/core/index.ts')], outfile: join(root, 'build/lib/index.js'), platform: 'neutral', external: ['node:*'] });
@@ -17,7 +18,7 @@ await build({ ...common, entryPoints: [join(root, 'cli/main.ts')], outfile: join
 await build({ ...common, entryPoints: [join(root, 'cli/core-worker.ts')], outfile: join(root, 'build/cli/core-worker.js'), platform: 'node' });
 for (const dir of ['build/lib', 'build/cli']) {
   mkdirSync(join(root, dir), { recursive: true });
-  copyFileSync(wasm, join(root, dir, 'tomolimb_bindings_bg.wasm'));
+  for (const w of wasms) copyFileSync(join(root, 'wasm-core/pkg', w), join(root, dir, w));
 }
 // Type declarations for the package's `exports` entry.
 const tsc = spawnSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.lib.json')], { stdio: 'inherit' });

@@ -86,16 +86,36 @@ function ensureChromium() {
   run('apt-get', ['install', '-y', '-q', 'chromium'], { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
 }
 
+// Two builds of the core: with WebAssembly SIMD (simd128: the hot loops of
+// back-projection and the FFTs four lanes at a time) and a plain one for
+// engines without it (Safari before 16.4, old Node). The page, the workers
+// and Node choose at load time (web/core/simd.ts). The plain build has its
+// own target directory, so neither build invalidates the other's cache.
+// Both come from the same Rust, so wasm-bindgen's JavaScript glue must be
+// the same for both: it is checked, and only the .wasm of the plain build is kept.
 function buildWasm() {
-  log('building the WebAssembly core');
-  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings'], {
-    cwd: join(root, 'wasm-core'),
-    // SIMD is in every browser and Node since 2021; it speeds up the hot loops.
-    env: { ...process.env, RUSTFLAGS: '-C target-feature=+simd128' },
-  });
-  const wasm = join(root, 'wasm-core/target/wasm32-unknown-unknown/release/tomolimb_bindings.wasm');
-  run('wasm-bindgen', ['--target', 'web', '--out-dir', join(root, 'wasm-core/pkg'), wasm]);
-  optimiseWasm(join(root, 'wasm-core/pkg/tomolimb_bindings_bg.wasm'));
+  const wasmCore = join(root, 'wasm-core');
+  const pkg = join(wasmCore, 'pkg');
+  const builds = [
+    { name: 'simd', flags: '-C target-feature=+simd128', targetDir: join(wasmCore, 'target'), out: pkg },
+    { name: 'plain', flags: '', targetDir: join(wasmCore, 'target/plain'), out: join(wasmCore, 'target/plain/pkg') },
+  ];
+  for (const b of builds) {
+    log(`building the WebAssembly core (${b.name})`);
+    run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'tomolimb-bindings', '--target-dir', b.targetDir], {
+      cwd: wasmCore,
+      env: { ...process.env, RUSTFLAGS: b.flags },
+    });
+    const wasm = join(b.targetDir, 'wasm32-unknown-unknown/release/tomolimb_bindings.wasm');
+    run('wasm-bindgen', ['--target', 'web', '--out-dir', b.out, wasm]);
+  }
+  const glue = (dir) => readFileSync(join(dir, 'tomolimb_bindings.js'), 'utf8');
+  if (glue(builds[0].out) !== glue(builds[1].out)) {
+    throw new Error("wasm-bindgen's glue differs between the SIMD and the plain build; the two .wasm cannot share it");
+  }
+  copyFileSync(join(builds[1].out, 'tomolimb_bindings_bg.wasm'), join(pkg, 'tomolimb_bindings_plain_bg.wasm'));
+  optimiseWasm(join(pkg, 'tomolimb_bindings_bg.wasm'));
+  optimiseWasm(join(pkg, 'tomolimb_bindings_plain_bg.wasm'));
 }
 
 // wasm-opt -O3 (binaryen from npm; Debian's is older) on wasm-bindgen's

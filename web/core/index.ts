@@ -4,7 +4,8 @@
 import { loadWasm } from './wasm.js';
 import { fromCore } from './errors.js';
 
-export { setWasmSource, loadWasm } from './wasm.js';
+export { setWasmSource, loadWasm, wasmBuild, type WasmBuild } from './wasm.js';
+export { simdSupported } from './simd.js';
 export { TomolimbError, type ErrorKind } from './errors.js';
 export { reconstruct, segmentPhotos, checkPhotoSet, checkPlan } from './pipeline.js';
 export type { Progress, ReconstructOptions, Result, Stage } from './pipeline.js';

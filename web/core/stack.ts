@@ -18,6 +18,9 @@ export interface IradonStackOptions extends IradonOptions {
 
 type NumArray = ArrayLike<number>;
 
+/** Slices the core back-projects together (recon::radon::BATCH). */
+const CORE_BATCH = 4;
+
 interface NodeWorker {
   ref(): void;
   unref(): void;
@@ -118,9 +121,11 @@ export async function iradonStack(sinograms: NumArray, nSlices: number, nDetecto
   const area = first.length;
   const out = new Float32Array(nSlices * area);
   const { pool, threads } = await workers(size);
-  // Two pieces per worker: a worker slowed by other work gets less of the stack.
+  // Two pieces per worker: a worker slowed by other work gets less of the
+  // stack. Each a multiple of the core's batch (it back-projects four
+  // slices at a time; a piece's leftover slices go one by one, slower).
   const pieces = Math.min(nSlices, size * 2);
-  const step = Math.ceil(nSlices / pieces);
+  const step = Math.ceil(Math.ceil(nSlices / pieces) / CORE_BATCH) * CORE_BATCH;
   if (inFlight++ === 0) for (const t of threads) t.ref();
   try {
     await Promise.all(

@@ -5,7 +5,9 @@ declare module 'virtual:platform' {
   export function compileCore(): Promise<WebAssembly.Module>;
 }
 declare module 'virtual:wasm-base64' {
-  const b64: string;
-  export default b64;
+  /** The SIMD build's .wasm, base64. */
+  export const simd: string;
+  /** The plain build's .wasm, base64. */
+  export const plain: string;
 }
 declare const __APP_VERSION__: string;

@@ -661,9 +661,8 @@ pub fn iradon_stack(
             ))
         })?;
         let mut out = vec![0f32; total];
-        for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
-            plan.reconstruct(sino, slice).map_err(fail)?;
-        }
+        // Several slices at a time share the positions (the same bits as one by one).
+        plan.reconstruct_stack(sinograms, &mut out).map_err(fail)?;
         Ok(out)
     })
 }

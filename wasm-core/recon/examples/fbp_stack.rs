@@ -46,6 +46,19 @@ fn main() -> recon::Result<()> {
         }
         best = best.min(start.elapsed().as_secs_f64());
     }
-    println!("{{\"seconds\": {best:.4}, \"slices\": {SLICES}, \"n_det\": {N_DET}, \"views\": {VIEWS}, \"checksum\": {checksum:.6}}}");
+    // The same stack through reconstruct_stack (BATCH slices at a time).
+    let flat: Vec<f32> = sinos.concat();
+    let mut stack_best = f64::INFINITY;
+    let mut stack_checksum = 0.0f64;
+    for _ in 0..3 {
+        let start = Instant::now();
+        let mut plan = FbpPlan::new(N_DET, &thetas, &IradonOptions::default())?;
+        let size = plan.output_size();
+        let mut out = vec![0.0f32; SLICES * size * size];
+        plan.reconstruct_stack(&flat, &mut out)?;
+        stack_checksum = (0..SLICES).map(|z| out[z * size * size + (size / 2) * size + size / 2] as f64).sum();
+        stack_best = stack_best.min(start.elapsed().as_secs_f64());
+    }
+    println!("{{\"seconds\": {best:.4}, \"stack_seconds\": {stack_best:.4}, \"slices\": {SLICES}, \"n_det\": {N_DET}, \"views\": {VIEWS}, \"checksum\": {checksum:.6}, \"stack_checksum\": {stack_checksum:.6}}}");
     Ok(())
 }

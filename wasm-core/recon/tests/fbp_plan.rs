@@ -88,6 +88,41 @@ fn call_plan_is_the_reference_to_f64_precision() {
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
+fn a_stack_is_each_slice_alone_bit_for_bit() {
+    // reconstruct_stack back-projects BATCH slices at a time in the fast
+    // mode; a slice must come out the same whether it was in a batch or not
+    // (iradonStack splits stacks over workers at any slice).
+    let turntable: Vec<f64> = (0..36).map(|k| k as f64 * 10.0).collect();
+    let cases = [
+        (41usize, turntable.clone(), IradonOptions::default()),
+        (40, turntable.clone(), opts(Filter::Hann, Interpolation::Linear, true, Some(31))),
+        (37, linspace180(23), IradonOptions::default()),
+        (32, turntable.clone(), opts(Filter::Ramp, Interpolation::Nearest, true, None)),
+    ];
+    for (n, thetas, o) in &cases {
+        let slices = 2 * recon::radon::BATCH + 3;
+        let mut sinos = Vec::new();
+        for z in 0..slices {
+            let (sino, _) = radon(&random_circle(*n, 500 + z as u64), *n, thetas, true).unwrap();
+            sinos.extend(sino.iter().map(|&v| v as f32));
+        }
+        let mut plan = FbpPlan::new(*n, thetas, o).unwrap();
+        let area = plan.output_size() * plan.output_size();
+        let mut stack = vec![f32::NAN; slices * area];
+        plan.reconstruct_stack(&sinos, &mut stack).unwrap();
+        let per = sinos.len() / slices;
+        let mut one = vec![f32::NAN; area];
+        for z in 0..slices {
+            plan.reconstruct(&sinos[z * per..(z + 1) * per], &mut one).unwrap();
+            let same = one.iter().zip(&stack[z * area..(z + 1) * area]).all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "n {n}, {o:?}: slice {z} differs from its stack's");
+        }
+        assert!(plan.reconstruct_stack(&sinos[1..], &mut stack).is_err());
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn parse_names() {
     assert_eq!(Filter::parse("ramp").unwrap(), Filter::Ramp);
     assert_eq!(Filter::parse("shepp-logan").unwrap(), Filter::SheppLogan);

@@ -22,6 +22,8 @@ mod filter;
 mod forward;
 mod iradon;
 mod plan;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod simd;
 
 pub use cache::{PlanBytes, PlanCache, PlanKey};
 pub use call::CallPlan;
@@ -29,7 +31,7 @@ pub use exact::IradonPlan;
 pub use filter::fourier_filter;
 pub use forward::radon;
 pub use iradon::iradon;
-pub use plan::{FbpPlan, FbpPlanOf, Real};
+pub use plan::{FbpPlan, FbpPlanOf, Real, BATCH};
 
 use crate::error::{ReconError, Result};
 

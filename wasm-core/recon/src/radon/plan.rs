@@ -23,6 +23,32 @@ pub trait Real: FftNum + PartialOrd + AddAssign + MulAssign {
     fn as_f64(self) -> f64;
     /// The low 22 bits of the representation: the index `MAGIC` left there.
     fn low_bits(self) -> usize;
+    /// The first pixels of [`accumulate_pair`] in whole SIMD vectors, the
+    /// same operations per lane; returns how many it did (none without
+    /// simd128: the plain build runs the scalar loop for all).
+    #[inline(always)]
+    fn pair_lanes<const N: usize>(
+        _row: &mut [Self],
+        _mirror: &mut [Self],
+        _t0: [Self; N],
+        _cos: [Self; N],
+        _lines: [&[[Self; 2]]; N],
+        _mirror_lines: [&[[Self; 2]]; N],
+        _below: Self,
+    ) -> usize {
+        0
+    }
+    /// b + t s for each of `BATCH` slices (one SIMD multiply-add for f32).
+    #[inline(always)]
+    fn batch_at([b, s]: [[Self; BATCH]; 2], t: Self) -> [Self; BATCH] {
+        std::array::from_fn(|l| b[l] + t * s[l])
+    }
+    #[inline(always)]
+    fn batch_add(a: &mut [Self; BATCH], v: [Self; BATCH]) {
+        for (a, v) in a.iter_mut().zip(v) {
+            *a += v;
+        }
+    }
 }
 
 impl Real for f32 {
@@ -39,6 +65,29 @@ impl Real for f32 {
     fn low_bits(self) -> usize {
         (self.to_bits() & 0x3f_ffff) as usize
     }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    fn pair_lanes<const N: usize>(
+        row: &mut [f32],
+        mirror: &mut [f32],
+        t0: [f32; N],
+        cos: [f32; N],
+        lines: [&[[f32; 2]]; N],
+        mirror_lines: [&[[f32; 2]]; N],
+        below: f32,
+    ) -> usize {
+        super::simd::pair_f32(row, mirror, t0, cos, lines, mirror_lines, below)
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    fn batch_at(line: [[f32; BATCH]; 2], t: f32) -> [f32; BATCH] {
+        super::simd::batch_at_f32(line, t)
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    fn batch_add(a: &mut [f32; BATCH], v: [f32; BATCH]) {
+        super::simd::batch_add_f32(a, v)
+    }
 }
 
 impl Real for f64 {
@@ -54,6 +103,95 @@ impl Real for f64 {
     #[inline(always)]
     fn low_bits(self) -> usize {
         (self.to_bits() & 0x3f_ffff) as usize
+    }
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    #[inline(always)]
+    fn pair_lanes<const N: usize>(
+        row: &mut [f64],
+        mirror: &mut [f64],
+        t0: [f64; N],
+        cos: [f64; N],
+        lines: [&[[f64; 2]]; N],
+        mirror_lines: [&[[f64; 2]]; N],
+        below: f64,
+    ) -> usize {
+        super::simd::pair_f64(row, mirror, t0, cos, lines, mirror_lines, below)
+    }
+}
+
+/// Slices back-projected together by [`FbpPlanOf::reconstruct_stack`]: the
+/// slices of a stack share every position and table index, so these are
+/// computed once for all of them, and each lane's value is one vector of
+/// `BATCH` samples (four f32 in a SIMD register).
+pub const BATCH: usize = 4;
+
+/// What the fast loop accumulates per pixel: one slice's value (`T`), or
+/// `BATCH` slices' values at the same pixel (`[T; BATCH]`), with each
+/// table entry (b, s) per slice. Each lane gets the same operations in the
+/// same order as the single slice, so a slice's bits do not depend on
+/// whether it was back-projected alone or in a batch.
+trait Pixel<T: Real>: Copy {
+    type Line: Copy;
+    fn zero() -> Self;
+    fn add(&mut self, v: Self);
+    /// b + t s, per slice.
+    fn at(line: Self::Line, t: T) -> Self;
+    /// The SIMD part of [`accumulate_pair`] (see [`Real::pair_lanes`]).
+    #[inline(always)]
+    fn pair_lanes<const N: usize>(
+        _row: &mut [Self],
+        _mirror: &mut [Self],
+        _t0: [T; N],
+        _cos: [T; N],
+        _lines: [&[Self::Line]; N],
+        _mirror_lines: [&[Self::Line]; N],
+        _below: T,
+    ) -> usize {
+        0
+    }
+}
+
+impl<T: Real> Pixel<T> for T {
+    type Line = [T; 2];
+    #[inline(always)]
+    fn zero() -> T {
+        T::zero()
+    }
+    #[inline(always)]
+    fn add(&mut self, v: T) {
+        *self += v;
+    }
+    #[inline(always)]
+    fn at([b, s]: [T; 2], t: T) -> T {
+        b + t * s
+    }
+    #[inline(always)]
+    fn pair_lanes<const N: usize>(
+        row: &mut [T],
+        mirror: &mut [T],
+        t0: [T; N],
+        cos: [T; N],
+        lines: [&[[T; 2]]; N],
+        mirror_lines: [&[[T; 2]]; N],
+        below: T,
+    ) -> usize {
+        T::pair_lanes(row, mirror, t0, cos, lines, mirror_lines, below)
+    }
+}
+
+impl<T: Real> Pixel<T> for [T; BATCH] {
+    type Line = [[T; BATCH]; 2];
+    #[inline(always)]
+    fn zero() -> [T; BATCH] {
+        [T::zero(); BATCH]
+    }
+    #[inline(always)]
+    fn add(&mut self, v: [T; BATCH]) {
+        T::batch_add(self, v)
+    }
+    #[inline(always)]
+    fn at(line: [[T; BATCH]; 2], t: T) -> [T; BATCH] {
+        T::batch_at(line, t)
     }
 }
 
@@ -106,6 +244,11 @@ pub struct FbpPlanOf<T: Real> {
     /// The same for each combined column mirrored about t = 0, so the pixel
     /// at (-x, -y), which sees -t, reuses the index computed at (x, y).
     mirror_lines: Vec<[T; 2]>,
+    /// `lines` and `mirror_lines` of `BATCH` slices side by side (stacks).
+    batch_lines: Vec<[[T; BATCH]; 2]>,
+    batch_mirror_lines: Vec<[[T; BATCH]; 2]>,
+    /// `BATCH` slices' output, pixel by pixel.
+    batch_out: Vec<[T; BATCH]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
@@ -161,6 +304,9 @@ impl<T: Real> FbpPlanOf<T> {
             columns: vec![T::zero(); stride * groups.len()],
             lines: vec![[T::zero(); 2]; stride * groups.len()],
             mirror_lines: vec![[T::zero(); 2]; stride * groups.len()],
+            batch_lines: Vec::new(),
+            batch_mirror_lines: Vec::new(),
+            batch_out: Vec::new(),
             groups,
             stride,
             spans,
@@ -195,7 +341,7 @@ impl<T: Real> FbpPlanOf<T> {
         match self.mode {
             Mode::Fast => {
                 self.combine_columns();
-                self.backproject_fast(out);
+                self.backproject_fast(out, &self.lines, &self.mirror_lines);
             }
             Mode::Exact => self.backproject_exact(out),
         }
@@ -204,6 +350,68 @@ impl<T: Real> FbpPlanOf<T> {
             *v *= scale;
         }
         Ok(())
+    }
+
+    /// `n` sinograms one after the other into `n` slices one after the
+    /// other, the same bits as [`Self::reconstruct`] on each: in the fast
+    /// mode `BATCH` slices at a time share the positions and table indices.
+    pub fn reconstruct_stack(&mut self, sinograms: &[T], out: &mut [T]) -> Result<()> {
+        let per = self.g.n_det * self.g.angles_rad.len();
+        let area = self.g.output_size * self.g.output_size;
+        let n = sinograms.len() / per.max(1);
+        if sinograms.len() != n * per || out.len() != n * area {
+            return Err(ReconError::parameter(
+                "sinograms",
+                format!(
+                    "{} values in and {} out do not make whole sinograms of {per} and slices of {area}",
+                    sinograms.len(),
+                    out.len()
+                ),
+            ));
+        }
+        let whole = if self.is_fast() { n - n % BATCH } else { 0 };
+        for (sinos, slices) in
+            sinograms[..whole * per].chunks_exact(BATCH * per).zip(out.chunks_exact_mut(BATCH * area))
+        {
+            self.reconstruct_batch(sinos, slices);
+        }
+        for (sino, slice) in sinograms[whole * per..].chunks_exact(per).zip(out[whole * area..].chunks_exact_mut(area))
+        {
+            self.reconstruct(sino, slice)?;
+        }
+        Ok(())
+    }
+
+    /// `BATCH` sinograms (checked by the caller) in the fast mode.
+    fn reconstruct_batch(&mut self, sinos: &[T], slices: &mut [T]) {
+        let per = sinos.len() / BATCH;
+        let area = slices.len() / BATCH;
+        let entries = self.lines.len();
+        self.batch_lines.resize(entries, [[T::zero(); BATCH]; 2]);
+        self.batch_mirror_lines.resize(entries, [[T::zero(); BATCH]; 2]);
+        for (l, sino) in sinos.chunks_exact(per).enumerate() {
+            self.filter_projections(sino);
+            self.combine_columns();
+            for (b, &[v, s]) in self.batch_lines.iter_mut().zip(&self.lines) {
+                b[0][l] = v;
+                b[1][l] = s;
+            }
+            for (b, &[v, s]) in self.batch_mirror_lines.iter_mut().zip(&self.mirror_lines) {
+                b[0][l] = v;
+                b[1][l] = s;
+            }
+        }
+        let mut out = std::mem::take(&mut self.batch_out);
+        out.clear();
+        out.resize(area, [T::zero(); BATCH]);
+        self.backproject_fast(&mut out, &self.batch_lines, &self.batch_mirror_lines);
+        let scale = T::of_f64(PI / (2 * self.g.angles_rad.len()) as f64);
+        for (l, slice) in slices.chunks_exact_mut(area).enumerate() {
+            for (o, p) in slice.iter_mut().zip(&out) {
+                *o = p[l] * scale;
+            }
+        }
+        self.batch_out = out;
     }
 
     /// Two real projections ride in one complex FFT (real and imaginary
@@ -277,7 +485,7 @@ impl<T: Real> FbpPlanOf<T> {
     /// sample interval k holds (b, s) with value b + t s on it, so a pixel
     /// costs one truncation, one paired load and one multiply-add, and its
     /// point mirror (-x, -y) reuses the truncation.
-    fn backproject_fast(&self, out: &mut [T]) {
+    fn backproject_fast<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line]) {
         let size = self.g.output_size;
         let r = size / 2;
         // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
@@ -293,9 +501,9 @@ impl<T: Real> FbpPlanOf<T> {
             if pairable(i) {
                 let m = 2 * r - i - r;
                 let mrow = &mut bottom[m * size..(m + 1) * size];
-                self.row(i, &mut row[j0..j1], Some(&mut mrow[j0..j1]));
+                self.row(i, &mut row[j0..j1], Some(&mut mrow[j0..j1]), lines, mlines);
             } else if j0 < j1 {
-                self.row(i, &mut row[j0..j1], None);
+                self.row(i, &mut row[j0..j1], None, lines, mlines);
             }
         }
         for (m, row) in bottom.chunks_exact_mut(size).enumerate() {
@@ -303,22 +511,27 @@ impl<T: Real> FbpPlanOf<T> {
             let (j0, j1) = self.spans[i];
             let paired = i > r && i <= 2 * r && pairable(2 * r - i);
             if !paired && j0 < j1 {
-                self.row(i, &mut row[j0..j1], None);
+                self.row(i, &mut row[j0..j1], None, lines, mlines);
             }
         }
     }
 
     /// One output row's span (and its point mirror, written in reverse),
     /// three groups per pass so the rows are loaded and stored a third as often.
-    fn row(&self, i: usize, row: &mut [T], mut mirror: Option<&mut [T]>) {
+    fn row<P: Pixel<T>>(
+        &self,
+        i: usize,
+        row: &mut [P],
+        mut mirror: Option<&mut [P]>,
+        lines: &[P::Line],
+        mlines: &[P::Line],
+    ) {
         let radius = T::of_f64((self.g.output_size / 2) as f64);
         let centre = T::of_f64((self.g.n_rows / 2 + MARGIN) as f64);
         let j0 = self.spans[i].0;
         let x = T::of_f64(i as f64) - radius;
         let y0 = T::of_f64(j0 as f64) - radius;
         let stride = self.stride;
-        let lines = &self.lines;
-        let mlines = &self.mirror_lines;
         let mut g = 0;
         while g < self.groups.len() {
             let n = (self.groups.len() - g).min(PASS);
@@ -442,7 +655,13 @@ fn group_angles<T: Real>(angles: &[f64], pair: bool) -> Vec<Group<T>> {
 /// Adds N groups' interpolated values along one output row: pixel j of the
 /// row sees t = t0 + j cos in each group.
 #[inline(always)]
-fn accumulate<T: Real, const N: usize>(row: &mut [T], t0: [T; N], cos: [T; N], lines: [&[[T; 2]]; N], centre: T) {
+fn accumulate<T: Real, P: Pixel<T>, const N: usize>(
+    row: &mut [P],
+    t0: [T; N],
+    cos: [T; N],
+    lines: [&[P::Line]; N],
+    centre: T,
+) {
     // Adding 1.5 * 2^23 (f32; 2^52 for f64) leaves round(u - 1/2) = floor(u)
     // in the low mantissa bits, cheaper than a saturating cast; at a knot it
     // may pick the left interval, which has the same value there. Two
@@ -450,20 +669,19 @@ fn accumulate<T: Real, const N: usize>(row: &mut [T], t0: [T; N], cos: [T; N], l
     let below = centre - T::of_f64(0.5);
     let mut jf = T::zero();
     for acc in row.iter_mut() {
-        let mut sum = T::zero();
+        let mut sum = P::zero();
         for n in 0..N {
             let t = t0[n] + jf * cos[n];
             let k = (t + below + T::MAGIC).low_bits();
             let l = lines[n];
-            let [b, s] = l[k.min(l.len() - 1)];
-            sum += b + t * s;
+            sum.add(P::at(l[k.min(l.len() - 1)], t));
         }
-        *acc += sum;
+        acc.add(sum);
         jf += T::one();
     }
 }
 
-fn table<T>(v: &[[T; 2]], g: usize, stride: usize) -> &[[T; 2]] {
+fn table<L>(v: &[L], g: usize, stride: usize) -> &[L] {
     &v[g * stride..(g + 1) * stride]
 }
 
@@ -481,44 +699,46 @@ fn line_table<T: Real>(centre: usize, lines: &mut [[T; 2]], value: impl Fn(usize
 /// As [`accumulate`], and also adds to the point-mirrored row (`mirror`,
 /// walked backwards): it sees -t, read from the mirrored table at the same index.
 #[inline(always)]
-fn accumulate_pair<T: Real, const N: usize>(
-    row: &mut [T],
-    mirror: &mut [T],
+fn accumulate_pair<T: Real, P: Pixel<T>, const N: usize>(
+    row: &mut [P],
+    mirror: &mut [P],
     t0: [T; N],
     cos: [T; N],
-    lines: [&[[T; 2]]; N],
-    mirror_lines: [&[[T; 2]]; N],
+    lines: [&[P::Line]; N],
+    mirror_lines: [&[P::Line]; N],
     centre: T,
 ) {
     let below = centre - T::of_f64(0.5);
-    let mut jf = T::zero();
-    for (acc, macc) in row.iter_mut().zip(mirror.iter_mut().rev()) {
-        let mut sum = T::zero();
-        let mut msum = T::zero();
+    let done = P::pair_lanes(row, mirror, t0, cos, lines, mirror_lines, below);
+    // Pixel j pairs with mirror[len - 1 - j]: the SIMD part did both ends.
+    let rest = &mut row[done..];
+    let mirror_len = mirror.len();
+    let mirror = &mut mirror[..mirror_len - done];
+    let mut jf = T::of_f64(done as f64);
+    for (acc, macc) in rest.iter_mut().zip(mirror.iter_mut().rev()) {
+        let mut sum = P::zero();
+        let mut msum = P::zero();
         for n in 0..N {
             let t = t0[n] + jf * cos[n];
             let k = (t + below + T::MAGIC).low_bits();
             let (l, m) = (lines[n], mirror_lines[n]);
-            let [b, s] = l[k.min(l.len() - 1)];
-            let [mb, ms] = m[k.min(m.len() - 1)];
-            sum += b + t * s;
-            msum += mb + t * ms;
+            sum.add(P::at(l[k.min(l.len() - 1)], t));
+            msum.add(P::at(m[k.min(m.len() - 1)], t));
         }
-        *acc += sum;
-        *macc += msum;
+        acc.add(sum);
+        macc.add(msum);
         jf += T::one();
     }
 }
 
 /// The mirrored half of [`accumulate_pair`] alone, for leftover groups.
-fn mirror_only<T: Real>(mirror: &mut [T], t0: T, cos: T, mirror_lines: &[[T; 2]], centre: T) {
+fn mirror_only<T: Real, P: Pixel<T>>(mirror: &mut [P], t0: T, cos: T, mirror_lines: &[P::Line], centre: T) {
     let below = centre - T::of_f64(0.5);
     let mut jf = T::zero();
     for macc in mirror.iter_mut().rev() {
         let t = t0 + jf * cos;
         let k = (t + below + T::MAGIC).low_bits();
-        let [mb, ms] = mirror_lines[k.min(mirror_lines.len() - 1)];
-        *macc += mb + t * ms;
+        macc.add(P::at(mirror_lines[k.min(mirror_lines.len() - 1)], t));
         jf += T::one();
     }
 }
@@ -529,5 +749,7 @@ impl<T: Real> super::cache::PlanBytes for FbpPlanOf<T> {
         s * (self.filter.capacity() + self.filtered.capacity() + self.columns.capacity())
             + 2 * s
                 * (self.scratch.capacity() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
+            + 2 * BATCH * s * (self.batch_lines.capacity() + self.batch_mirror_lines.capacity())
+            + BATCH * s * self.batch_out.capacity()
     }
 }
