@@ -105,6 +105,19 @@ const best = async (runs, f) => {
   return b;
 };
 
+// The best processor time of a run in this thread (ms): on a shared
+// machine other work inflates the wall time, much less this.
+const bestCpu = async (runs, f) => {
+  let b = Infinity;
+  for (let i = 0; i < runs; i++) {
+    const c0 = process.cpuUsage();
+    await f();
+    const c = process.cpuUsage(c0);
+    b = Math.min(b, (c.user + c.system) / 1000);
+  }
+  return b;
+};
+
 // The library as a user calls it (import from 'tomolimb'), on the build
 // of the core that TOMOLIMB_WASM names (simd or plain): iradon and radon one
 // call per slice on one thread, and iradonStack on one thread and spread
@@ -119,22 +132,25 @@ async function libTimes() {
   let checksum = 0;
   let radonChecksum = 0;
   await lib.iradon(sinos64[0], N, thetas); // loads the core
-  const perCall = await best(3, async () => {
+  const perCall = await best(5, async () => {
     checksum = 0;
     for (const s of sinos64) checksum += (await lib.iradon(s, N, thetas))[c * N + c];
+  });
+  const perCallCpu = await bestCpu(5, async () => {
+    for (const s of sinos64) await lib.iradon(s, N, thetas);
   });
   const radonCalls = await best(2, async () => {
     radonChecksum = 0;
     for (const img of discs) for (const v of await lib.radon(img, N, thetas)) radonChecksum += v;
   });
   let out;
-  const stack1 = await best(3, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 0 })));
+  const stack1 = await best(5, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 0 })));
   await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 }); // starts the two workers
   const stack2 = await best(5, async () => (out = await lib.iradonStack(sinos, SLICES, N, thetas, { workers: 2 })));
   lib.closeWorkers();
   let stackChecksum = 0;
   for (let z = 0; z < SLICES; z++) stackChecksum += out[z * N * N + c * N + c];
-  return { build: lib.wasmBuild(), SLICES, N, VIEWS, perCall, radonCalls, stack1, stack2, checksum, radonChecksum, stackChecksum };
+  return { build: lib.wasmBuild(), SLICES, N, VIEWS, perCall, perCallCpu, radonCalls, stack1, stack2, checksum, radonChecksum, stackChecksum };
 }
 
 // Both builds of the core side by side, next to scikit-image in the same run.
@@ -166,6 +182,10 @@ async function fbpRun() {
   }
   const ms = (t) => `${(t.perCall / SLICES).toFixed(2)} ms, radon ${(t.radonCalls / SLICES).toFixed(1)} ms`;
   console.log(`   per call: iradon simd ${ms(times.simd)}; plain ${ms(times.plain)}${sk ? `; scikit-image ${(sk.seconds * 1000 / SLICES).toFixed(1)} ms, ${(sk.radon_seconds * 1000 / SLICES).toFixed(1)} ms` : ''}`);
+  if (sk?.cpu_seconds) {
+    const cpu = (t) => `${(t.perCallCpu / SLICES).toFixed(2)} ms (${x(sk.cpu_seconds, t.perCallCpu)})`;
+    console.log(`   processor time per iradon call, one thread: simd ${cpu(times.simd)}, plain ${cpu(times.plain)}, scikit-image ${(sk.cpu_seconds * 1000 / SLICES).toFixed(1)} ms`);
+  }
   if (!sk) console.log('   scikit-image not available (pip install scikit-image to compare)');
   // The same values as scikit-image: the centre pixel summed over the slices, and the sinograms' sum.
   for (const t of [times.simd, times.plain]) {

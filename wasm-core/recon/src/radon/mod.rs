@@ -5,15 +5,20 @@
 //!
 //! Layouts are skimage's: an image is `size x size` row-major, a sinogram is
 //! `n_det x n_angles` row-major (one row per detector, one column per angle).
-//! The f64 functions are the reference; [`FbpPlan`] is the fast f32 path for
-//! stacks of slices sharing one geometry.
+//! The f64 functions are the reference ([`IradonPlan`] the same, prepared
+//! once per geometry); [`FbpPlan`] is the fast f32 path for stacks of
+//! slices sharing one geometry, and [`CallPlan`] what the library's
+//! per-call `iradon` keeps (the fast loop in f64 where it applies).
 //!
 //! Measured on the thesis stack (232 slices, 309 detectors, 36 views over
 //! 360 degrees, ramp, linear, circle), one thread of a shared 2-core machine:
-//! scikit-image 0.26's iradon loop 5.7 s (`bench/skimage_fbp.py`), FbpPlan
-//! 0.31 s natively (`examples/fbp_stack.rs`) and 0.39 s as WebAssembly in
-//! Node 20. The back-projection (about 311 million interpolations) is the
-//! cost; the FFTs are about 4% of it.
+//! scikit-image 0.26's iradon loop 5.8-8.6 s (about 25 ms of processor time
+//! a call, `bench/skimage_fbp.py`); natively (`examples/fbp_stack.rs`,
+//! `examples/iradon_calls.rs`) FbpPlan's stack 0.13 s four slices at a
+//! time (0.39 s one by one), a per-call CallPlan 1.3 ms (the reference
+//! 15 ms); as WebAssembly in Node 20 (`npm run bench`) the stack 0.24 s
+//! (SIMD build; 0.44 s plain) and a call 1.7-1.8 ms. The back-projection is
+//! the cost; the FFTs are a few per cent of it.
 
 mod cache;
 mod call;
