@@ -116,6 +116,13 @@ function buildWasm() {
   copyFileSync(join(builds[1].out, 'tomolimb_bindings_bg.wasm'), join(pkg, 'tomolimb_bindings_plain_bg.wasm'));
   optimiseWasm(join(pkg, 'tomolimb_bindings_bg.wasm'));
   optimiseWasm(join(pkg, 'tomolimb_bindings_plain_bg.wasm'));
+  // Each module's target_features section lists what it uses: a plain build
+  // with SIMD in it would fail to load exactly where it is needed, which no
+  // test here (Node has SIMD) would notice.
+  const uses = (f) => readFileSync(join(pkg, f)).includes('simd128');
+  if (!uses('tomolimb_bindings_bg.wasm') || uses('tomolimb_bindings_plain_bg.wasm')) {
+    throw new Error('the SIMD build must use simd128 and the plain build must not (see the modules\' target_features sections)');
+  }
 }
 
 // wasm-opt -O3 (binaryen from npm; Debian's is older) on wasm-bindgen's
