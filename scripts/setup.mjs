@@ -86,8 +86,10 @@ function ensureChromium() {
   run('apt-get', ['install', '-y', '-q', 'chromium'], { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } });
 }
 
-// Two builds of the core: with WebAssembly SIMD (simd128: the hot loops of
-// back-projection and the FFTs four lanes at a time) and a plain one for
+// Two builds of the core: with WebAssembly SIMD (simd128: the
+// back-projection's hot loops, recon/src/radon/simd.rs, and whatever LLVM
+// vectorises by itself; rustfft stays scalar, so both builds give the same
+// bits) and a plain one for
 // engines without it (Safari before 16.4, old Node). The page, the workers
 // and Node choose at load time (web/core/simd.ts). The plain build has its
 // own target directory, so neither build invalidates the other's cache.
