@@ -586,12 +586,13 @@ fn iradon_options(
 // caller's loop over slices pays for the filter, the FFT plans and the
 // tables once. A few of each, within a memory budget.
 thread_local! {
-    static IRADON_PLANS: RefCell<PlanCache<radon::IradonPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
+    static IRADON_PLANS: RefCell<PlanCache<radon::CallPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
     static STACK_PLANS: RefCell<PlanCache<radon::FbpPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
 }
 
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
-/// Bit for bit the reference implementation (recon::radon::iradon).
+/// The reference (recon::radon::iradon) to f64 precision: linear inside the
+/// detector runs the fast loop (within 1e-12), anything else is bit for bit.
 #[wasm_bindgen]
 pub fn iradon(
     sinogram: &[f64],
@@ -606,7 +607,7 @@ pub fn iradon(
     let opts = iradon_options(filter, interpolation, circle, output_size)?;
     IRADON_PLANS.with_borrow_mut(|cache| {
         let plan = cache
-            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::IradonPlan::new(n_det, thetas_deg, &opts))
+            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::CallPlan::new(n_det, thetas_deg, &opts))
             .map_err(fail)?;
         let o = plan.output_size();
         let mut out = vec![0.0; o * o];
@@ -660,9 +661,8 @@ pub fn iradon_stack(
             ))
         })?;
         let mut out = vec![0f32; total];
-        for (sino, slice) in sinograms.chunks_exact(per).zip(out.chunks_exact_mut(o * o)) {
-            plan.reconstruct(sino, slice).map_err(fail)?;
-        }
+        // Several slices at a time share the positions (the same bits as one by one).
+        plan.reconstruct_stack(sinograms, &mut out).map_err(fail)?;
         Ok(out)
     })
 }
