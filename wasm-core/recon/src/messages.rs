@@ -300,6 +300,19 @@ messages! {
     PNG_DAMAGED = "core.error.png_damaged": "is a damaged PNG ({detail})";
     PNG_TRUNCATED = "core.error.png_truncated": "is a truncated or damaged PNG ({detail})";
     NO_OBJECT = "core.error.no_object": "no object found against the background";
+    NO_OBJECT_ABOVE_THRESHOLD = "core.error.no_object_above_threshold":
+        "no object found against the background (only {pixels} pixels brighter than the threshold {threshold})";
+    NO_OBJECT_REGION_SMALL = "core.error.no_object_region_small":
+        "no object found against the background (the largest bright region has only {pixels} of {total} pixels)";
+    NO_OBJECT_OTSU_FEW = "core.error.no_object_otsu_few":
+        "no object found against the background (only {pixels} of {total} pixels are brighter than the Otsu threshold {threshold})";
+    NO_OBJECT_LOW_CONTRAST = "core.error.no_object_low_contrast":
+        "no object found against the background (the bright pixels average grey {mean:0}, only {above:0} above the background {background:0}; at least {need:0} is needed)";
+    BACKGROUND_TOO_FEW = "core.error.background_too_few": "at least three photos are needed to learn the background";
+    BACKGROUND_SIZE_DIFFERS = "core.error.background_size_differs": "is not the same size as the other photos";
+    BACKGROUND_TOO_SMALL = "core.error.background_too_small": "the photos are too small to learn the background from";
+    MODEL_DOES_NOT_TURN = "core.error.model_does_not_turn":
+        "the photos look the same from view to view: the model does not seem to turn on the turntable";
     OBJECT_TOO_SMALL = "core.error.object_too_small": "the object found is too small to measure";
 
     // Errors about the settings (named by the setting's key in front).

@@ -36,6 +36,7 @@ use crate::axis::median;
 use crate::decode::Ycc;
 use crate::error::{ReconError, Result};
 use crate::grid::{Grey, Rgb};
+use crate::messages;
 use serde::{Deserialize, Serialize};
 use ts_rs::TS;
 
@@ -476,17 +477,17 @@ fn nearest_in(region: &[bool], w: usize, h: usize, reach: usize) -> Vec<Option<(
 pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<BackgroundModel> {
     let n = thumbs.len();
     if n < 3 {
-        return Err(ReconError::reconstruction("at least three photos are needed to learn the background"));
+        return Err(ReconError::reconstruction(messages::BACKGROUND_TOO_FEW.plain()));
     }
     let (w, h) = (thumbs[0].width, thumbs[0].height);
     for (k, t) in thumbs.iter().enumerate() {
         if (t.width, t.height) != (w, h) || t.data.len() != w * h * 3 {
             let name = names.get(k).map_or("a photo", |s| s.as_str());
-            return Err(ReconError::input(name, "is not the same size as the other photos"));
+            return Err(ReconError::input(name, messages::BACKGROUND_SIZE_DIFFERS.plain()));
         }
     }
     if w < 16 || h < 16 {
-        return Err(ReconError::reconstruction("the photos are too small to learn the background from"));
+        return Err(ReconError::reconstruction(messages::BACKGROUND_TOO_SMALL.plain()));
     }
     let np = w * h;
     let bidx = border(w, h);
@@ -554,9 +555,7 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
     let dynamic: Vec<bool> = support.iter().map(|&s| (s as f64) < STATIC_SUPPORT).collect();
     let mut model = fill_holes(&largest_component(&dynamic, w, h), w, h);
     if !model.iter().any(|&m| m) {
-        return Err(ReconError::reconstruction(
-            "the photos look the same from view to view: the model does not seem to turn on the turntable",
-        ));
+        return Err(ReconError::reconstruction(messages::MODEL_DOES_NOT_TURN.plain()));
     }
     for _ in 0..GROW_STEPS {
         let near = nearest_in(&model, w, h, 1);

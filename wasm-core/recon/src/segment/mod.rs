@@ -38,7 +38,7 @@ pub use otsu::{histogram, otsu_float, otsu_threshold, otsu_threshold_counts};
 pub use sdf::{signed_distance, signed_distance_subpixel};
 
 use crate::grid::{Grey, Mask};
-use crate::{ReconError, Result};
+use crate::{messages, msg, ReconError, Result};
 use hysteresis::{background_stats, bbox, crop, hysteresis, refine_midpoint, smooth16, Background, WORK_MARGIN};
 
 /// How the silhouette threshold is chosen (`--threshold otsu|auto|0-255`).
@@ -107,10 +107,6 @@ const MIN_CONTRAST_SIGMA: f64 = 6.0;
 const LOW_K: f64 = 5.0;
 const LOW_MARGIN: f64 = 3.0;
 
-fn no_object(name: &str, why: String) -> ReconError {
-    ReconError::input(name, format!("no object found against the background ({why})"))
-}
-
 /// Thresholds `grey`, keeps the largest 8-connected component and fills its
 /// holes. `name` (the photo's file name) goes into errors.
 pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentation> {
@@ -165,11 +161,11 @@ pub fn segment(grey: &Grey, mode: ThresholdMode, name: &str) -> Result<Segmentat
     if (area_px as f64) < MIN_OBJECT_FRACTION * n as f64 || area_px == 0 {
         let why = match mode {
             ThresholdMode::Fixed(t) => {
-                format!("only {area_px} pixels brighter than the threshold {t}")
+                msg!(messages::NO_OBJECT_ABOVE_THRESHOLD, pixels = area_px, threshold = t as usize)
             }
-            _ => format!("the largest bright region has only {area_px} of {n} pixels"),
+            _ => msg!(messages::NO_OBJECT_REGION_SMALL, pixels = area_px, total = n),
         };
-        return Err(no_object(name, why));
+        return Err(ReconError::input(name, why));
     }
     Ok(Segmentation {
         rim,
@@ -278,19 +274,22 @@ fn check_histogram(hist: &[u64; 256], otsu: f64, bg: &Background, n: usize, name
         sum += v as f64 * c as f64;
     }
     if (cnt as f64) < MIN_OBJECT_FRACTION * n as f64 {
-        return Err(no_object(name, format!("only {cnt} of {n} pixels are brighter than the Otsu threshold {t}")));
+        return Err(ReconError::input(
+            name,
+            msg!(messages::NO_OBJECT_OTSU_FEW, pixels = cnt as usize, total = n, threshold = t),
+        ));
     }
     let fg_mean = sum / cnt as f64;
     let need = MIN_CONTRAST.max(MIN_CONTRAST_SIGMA * bg.noise);
     if fg_mean - bg.level < need {
-        return Err(no_object(
+        return Err(ReconError::input(
             name,
-            format!(
-                "the bright pixels average grey {:.0}, only {:.0} above the background {:.0}; at least {:.0} is needed",
-                fg_mean,
-                fg_mean - bg.level,
-                bg.level,
-                need
+            msg!(
+                messages::NO_OBJECT_LOW_CONTRAST,
+                mean = fg_mean,
+                above = fg_mean - bg.level,
+                background = bg.level,
+                need = need
             ),
         ));
     }
