@@ -7,6 +7,7 @@ import { createHash } from 'node:crypto';
 import { existsSync, mkdirSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import installWords from './web/i18n/messages/install.js';
 
 const root = dirname(fileURLToPath(import.meta.url));
 const pkg = JSON.parse(readFileSync(join(root, 'package.json'), 'utf8'));
@@ -59,6 +60,21 @@ function wasmBase64(): Plugin {
   };
 }
 
+/**
+ * The web app manifest in each language: its name and description from the
+ * install section of the message catalogue (manifest.webmanifest in English,
+ * manifest.<lang>.webmanifest for the others; the page points its link at
+ * the one for the language shown, so the browser's install dialog speaks it).
+ */
+function writeManifests(outDir: string) {
+  const base = JSON.parse(readFileSync(join(outDir, 'manifest.webmanifest'), 'utf8'));
+  for (const [lang, words] of Object.entries(installWords)) {
+    const m = { ...base, lang, name: words['install.manifest_name'], description: words['install.manifest_description'] };
+    const file = lang === 'en' ? 'manifest.webmanifest' : `manifest.${lang}.webmanifest`;
+    writeFileSync(join(outDir, file), JSON.stringify(m, null, 2) + '\n');
+  }
+}
+
 /** The hosted edition: CSP meta, and sw.js listing every file with a content version. */
 function hosted(): Plugin {
   let outDir = '';
@@ -70,6 +86,7 @@ function hosted(): Plugin {
     },
     transformIndexHtml: (html) => html.replace('<meta charset="utf-8" />', `<meta charset="utf-8" />\n    <meta http-equiv="Content-Security-Policy" content="${HOSTED_CSP}" />`),
     closeBundle() {
+      writeManifests(outDir);
       const files = walk(outDir)
         .map((p) => relative(outDir, p).split('\\').join('/'))
         .filter((f) => f !== 'sw.js' && f !== 'tomolimb.html' && !f.endsWith('.map'))

@@ -842,6 +842,17 @@ await test('installable: the manifest has what Chromium asks for, and the Instal
     await p.evaluate(() => window.dispatchEvent(new Event('appinstalled')));
     await p.waitForSelector('#install-note:visible');
     check(!(await p.isVisible('[data-testid=install]')), 'no Install button once installed');
+    // The install dialog's words follow the page's language: the link points at that language's manifest,
+    // which differs from the English one only in its name, description and lang.
+    for (const lang of ['ms', 'fr', 'es', 'en']) {
+      await p.selectOption('[data-testid=language]', lang);
+      const h = await p.getAttribute('link[rel=manifest]', 'href');
+      check(h === (lang === 'en' ? './manifest.webmanifest' : `./manifest.${lang}.webmanifest`), `${lang}: the manifest link is ${h}`);
+      const ml = await p.evaluate(async (u) => (await fetch(u)).json(), h);
+      check(ml.lang === lang && ml.name && ml.description, `${lang}: manifest ${JSON.stringify(ml).slice(0, 200)}`);
+      check(lang === 'en' ? ml.name === m.name : ml.name !== m.name && ml.description !== m.description, `${lang}: the manifest's name is not in ${lang}: ${ml.name}`);
+      check(JSON.stringify({ ...ml, lang: 0, name: 0, description: 0 }) === JSON.stringify({ ...m, lang: 0, name: 0, description: 0 }), `${lang}: the manifest differs in more than its words`);
+    }
   } finally {
     await ctx.close();
   }

@@ -42,6 +42,15 @@ export function renderPage(root: ParentNode = document) {
   }
   for (const el of root.querySelectorAll<HTMLElement>('[data-unit]')) el.textContent = el.dataset.unit === 'area' ? AREA_UNIT[unit()] : unit();
   document.documentElement.lang = language();
+  // The install dialog's words: the manifest written for this language
+  // (vite.config.ts writeManifests); the one-file edition has no manifest.
+  const manifest = document.querySelector<HTMLLinkElement>('link[rel=manifest]');
+  if (manifest) manifest.setAttribute('href', manifestHref(language()));
+}
+
+/** The web app manifest of a language (English is the plain one). */
+export function manifestHref(lang: string): string {
+  return lang === 'en' ? './manifest.webmanifest' : `./manifest.${lang}.webmanifest`;
 }
 
 /** The unit select's options, in the current language. */
