@@ -477,3 +477,48 @@ fn not_inside_mask(out: &mut [f32], mask: &Mask) {
         *v = v.max(b - EDGE_IN_PX);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A notch the grey levels put into the sub-pixel map (a faint edge
+    /// crossing its midpoint pixels inside) is lifted to EDGE_IN_PX inside
+    /// the mask's own edge; what lies outwards of that is kept as it is.
+    #[test]
+    fn the_edge_is_not_let_further_in_than_the_bound() {
+        let (w, h) = (40, 30);
+        let mut mask = Mask::new(w, h);
+        for y in 5..25 {
+            for x in 10..30 {
+                mask.data[y * w + x] = 1;
+            }
+        }
+        let bin = signed_distance(&mask);
+        let mut out = bin.clone();
+        // A notch 6 px deep on the left edge, rows 12-16; the right edge
+        // let 3 px out.
+        for y in 12..17 {
+            for x in 10..16 {
+                out[y * w + x] = -1.0 - (x - 10) as f32 * 0.1;
+            }
+            for x in 27..33 {
+                out[y * w + x] = bin[y * w + x] + 3.0;
+            }
+        }
+        let before = out.clone();
+        not_inside_mask(&mut out, &mask);
+        for i in 0..w * h {
+            assert!(out[i] >= bin[i] - EDGE_IN_PX - 1e-6, "pixel {i}: {} below {}", out[i], bin[i]);
+            if before[i] >= bin[i] - EDGE_IN_PX {
+                assert_eq!(out[i], before[i], "pixel {i} changed though within the bound");
+            }
+        }
+        // The notch's pixels now read as inside but for the first column.
+        assert!(out[14 * w + 12] > 0.0 && out[14 * w + 15] > 0.0);
+        // A mask of another size leaves the map alone.
+        let mut other = before.clone();
+        not_inside_mask(&mut other, &Mask::new(3, 3));
+        assert_eq!(other, before);
+    }
+}
