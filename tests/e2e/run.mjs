@@ -717,8 +717,8 @@ function renderBlurredSet() {
   return { dir: dirs[0], files: readdirSync(dirs[0]).filter((f) => f.endsWith('.jpg')).sort().map((f) => join(dirs[0], f)) };
 }
 
-async function hostedPage(viewport = { width: 1280, height: 800 }) {
-  const ctx = await browser.newContext({ viewport, acceptDownloads: true });
+async function hostedPage() {
+  const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
   watch(ctx);
   const p = await ctx.newPage();
   watchPage(p);
@@ -944,8 +944,12 @@ function renderGreyWall() {
 
 await test('on a grey wall the learned background is shown, and a background mark over the model’s top cuts it in every photo', async () => {
   const { dir, truth: t, files } = renderGreyWall();
-  const { ctx, p } = await hostedPage({ width: 1366, height: 768 });
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
   try {
+    await p.goto(url);
     await p.setInputFiles('[data-testid=photos]', files);
     await p.fill('[data-testid=distance-mm]', '750');
     await p.fill('[data-testid=camera-height-mm]', String(Math.round(t.calibration.camera_height_mm)));
@@ -1036,8 +1040,12 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
   // No .click(), no mouse, no page.fill or focus() on the app's controls:
   // only keys, and the focus checked at each step.
   const { dir, truth: t, files } = renderGreyWall();
-  const { ctx, p } = await hostedPage({ width: 1366, height: 768 });
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
   try {
+    await p.goto(url);
     // The photos: Tab to the input behind "Choose photos…", Space opens the file chooser.
     await tabTo(p, '[data-testid=photos]', { max: 8 });
     const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Space')]);
