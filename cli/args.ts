@@ -57,6 +57,33 @@ export const CHECK_USAGE = `usage: tomolimb check <photo files or one folder> [-
 
 export class UsageError extends Error {}
 
+/**
+ * The words after the command: an input (a photo, a folder, a model), or a
+ * flag whose value, when it takes one, is given inline (`--out=dir`) or as
+ * the next word (`value()` reads it).
+ */
+type Word = { input: string } | { flag: string; inline: boolean; value: () => string };
+function* words(argv: string[]): Generator<Word> {
+  for (let i = 1; i < argv.length; i++) {
+    const a = argv[i];
+    if (!a.startsWith('--')) {
+      yield { input: a };
+      continue;
+    }
+    const eq = a.indexOf('=');
+    const flag = eq > 0 ? a.slice(0, eq) : a;
+    yield {
+      flag,
+      inline: eq > 0,
+      value: () => {
+        const v = eq > 0 ? a.slice(eq + 1) : argv[++i];
+        if (v === undefined) throw new UsageError(`${flag}: needs a value`);
+        return v;
+      },
+    };
+  }
+}
+
 export interface ParsedCompare {
   a: string;
   b: string;
@@ -69,18 +96,15 @@ export function parseCompare(argv: string[]): ParsedCompare {
   const inputs: string[] = [];
   let out: string | undefined;
   let levels: number[] | undefined;
-  for (let i = 1; i < argv.length; i++) {
-    const a = argv[i];
-    if (!a.startsWith('--')) {
-      inputs.push(a);
+  for (const w of words(argv)) {
+    if ('input' in w) {
+      inputs.push(w.input);
       continue;
     }
-    const eq = a.indexOf('=');
-    const flag = eq > 0 ? a.slice(0, eq) : a;
+    const { flag } = w;
     if (flag === '--help') throw new UsageError('help');
     if (flag !== '--out' && flag !== '--levels-mm') throw new UsageError(`unknown option ${flag} (compare takes --out and --levels-mm)`);
-    const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
-    if (value === undefined) throw new UsageError(`${flag}: needs a value`);
+    const value = w.value();
     if (flag === '--out') out = value;
     else levels = settingValue(flag, 'numbers', value) as number[];
   }
@@ -169,14 +193,12 @@ export function parseArgs(argv: string[]): Parsed {
   let aop = false;
   let json = false;
   const files: Partial<Record<SettingKey, string>> = {};
-  for (let i = 1; i < argv.length; i++) {
-    const a = argv[i];
-    if (!a.startsWith('--')) {
-      inputs.push(a);
+  for (const w of words(argv)) {
+    if ('input' in w) {
+      inputs.push(w.input);
       continue;
     }
-    const eq = a.indexOf('=');
-    const flag = eq > 0 ? a.slice(0, eq) : a;
+    const { flag } = w;
     if (flag === '--quiet') {
       quiet = true;
       continue;
@@ -194,15 +216,14 @@ export function parseArgs(argv: string[]): Parsed {
       continue;
     }
     if (flag === '--aop') {
-      if (eq > 0) throw new UsageError('--aop: takes no value (it writes model.aop beside model.stl)');
+      if (w.inline) throw new UsageError('--aop: takes no value (it writes model.aop beside model.stl)');
       aop = true;
       continue;
     }
     if (flag === '--help') throw new UsageError('help');
     const key = FLAG_KEYS.get(flag);
     if (flag !== '--out' && flag !== '--save-rig' && !key) throw new UsageError(`unknown option ${flag}`);
-    const value = eq > 0 ? a.slice(eq + 1) : argv[++i];
-    if (value === undefined) throw new UsageError(`${flag}: needs a value`);
+    const value = w.value();
     if (key) {
       const kind = SETTING_KINDS[key];
       if (kind !== 'object') settings[key] = settingValue(flag, kind, value);

@@ -10,6 +10,7 @@ import { TomolimbError } from '../../web/core/errors.js';
 import type { CoreOps } from '../../web/core/operations.js';
 import { SETTING_KINDS, type SettingKey } from '../../web/core/types.js';
 import { coreHere } from './core-here.js';
+import { MemoryStorage } from './memory-storage.js';
 
 // The form's fields as index.html declares them (id, data-setting, label).
 const html = readFileSync(join(import.meta.dirname, '../../index.html'), 'utf8');
@@ -25,15 +26,6 @@ beforeAll(async () => {
 });
 const check = (settings: object) => core.check({ settings });
 
-class MemoryStorage {
-  data = new Map<string, string>();
-  getItem(k: string) {
-    return this.data.get(k) ?? null;
-  }
-  setItem(k: string, val: string) {
-    this.data.set(k, val);
-  }
-}
 
 describe('the page declares its setting fields', () => {
   it('every field names a setting of the core, each once; the tape-measured ones are there', () => {

@@ -12,16 +12,8 @@ import { RIG_KEYS, type Rig, type Settings } from '../../web/core/types.js';
 import type { CoreOps } from '../../web/core/operations.js';
 import { coreHere } from './core-here.js';
 import { PAGE_DEFAULTS, PAGE_FIELDS } from './page-fields.js';
+import { MemoryStorage } from './memory-storage.js';
 
-class MemoryStorage {
-  data = new Map<string, string>();
-  getItem(k: string) {
-    return this.data.get(k) ?? null;
-  }
-  setItem(k: string, val: string) {
-    this.data.set(k, val);
-  }
-}
 
 let core: CoreOps;
 beforeAll(async () => {

@@ -6,6 +6,7 @@
 import { loadWasm } from './wasm.js';
 import { fromCore, TomolimbError } from './errors.js';
 import { WorkerPool, type WorkerLike } from './pool.js';
+import { threadAsWorker } from './node-thread.js';
 import type { IradonOptions } from './index.js';
 
 export interface IradonStackOptions extends IradonOptions {
@@ -52,23 +53,7 @@ async function workers(size: number): Promise<{ pool: WorkerPool; threads: NodeW
       const w = new Worker(url);
       threads.push(w);
       if (inFlight === 0) w.unref();
-      let stopped = false;
-      const like: WorkerLike = {
-        onmessage: null,
-        onerror: null,
-        postMessage: (m, transfer) => w.postMessage(m, transfer as never),
-        terminate: () => {
-          stopped = true;
-          threads.splice(threads.indexOf(w), 1);
-          void w.terminate();
-        },
-      };
-      w.on('message', (data) => like.onmessage?.({ data }));
-      w.on('error', (e) => like.onerror?.({ message: e.message }));
-      w.on('exit', (code) => {
-        if (!stopped) like.onerror?.({ message: `it exited with code ${code}` });
-      });
-      return like;
+      return threadAsWorker(w, () => threads.splice(threads.indexOf(w), 1));
     };
   } else {
     factory = () => new Worker(url, { type: 'module', name: 'tomolimb iradonStack' }) as unknown as WorkerLike;

@@ -3,6 +3,7 @@
 //! prisms over any outline), capped at both ends.
 
 use crate::grid::Mesh;
+use crate::mesh::{closed_tube, Ring};
 
 /// A closed tube of `rings` + 1 rings from y = 0 to y = `height`, `around`
 /// points each, ring point (x, z) = `at(y, k)` for k in 0..around. An end
@@ -17,55 +18,27 @@ pub fn tube(rings: usize, around: usize, height: f64, at: &dyn Fn(f64, usize) ->
 /// `tube` with its rings at the given heights (increasing; the first and
 /// last are the ends).
 pub fn tube_at(heights: &[f64], around: usize, at: &dyn Fn(f64, usize) -> [f64; 2]) -> Mesh {
-    let rings = heights.len() - 1;
-    let mut m = Mesh::default();
-    let mut ring_start = Vec::new();
-    let mut apex = Vec::new();
-    for (i, &y) in heights.iter().enumerate() {
-        let pts: Vec<[f64; 2]> = (0..around).map(|k| at(y, k)).collect();
-        let same = pts.iter().all(|p| (p[0] - pts[0][0]).abs() < 1e-12 && (p[1] - pts[0][1]).abs() < 1e-12);
-        ring_start.push(m.positions.len() as u32);
-        apex.push(same && (i == 0 || i == rings));
-        if same && (i == 0 || i == rings) {
-            m.positions.push([pts[0][0] as f32, y as f32, pts[0][1] as f32]);
-        } else {
-            for p in pts {
-                m.positions.push([p[0] as f32, y as f32, p[1] as f32]);
+    let last = heights.len() - 1;
+    let mut caps = [[0.0f32; 3]; 2];
+    let rings = heights
+        .iter()
+        .enumerate()
+        .map(|(i, &y)| {
+            let pts: Vec<[f64; 2]> = (0..around).map(|k| at(y, k)).collect();
+            let same = pts.iter().all(|p| (p[0] - pts[0][0]).abs() < 1e-12 && (p[1] - pts[0][1]).abs() < 1e-12);
+            let end = i == 0 || i == last;
+            if end {
+                let mean = |c: usize| (pts.iter().map(|p| p[c]).sum::<f64>() / around as f64) as f32;
+                caps[(i == last) as usize] = [mean(0), y as f32, mean(1)];
             }
-        }
-    }
-    let n = around as u32;
-    let idx = |i: usize, k: u32| if apex[i] { ring_start[i] } else { ring_start[i] + k % n };
-    for i in 0..rings {
-        for k in 0..n {
-            let (a, b, c, d) = (idx(i, k), idx(i, k + 1), idx(i + 1, k), idx(i + 1, k + 1));
-            if a != b {
-                m.triangles.push([a, b, d]);
+            if same && end {
+                Ring::Apex([pts[0][0] as f32, y as f32, pts[0][1] as f32])
+            } else {
+                Ring::Points(pts.iter().map(|p| [p[0] as f32, y as f32, p[1] as f32]).collect())
             }
-            if c != d {
-                m.triangles.push([a, d, c]);
-            }
-        }
-    }
-    for (i, top) in [(0usize, false), (rings, true)] {
-        if apex[i] {
-            continue;
-        }
-        let s = ring_start[i] as usize;
-        let (mut cx, mut cz) = (0.0f64, 0.0f64);
-        for p in &m.positions[s..s + around] {
-            cx += p[0] as f64;
-            cz += p[2] as f64;
-        }
-        let y = m.positions[s][1];
-        let c = m.positions.len() as u32;
-        m.positions.push([(cx / around as f64) as f32, y, (cz / around as f64) as f32]);
-        for k in 0..n {
-            let (a, b) = (idx(i, k), idx(i, k + 1));
-            // The sides use ring 0's edges k -> k+1 and the top ring's k+1 -> k.
-            m.triangles.push(if top { [c, a, b] } else { [c, b, a] });
-        }
-    }
+        })
+        .collect();
+    let mut m = closed_tube(rings, around, caps);
     if crate::measure::volume_mm3(&m) < 0.0 {
         for t in &mut m.triangles {
             t.swap(1, 2);

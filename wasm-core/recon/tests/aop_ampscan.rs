@@ -70,12 +70,16 @@ fn y_up(m: &Mesh) -> Mesh {
     Mesh { positions: m.positions.iter().map(|p| [p[0], p[2] - zmin, -p[1]]).collect(), triangles: m.triangles.clone() }
 }
 
-/// ampscan's writer drops its first section and writes each later one a
-/// slice low: slice k holds the scan's section at the height of slice k + 1
-/// (found by trying height offsets: one slice spacing agrees within 1% all
-/// along; at the heights as written the slices near 10% are up to 2.5%
-/// long in perimeter and 6% in area, where the limb tapers fast). Height 0
-/// is the scan's lowest z.
+/// ampscan's files count their heights from the writer's first section,
+/// not from the scan's lowest point: writers derived from ampscan's
+/// `save_aop` look for the lowest height that gives a section by stepping
+/// up from the lowest z, and write every height relative to that start
+/// (the "the writer trims the ends"). Both files here start one
+/// slice spacing (2.57 mm) up: slice k holds the scan's section at the
+/// height of slice k + 1 above the lowest z. Found by trying offsets: at one
+/// spacing every slice agrees within 1%; at the heights as written, the
+/// slices near 10% are up to 2.5% long in perimeter and 6% in area, where
+/// the limb tapers fast (printed below for the record).
 #[test]
 fn ampscans_slices_agree_with_the_scans_sections() {
     for (aop_name, stl_name) in [("stl_file.aop", "stl_file.stl"), ("stl_file_2.aop", "stl_file_2.stl")] {

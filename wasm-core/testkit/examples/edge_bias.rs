@@ -5,19 +5,7 @@ use recon::segment::ThresholdMode;
 use recon::silhouette;
 use testkit::{self as render, Cylinder, RenderSettings, Solid};
 fn main() {
-    let cam = Camera {
-        width: 960,
-        height: 1600,
-        projection: Projection::Pinhole { focal_px: 2800.0, distance_mm: 700.0 },
-        camera_height_mm: 150.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [960.0 / 2.0, 1600.0 / 2.0],
-    };
+    let cam = Camera::new(960, 1600, Projection::Pinhole { focal_px: 2800.0, distance_mm: 700.0 }, 150.0);
     let truth = 2.0 * 1400.0 * 50.0 / (700.0f64 * 700.0 - 2500.0).sqrt();
     for (blur, amb, noise) in [
         (0.0, 0.15, 0.0),

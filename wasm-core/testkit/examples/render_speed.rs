@@ -51,19 +51,12 @@ fn main() {
         let solid = Solid::Mesh(testkit::MeshSolid::new(mm));
         let build = t0.elapsed().as_secs_f64();
         // 0.2 mm/px at the axis: the limb fills the frame height.
-        let cam = recon::camera::Camera {
-            width: 4000,
-            height: 3000,
-            projection: recon::camera::Projection::Pinhole { focal_px: 750.0 / 0.1, distance_mm: 750.0 },
-            camera_height_mm: t.height_mm / 2.0,
-            axis_offset_mm: 0.0,
-            axis_tilt_rad: 0.0,
-            pitch_rad: 0.0,
-            roll_rad: 0.0,
-            k1: 0.0,
-            k2: 0.0,
-            principal: [4000.0 / 2.0, 3000.0 / 2.0],
-        };
+        let cam = recon::camera::Camera::new(
+            4000,
+            3000,
+            recon::camera::Projection::Pinhole { focal_px: 750.0 / 0.1, distance_mm: 750.0 },
+            t.height_mm / 2.0,
+        );
         for ss in [1usize, 4] {
             {
                 let threads = 2usize;

@@ -35,6 +35,7 @@ pub mod bvh;
 pub mod disc;
 pub mod encode;
 pub mod exposure;
+pub mod fixtures;
 pub mod light;
 pub mod openlimb;
 pub mod photo;
@@ -696,24 +697,24 @@ pub fn gaussian_blur(img: &mut [f32], w: usize, h: usize, sigma: f64) {
     let sum: f32 = k.iter().sum();
     k.iter_mut().for_each(|v| *v /= sum);
     let mut tmp = vec![0.0f32; w * h];
+    blur_pass(img, &mut tmp, w, h, &k, true);
+    blur_pass(&tmp, img, w, h, &k, false);
+}
+
+/// One pass of the separable blur, along the rows (`along_x`) or the
+/// columns; the kernel is centred, its length odd.
+fn blur_pass(src: &[f32], dst: &mut [f32], w: usize, h: usize, k: &[f32], along_x: bool) {
+    let r = k.len() / 2;
+    let (len, step) = if along_x { (w, 1) } else { (h, w) };
     for y in 0..h {
         for x in 0..w {
+            let (at, line0) = if along_x { (x, y * w) } else { (y, x) };
             let mut acc = 0.0;
             for (t, kv) in k.iter().enumerate() {
-                let xx = (x as isize + t as isize - r).clamp(0, w as isize - 1) as usize;
-                acc += kv * img[y * w + xx];
+                let i = (at + t).saturating_sub(r).min(len - 1);
+                acc += kv * src[line0 + i * step];
             }
-            tmp[y * w + x] = acc;
-        }
-    }
-    for y in 0..h {
-        for x in 0..w {
-            let mut acc = 0.0;
-            for (t, kv) in k.iter().enumerate() {
-                let yy = (y as isize + t as isize - r).clamp(0, h as isize - 1) as usize;
-                acc += kv * tmp[yy * w + x];
-            }
-            img[y * w + x] = acc;
+            dst[y * w + x] = acc;
         }
     }
 }

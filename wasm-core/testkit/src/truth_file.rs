@@ -40,35 +40,30 @@ pub struct SetInfo<'a> {
     pub files: &'a [String],
 }
 
+/// `decimals` decimals, trailing zeros trimmed, `-0` as `0`, and `null`
+/// for what JSON cannot hold.
+fn trimmed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() {
+        return "null".into();
+    }
+    let s = format!("{x:.decimals$}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
 /// Six decimals, trailing zeros trimmed (the fields of before issue 8).
 pub fn jnum(x: f64) -> String {
-    if x.is_finite() {
-        let s = format!("{x:.6}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        if s == "-0" {
-            "0".into()
-        } else {
-            s.to_string()
-        }
-    } else {
-        "null".into()
-    }
+    trimmed(x, 6)
 }
 
 /// Twelve decimals, trailing zeros trimmed: degrees converted from the
 /// radians the renderer used (6.000000000000001 reads 6).
 pub fn jdeg(x: f64) -> String {
-    if x.is_finite() {
-        let s = format!("{x:.12}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        if s == "-0" {
-            "0".into()
-        } else {
-            s.to_string()
-        }
-    } else {
-        "null".into()
-    }
+    trimmed(x, 12)
 }
 
 /// Shortest text that reads back as the same f64.

@@ -6,11 +6,10 @@
 //! its (larger) errors.
 
 use recon::camera::{Camera, Direction, Projection};
-use recon::decode::{DecodePlan, Format, PhotoInfo};
+use recon::decode::DecodePlan;
 use recon::pipeline::{self, Output};
-use recon::segment::ThresholdMode;
 use recon::settings::{RawSettings, Settings};
-use recon::silhouette;
+use testkit::fixtures;
 use testkit::{self as render, Cylinder, Ellipsoid, Frustum, RenderSettings, Solid};
 
 const W: usize = 480;
@@ -20,17 +19,9 @@ const D: f64 = 700.0;
 
 fn camera(height_mm: f64) -> Camera {
     Camera {
-        width: W,
-        height: H,
-        projection: Projection::Pinhole { focal_px: F, distance_mm: D },
-        camera_height_mm: height_mm,
         axis_offset_mm: 5.0,
         axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
+        ..Camera::new(W, H, Projection::Pinhole { focal_px: F, distance_mm: D }, height_mm)
     }
 }
 
@@ -38,13 +29,8 @@ fn run(solid: &Solid, cam_h: f64, method: &str, levels: &[f64], direction: Direc
     let mut rs = RenderSettings::new(camera(cam_h));
     rs.direction = direction;
     rs.views = 36;
-    let sils: Vec<_> = (0..rs.views)
-        .map(|k| {
-            let g = render::render_view(solid, &rs, k);
-            silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
-        })
-        .collect();
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
+    let sils: Vec<_> = fixtures::silhouettes(solid, &rs);
+    let info = fixtures::png_info(W, H);
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

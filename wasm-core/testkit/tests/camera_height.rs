@@ -6,12 +6,12 @@
 //! estimate must be as good.
 
 use recon::camera::{Camera, Direction, Projection};
-use recon::decode::{DecodePlan, Format, PhotoInfo};
+use recon::decode::DecodePlan;
 use recon::pipeline::{self, Output};
-use recon::segment::ThresholdMode;
 use recon::settings::{RawSettings, Settings};
-use recon::silhouette::{self, Silhouette};
-use testkit::{self as render, Ellipsoid, Frustum, RenderSettings, Solid};
+use recon::silhouette::Silhouette;
+use testkit::fixtures;
+use testkit::{Ellipsoid, Frustum, RenderSettings, Solid};
 
 const W: usize = 480;
 const H: usize = 1100;
@@ -21,32 +21,19 @@ const TRUE_H: f64 = 118.7;
 
 fn photos(solid: &Solid) -> Vec<Silhouette> {
     let cam = Camera {
-        width: W,
-        height: H,
-        projection: Projection::Pinhole { focal_px: F, distance_mm: D },
-        camera_height_mm: TRUE_H,
         axis_offset_mm: -4.0,
         axis_tilt_rad: 0.4f64.to_radians(),
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
+        ..Camera::new(W, H, Projection::Pinhole { focal_px: F, distance_mm: D }, TRUE_H)
     };
     let mut rs = RenderSettings::new(cam);
     rs.views = 24;
     rs.blur_sigma_px = 0.7;
     rs.noise_sigma = 2.0;
-    (0..rs.views)
-        .map(|k| {
-            let g = render::render_view(solid, &rs, k);
-            silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
-        })
-        .collect()
+    fixtures::silhouettes(solid, &rs)
 }
 
 fn run(sils: &[Silhouette], typed: Option<f64>, levels: &[f64]) -> Output {
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
+    let info = fixtures::png_info(W, H);
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

@@ -4,12 +4,12 @@
 //! a few degrees of pitch used to cost 7-21% of circumference.
 
 use recon::camera::{Camera, Direction, Projection};
-use recon::decode::{DecodePlan, Format, PhotoInfo};
+use recon::decode::DecodePlan;
 use recon::pipeline::{self, Output};
-use recon::segment::ThresholdMode;
 use recon::settings::{RawSettings, Settings};
-use recon::silhouette::{self, Silhouette};
-use testkit::{self as render, Frustum, RenderSettings, Solid};
+use recon::silhouette::Silhouette;
+use testkit::fixtures;
+use testkit::{Frustum, RenderSettings, Solid};
 
 const W: usize = 480;
 const H: usize = 1000;
@@ -28,16 +28,11 @@ fn photos(solid: &Solid, pitch_deg: f64) -> Vec<Silhouette> {
     rs.views = 24;
     rs.blur_sigma_px = 0.7;
     rs.noise_sigma = 2.0;
-    (0..rs.views)
-        .map(|k| {
-            let g = render::render_view(solid, &rs, k);
-            silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
-        })
-        .collect()
+    fixtures::silhouettes(solid, &rs)
 }
 
 fn run(sils: &[Silhouette], typed_h: f64, pitch: Option<f64>, levels: &[f64]) -> Output {
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
+    let info = fixtures::png_info(W, H);
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

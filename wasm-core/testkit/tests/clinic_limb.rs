@@ -10,14 +10,13 @@
 
 use recon::aop::{self, ExportOptions};
 use recon::camera::{Camera, Direction, Projection};
-use recon::decode::{DecodePlan, Format, PhotoInfo};
+use recon::decode::DecodePlan;
 use recon::measure;
 use recon::pipeline;
-use recon::segment::ThresholdMode;
 use recon::settings::{DistalEnd, RawSettings, Settings, Side};
-use recon::silhouette;
+use testkit::fixtures;
 use testkit::solid::{prepare_limb, PrepareOptions};
-use testkit::{render_view, RenderSettings, Solid};
+use testkit::{RenderSettings, Solid};
 
 const W: usize = 400;
 const H: usize = 560;
@@ -43,29 +42,12 @@ fn tape_length_and_volumes_from_the_reference_and_the_aop_round_trip_on_a_render
     assert!(height < 0.5 * H as f64 - 10.0, "the limb ({height:.0} mm) must fit the photos");
 
     let cam_h = height / 2.0;
-    let cam = Camera {
-        width: W,
-        height: H,
-        projection: Projection::Pinhole { focal_px: F, distance_mm: D },
-        camera_height_mm: cam_h,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
-    };
+    let cam = Camera::new(W, H, Projection::Pinhole { focal_px: F, distance_mm: D }, cam_h);
     let mut rs = RenderSettings::new(cam);
     rs.views = 36;
     rs.direction = Direction::Ccw;
-    let sils: Vec<_> = (0..rs.views)
-        .map(|k| {
-            let g = render_view(&solid, &rs, k);
-            silhouette::from_grey(&g, ThresholdMode::Auto, &format!("view_{k:03}.png")).expect("silhouette")
-        })
-        .collect();
-    let info = PhotoInfo { format: Format::Png, width: W, height: H, orientation: 1, focal_35mm: None, camera: None };
+    let sils: Vec<_> = fixtures::silhouettes(&solid, &rs);
+    let info = fixtures::png_info(W, H);
     let plan = DecodePlan { factor: 1, exact_width: None };
     let settings = Settings::from_raw(RawSettings {
         distance_mm: Some(D),

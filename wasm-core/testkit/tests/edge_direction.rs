@@ -16,19 +16,7 @@ use testkit::{self as render, Ellipsoid, Light, RenderSettings, Solid};
 fn bias_by_direction(light: Light, blur: f64, noise: f64) -> [f64; 12] {
     let (w, h) = (900usize, 900usize);
     let (f, d, ch, r) = (1500.0f64, 750.0f64, 20.0f64, 60.0f64);
-    let cam = Camera {
-        width: w,
-        height: h,
-        projection: Projection::Pinhole { focal_px: f, distance_mm: d },
-        camera_height_mm: ch,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [w as f64 / 2.0, h as f64 / 2.0],
-    };
+    let cam = Camera::new(w, h, Projection::Pinhole { focal_px: f, distance_mm: d }, ch);
     let c = [0.0, r - ch, -d];
     let l = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
     let beta = (r / l).asin();

@@ -4,7 +4,7 @@
 //! brute force, determinism and shade levels. Small images throughout.
 
 use recon::camera::{Camera, Direction, Projection, ViewPose};
-use recon::grid::Mesh;
+use testkit::fixtures;
 use testkit::truth::{ellipse_perimeter, truth};
 use testkit::{render_view, render_view_f32, Cylinder, Ellipsoid, Frustum, Light, MeshSolid, RenderSettings, Solid};
 
@@ -13,17 +13,9 @@ const H: usize = 240;
 
 fn pinhole(offset: f64, tilt_deg: f64) -> Camera {
     Camera {
-        width: W,
-        height: H,
-        projection: Projection::Pinhole { focal_px: 260.0, distance_mm: 750.0 },
-        camera_height_mm: 120.0,
         axis_offset_mm: offset,
         axis_tilt_rad: tilt_deg.to_radians(),
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
+        ..Camera::new(W, H, Projection::Pinhole { focal_px: 260.0, distance_mm: 750.0 }, 120.0)
     }
 }
 
@@ -172,17 +164,9 @@ fn opposite_views_of_an_off_axis_solid_are_mirror_images_pinhole() {
 #[test]
 fn opposite_views_are_mirror_images_about_the_tilted_axis_orthographic() {
     let cam = Camera {
-        width: W,
-        height: H,
-        projection: Projection::Orthographic { mm_per_px: 1.2 },
-        camera_height_mm: 110.0,
         axis_offset_mm: 6.0,
         axis_tilt_rad: 1.5f64.to_radians(),
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
+        ..Camera::new(W, H, Projection::Orthographic { mm_per_px: 1.2 }, 110.0)
     };
     let s = flat(cam, 4);
     let solid = Solid::Ellipsoid(Ellipsoid { rx: 40.0, ry: 100.0, rz: 25.0, centre_xz: [20.0, 12.0] });
@@ -266,34 +250,9 @@ fn truth_of_analytic_solids_equals_the_formulas() {
     assert!((t.levels[0].width_a_mm - 90.0).abs() < 1e-9 && (t.levels[0].width_b_mm - 70.0).abs() < 1e-9);
 }
 
-/// A closed, outward frustum tessellated with `seg` sides.
-fn frustum_mesh(r0: f64, r1: f64, h: f64, seg: usize) -> Mesh {
-    let mut positions = Vec::new();
-    for &(y, r) in &[(0.0, r0), (h, r1)] {
-        for k in 0..seg {
-            let a = k as f64 * std::f64::consts::TAU / seg as f64;
-            positions.push([(r * a.cos()) as f32, y as f32, (r * a.sin()) as f32]);
-        }
-    }
-    positions.push([0.0, 0.0, 0.0]);
-    positions.push([0.0, h as f32, 0.0]);
-    let (cb, ct) = ((2 * seg) as u32, (2 * seg + 1) as u32);
-    let mut triangles = Vec::new();
-    for k in 0..seg as u32 {
-        let k1 = (k + 1) % seg as u32;
-        let s = seg as u32;
-        // Side (outward, counter-clockwise seen from outside).
-        triangles.push([k, s + k1, k1]);
-        triangles.push([k, s + k, s + k1]);
-        triangles.push([cb, k, k1]);
-        triangles.push([ct, s + k1, s + k]);
-    }
-    Mesh { positions, triangles }
-}
-
 #[test]
 fn bvh_hits_equal_brute_force_and_a_fine_mesh_renders_like_the_analytic_solid() {
-    let mesh = frustum_mesh(50.0, 35.0, 200.0, 720);
+    let mesh = fixtures::frustum_mesh(50.0, 35.0, 200.0, 720, 0.0, 0.0);
     assert!(recon::mesh::check_closed(&mesh).is_ok());
     let ms = MeshSolid::new(mesh.clone());
     // Brute force over all triangles for random rays from the camera.
@@ -426,8 +385,8 @@ fn the_visibility_rasteriser_gives_the_same_photo_as_one_ray_per_pixel() {
     // A non-convex closed mesh (two frustums side by side, one in front of
     // the other in some views) under perspective with offset and tilt, and
     // orthographic too.
-    let mut a = frustum_mesh(40.0, 25.0, 180.0, 96);
-    let b = frustum_mesh(30.0, 30.0, 120.0, 64);
+    let mut a = fixtures::frustum_mesh(40.0, 25.0, 180.0, 96, 0.0, 0.0);
+    let b = fixtures::frustum_mesh(30.0, 30.0, 120.0, 64, 0.0, 0.0);
     let off = a.positions.len() as u32;
     a.positions.extend(b.positions.iter().map(|p| [p[0] + 45.0, p[1], p[2] + 30.0]));
     a.triangles.extend(b.triangles.iter().map(|t| [t[0] + off, t[1] + off, t[2] + off]));

@@ -8,19 +8,12 @@ use testkit::encode::{encode_jpeg, encode_png, focal_35mm_from_px, store_rotated
 use testkit::{render_view, Frustum, RenderSettings, Solid};
 
 fn photo() -> Grey {
-    let cam = Camera {
-        width: 320,
-        height: 240,
-        projection: Projection::Pinhole { focal_px: focal_px_from_35mm(28.0, 320, 240), distance_mm: 750.0 },
-        camera_height_mm: 120.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [320.0 / 2.0, 240.0 / 2.0],
-    };
+    let cam = Camera::new(
+        320,
+        240,
+        Projection::Pinhole { focal_px: focal_px_from_35mm(28.0, 320, 240), distance_mm: 750.0 },
+        120.0,
+    );
     let mut s = RenderSettings::new(cam);
     s.noise_sigma = 2.0;
     render_view(&Solid::Frustum(Frustum { r_bottom: 55.0, r_top: 30.0, height: 230.0, centre_xz: [30.0, 0.0] }), &s, 0)
@@ -178,19 +171,7 @@ fn pillow_reads_the_exif_and_transposes_to_the_upright_photo() {
 fn colour_photos_are_the_grey_photo_tinted_and_keep_their_exif() {
     use testkit::encode::{encode_jpeg_photo, encode_png_photo, Photo};
     use testkit::{render_view_rgb, tint};
-    let cam = Camera {
-        width: 320,
-        height: 240,
-        projection: Projection::Pinhole { focal_px: 300.0, distance_mm: 750.0 },
-        camera_height_mm: 120.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [320.0 / 2.0, 240.0 / 2.0],
-    };
+    let cam = Camera::new(320, 240, Projection::Pinhole { focal_px: 300.0, distance_mm: 750.0 }, 120.0);
     let s = RenderSettings::new(cam);
     let solid = Solid::Frustum(Frustum::new(55.0, 30.0, 230.0));
     let g = render_view(&solid, &s, 0);

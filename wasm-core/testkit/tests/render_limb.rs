@@ -52,19 +52,12 @@ fn prepared_mean_limb_is_a_closed_standing_solid_of_plausible_size() {
     assert!((integral - t.volume_mm3).abs() / t.volume_mm3 < 0.01, "{integral} vs {}", t.volume_mm3);
 
     // A small render shows the limb in the middle of a black background.
-    let cam = recon::camera::Camera {
-        width: 320,
-        height: 240,
-        projection: recon::camera::Projection::Pinhole { focal_px: 600.0, distance_mm: 750.0 },
-        camera_height_mm: h / 2.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [320.0 / 2.0, 240.0 / 2.0],
-    };
+    let cam = recon::camera::Camera::new(
+        320,
+        240,
+        recon::camera::Projection::Pinhole { focal_px: 600.0, distance_mm: 750.0 },
+        h / 2.0,
+    );
     let g = render_view(&prep.solid, &RenderSettings::new(cam), 0);
     assert_eq!(g.get(5, 5), 12);
     assert!(g.get(160, 120) > 100);
@@ -112,19 +105,7 @@ fn orthographic_silhouette_widths_of_the_limb_equal_the_truth_widths() {
     let mesh = recon::stl::read(&std::fs::read(&path).unwrap(), "limb").unwrap();
     let solid = testkit::solid::prepare_limb(&mesh, 381.0, &PrepareOptions::default()).unwrap();
     let (w, h, mpp) = (400usize, 600usize, 0.5);
-    let cam = recon::camera::Camera {
-        width: w,
-        height: h,
-        projection: recon::camera::Projection::Orthographic { mm_per_px: mpp },
-        camera_height_mm: 130.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [w as f64 / 2.0, h as f64 / 2.0],
-    };
+    let cam = recon::camera::Camera::new(w, h, recon::camera::Projection::Orthographic { mm_per_px: mpp }, 130.0);
     let mut s = RenderSettings::new(cam);
     s.views = 4;
     s.ambient = 1.0;

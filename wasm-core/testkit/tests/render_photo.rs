@@ -5,7 +5,7 @@
 //! by exactly the recorded angles, and everything is deterministic.
 
 use recon::camera::{Camera, Direction, Projection, Turn};
-use recon::grid::Mesh;
+use testkit::fixtures;
 use testkit::{
     render_photo, render_scene, render_view, render_view_f32, render_view_rgb, tint, turn, Backdrop, Cylinder, Disc,
     Exposure, Frustum, Image, Light, MeshSolid, RenderSettings, Solid,
@@ -208,26 +208,6 @@ fn a_hand_turned_table_turns_the_model_by_exactly_its_recorded_angles() {
     assert!((long.degrees()[15] + 352.5).abs() < 1e-9);
 }
 
-/// A closed, outward frustum tessellated with `seg` sides.
-fn frustum_mesh(r0: f64, r1: f64, h: f64, seg: usize) -> Mesh {
-    let mut positions = Vec::new();
-    for &(y, r) in &[(0.0, r0), (h, r1)] {
-        for k in 0..seg {
-            let a = k as f64 * std::f64::consts::TAU / seg as f64;
-            positions.push([(r * a.cos()) as f32 + 20.0, y as f32, (r * a.sin()) as f32]);
-        }
-    }
-    positions.push([20.0, 0.0, 0.0]);
-    positions.push([20.0, h as f32, 0.0]);
-    let (cb, ct, s) = ((2 * seg) as u32, (2 * seg + 1) as u32, seg as u32);
-    let mut triangles = Vec::new();
-    for k in 0..s {
-        let k1 = (k + 1) % s;
-        triangles.extend([[k, s + k1, k1], [k, s + k, s + k1], [cb, k, k1], [ct, s + k1, s + k]]);
-    }
-    Mesh { positions, triangles }
-}
-
 /// Everything on: pitch, roll, distortion, a disc with marks and soft
 /// shadows, a cloth backdrop, vignetting, gains, a hand-turned table.
 fn clinic(camera: Camera) -> RenderSettings {
@@ -256,7 +236,7 @@ fn clinic(camera: Camera) -> RenderSettings {
 
 #[test]
 fn a_clinic_photo_is_the_same_whatever_the_thread_count_and_the_seed_changes_it() {
-    let solid = Solid::Mesh(MeshSolid::new(frustum_mesh(45.0, 28.0, 200.0, 128)));
+    let solid = Solid::Mesh(MeshSolid::new(fixtures::frustum_mesh(45.0, 28.0, 200.0, 128, 20.0, 0.0)));
     let mut s = clinic(camera());
     s.threads = 1;
     let a = render_photo(&solid, &s, 4);

@@ -3,7 +3,7 @@
 //! rasteriser still gives the answer of one ray per pixel.
 
 use recon::camera::{Camera, Projection, ViewPose};
-use recon::grid::Mesh;
+use testkit::fixtures;
 use testkit::{render_view_f32, Cylinder, Light, MeshSolid, RenderSettings, Solid};
 
 const W: usize = 320;
@@ -140,35 +140,11 @@ fn lens_distortion_moves_edges_by_exactly_the_cameras_forward_model() {
     assert!(shift > 1.0, "distortion moved the edges by only {shift} px");
 }
 
-/// A closed, outward frustum tessellated with `seg` sides.
-fn frustum_mesh(r0: f64, r1: f64, h: f64, seg: usize, dx: f32, dz: f32) -> Mesh {
-    let mut positions = Vec::new();
-    for &(y, r) in &[(0.0, r0), (h, r1)] {
-        for k in 0..seg {
-            let a = k as f64 * std::f64::consts::TAU / seg as f64;
-            positions.push([(r * a.cos()) as f32 + dx, y as f32, (r * a.sin()) as f32 + dz]);
-        }
-    }
-    positions.push([dx, 0.0, dz]);
-    positions.push([dx, h as f32, dz]);
-    let (cb, ct) = ((2 * seg) as u32, (2 * seg + 1) as u32);
-    let s = seg as u32;
-    let mut triangles = Vec::new();
-    for k in 0..s {
-        let k1 = (k + 1) % s;
-        triangles.push([k, s + k1, k1]);
-        triangles.push([k, s + k, s + k1]);
-        triangles.push([cb, k, k1]);
-        triangles.push([ct, s + k1, s + k]);
-    }
-    Mesh { positions, triangles }
-}
-
 #[test]
 fn the_rasteriser_under_pitch_roll_and_distortion_gives_the_photo_of_one_ray_per_pixel() {
     // Two frustums, one partly in front of the other, so depth order matters.
-    let mut a = frustum_mesh(40.0, 25.0, 180.0, 96, 0.0, 0.0);
-    let b = frustum_mesh(30.0, 30.0, 120.0, 64, 45.0, 30.0);
+    let mut a = fixtures::frustum_mesh(40.0, 25.0, 180.0, 96, 0.0, 0.0);
+    let b = fixtures::frustum_mesh(30.0, 30.0, 120.0, 64, 45.0, 30.0);
     let off = a.positions.len() as u32;
     a.positions.extend(b.positions);
     a.triangles.extend(b.triangles.iter().map(|t| [t[0] + off, t[1] + off, t[2] + off]));

@@ -104,19 +104,7 @@ pub fn initial_camera(
             report.model = "orthographic";
             report.camera_height_source = "from the base row";
             warnings.push(messages::ORTHOGRAPHIC.plain());
-            Camera {
-                width: w,
-                height: h,
-                projection: Projection::Orthographic { mm_per_px: mmpp },
-                camera_height_mm: (base_row - cy) * mmpp,
-                axis_offset_mm: 0.0,
-                axis_tilt_rad: 0.0,
-                pitch_rad: 0.0,
-                roll_rad: 0.0,
-                k1: 0.0,
-                k2: 0.0,
-                principal: [w as f64 / 2.0, h as f64 / 2.0],
-            }
+            Camera::new(w, h, Projection::Orthographic { mm_per_px: mmpp }, (base_row - cy) * mmpp)
         }
     };
     report.camera_height_mm = camera.camera_height_mm;

@@ -11,9 +11,11 @@ mod decimate;
 mod extract;
 mod smooth;
 mod topology;
+mod tube;
 mod view;
 
 pub use topology::{check_closed, largest_component};
+pub use tube::{closed_tube, Ring};
 pub use view::for_view;
 
 use crate::grid::{Field, Mesh};

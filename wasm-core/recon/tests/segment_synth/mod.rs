@@ -215,26 +215,24 @@ pub fn gaussian_blur(img: &[f64], w: usize, h: usize, sigma: f64) -> Vec<f64> {
     let k: Vec<f64> = (-r..=r).map(|d| (-(d * d) as f64 / (2.0 * sigma * sigma)).exp()).collect();
     let s: f64 = k.iter().sum();
     let k: Vec<f64> = k.iter().map(|v| v / s).collect();
-    let mut tmp = vec![0f64; w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let mut acc = 0.0;
-            for (t, &kv) in k.iter().enumerate() {
-                let xx = (x as i64 + t as i64 - r).clamp(0, w as i64 - 1) as usize;
-                acc += kv * img[y * w + xx];
-            }
-            tmp[y * w + x] = acc;
-        }
-    }
-    let mut out = vec![0f64; w * h];
-    for y in 0..h {
-        for x in 0..w {
-            let mut acc = 0.0;
-            for (t, &kv) in k.iter().enumerate() {
-                let yy = (y as i64 + t as i64 - r).clamp(0, h as i64 - 1) as usize;
-                acc += kv * tmp[yy * w + x];
-            }
-            out[y * w + x] = acc;
+    // Rows, then columns: the same pass with the pixel and line steps swapped.
+    let rows = blur_pass(img, w, h, 1, w, &k);
+    blur_pass(&rows, h, w, w, 1, &k)
+}
+
+/// Blurs each of `lines` lines of `len` samples (`step` apart, lines
+/// `stride` apart) with the centred kernel `k`, edges clamped.
+fn blur_pass(src: &[f64], len: usize, lines: usize, step: usize, stride: usize, k: &[f64]) -> Vec<f64> {
+    let r = k.len() / 2;
+    let mut out = vec![0f64; src.len()];
+    for l in 0..lines {
+        for i in 0..len {
+            let acc: f64 = k
+                .iter()
+                .enumerate()
+                .map(|(t, kv)| kv * src[l * stride + (i + t).saturating_sub(r).min(len - 1) * step])
+                .sum();
+            out[l * stride + i * step] = acc;
         }
     }
     out
