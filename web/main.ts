@@ -5,7 +5,7 @@ import './styles.css';
 // The words first: every part below renders in the language chosen.
 import './i18n/catalogue.js';
 import { setUpLanguage } from './ui/language.js';
-import { t } from './i18n/index.js';
+import { dateTime, t } from './i18n/index.js';
 import { edition } from 'virtual:platform';
 import { startCores } from './ui/cores.js';
 import { PhotoListView } from './ui/photo-list.js';
@@ -21,6 +21,9 @@ import { setUpGuide } from './ui/guide.js';
 import { setUpInstall } from './ui/install.js';
 import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
+import { CaseStore, shownModel } from './app/cases.js';
+import { IdbCaseStorage } from './app/case-db.js';
+import { CasesView } from './ui/cases-view.js';
 import { $ } from './ui/dom.js';
 
 setUpLanguage(globalThis.localStorage, navigator.languages ?? [navigator.language]);
@@ -100,7 +103,29 @@ const inspector: Inspector = new Inspector({
   rebuild: () => void builder.build(),
 });
 
-const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
+const builder: BuildController = new BuildController({
+  cores,
+  photos,
+  form,
+  results,
+  inspector,
+  rigs,
+  check,
+  onBuilt: (b) => cases.setShown({ model: b.result, settings: b.settings, photos: b.names.map((name, i) => ({ name, file: b.files[i] })) }),
+});
+
+// Saved cases (IndexedDB, this device only): a build kept under its case name, reopened without building.
+const caseStorage = new IdbCaseStorage();
+const cases: CasesView = new CasesView({
+  store: new CaseStore(caseStorage),
+  version: __APP_VERSION__,
+  busy: () => builder.running,
+  show: (rec) => {
+    const date = new Date(rec.saved_at);
+    builder.showCase(shownModel(rec), () => t(rec.photos.length ? 'cases.opened_photos' : 'cases.opened', { name: rec.name, date: dateTime(date) }));
+  },
+  takePhotos: (files) => photos.take(files, 'case'),
+});
 results.onHeight = (h) => builder.setReference(h);
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
@@ -153,6 +178,20 @@ Object.assign(globalThis, {
     /** What the app saw: the photo shown (0-based), the keyboard cursor on it, the marks. */
     get inspector() {
       return { photo: inspector.shown, cursor: inspector.cursorAt, marks: inspector.marks.toCore() };
+    },
+    /** The numbers shown now: the last build's, or a reopened case's. */
+    get shownReport() {
+      return results.shownReport;
+    },
+    /** Saved cases: those listed, a case's model as STL and name, and a full disk on the next save. */
+    cases: {
+      get listed() {
+        return cases.listed;
+      },
+      modelOf: (id: string) => cases.modelOf(id),
+      failNextSave: (name = 'QuotaExceededError') => {
+        caseStorage.failNextPut = new DOMException('simulated by a test', name);
+      },
     },
     get busyWorkers() {
       return builder.busyWorkers;

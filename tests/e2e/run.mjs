@@ -154,7 +154,7 @@ let hostedReport = null;
 
 await test('the page loads with every test hook and labelled controls', async () => {
   await page.goto(url);
-  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units']) {
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units', 'case-name', 'save-case', 'case-photos', 'cases-list', 'import-case']) {
     check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
   }
   check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
@@ -1175,7 +1175,120 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
   }
 });
 
-await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, in French, the one-file edition)', async () => {
+await test('saved cases: save the sample build as a case, reload, reopen it (same numbers, model shown), export, delete, import it back; a damaged file gets one sentence; a full disk keeps the earlier cases', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  const dir = mkdtempSync(join(tmpdir(), 'tomolimb-cases-'));
+  const count = (n) => p.waitForFunction((n) => document.querySelectorAll('[data-testid=cases-list] li').length === n, n, { timeout: 10_000 });
+  // What the page shows of the numbers: the summary, the table, the plot, the warnings.
+  const shownNumbers = () =>
+    p.evaluate(() => ({
+      report: JSON.stringify(window.tomolimb.shownReport),
+      summary: document.getElementById('summary').textContent,
+      table: [...document.querySelectorAll('#levels-table tbody tr')].map((tr) => tr.textContent),
+      plot: [...document.querySelectorAll('#plot-svg circle')].map((c) => `${c.getAttribute('cx')},${c.getAttribute('cy')}`),
+      warnings: document.getElementById('warnings').textContent,
+    }));
+  const sameNumbers = (a, b, when) => {
+    for (const k of Object.keys(a)) check(JSON.stringify(a[k]) === JSON.stringify(b[k]), `${when}: the ${k} differs from the build's (${String(b[k]).slice(0, 120)} against ${String(a[k]).slice(0, 120)})`);
+  };
+  try {
+    await p.goto(url);
+    await p.setInputFiles('[data-testid=photos]', photoFiles);
+    await fillCalibration(p);
+    const b = await buildAndWait(p);
+    check(b.state === 'done', `the build: ${b.text}`);
+    const built = await shownNumbers();
+    check(built.table.length > 0 && built.plot.length > 0, 'the build shows a table and a plot');
+    const stl = await download(p, 'download-stl');
+    check(await p.isDisabled('[data-testid=save-case]') === false, '"Save as a case" is offered after a build');
+    // No name: one sentence, nothing saved.
+    await p.fill('[data-testid=case-name]', '');
+    await p.click('[data-testid=save-case]');
+    await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
+    check(/Type a case name/.test(await p.textContent('[data-testid=case-save-error]')), 'an unnamed case is refused with a sentence');
+    await p.fill('[data-testid=case-name]', 'Sample J, left');
+    await p.check('[data-testid=case-photos]');
+    await p.press('[data-testid=case-name]', 'Enter');
+    await count(1);
+    check(/Saved the case "Sample J, left" with its photos/.test(await p.textContent('[data-testid=case-save-msg]')), `saved: ${await p.textContent('[data-testid=case-save-msg]')}`);
+    const storage = await p.textContent('[data-testid=cases-storage]');
+    check(/^1 case saved on this device, using \d/.test(storage), `the storage used is shown: ${storage}`);
+    console.log(`       ${storage.trim()} (the case: ${await p.textContent('[data-testid=cases-list] li .case-about')})`);
+    // After a reload: listed; nothing shown until reopened; reopened, the same numbers and the model.
+    await p.reload();
+    await count(1);
+    check((await p.evaluate(() => window.tomolimb.shownReport)) === null, 'nothing is shown after a reload');
+    await p.click('[data-testid=open-case]');
+    await p.waitForSelector('[data-testid=status][data-state=done]');
+    check(/Reopened the case "Sample J, left"/.test(await p.textContent('[data-testid=status]')), `status: ${await p.textContent('[data-testid=status]')}`);
+    sameNumbers(built, await shownNumbers(), 'reopened after a reload');
+    await p.waitForSelector('#viewer canvas', { timeout: 10_000 });
+    check((await p.evaluate(() => window.tomolimb.camera)) !== null, 'the 3D view shows the model');
+    check(Buffer.compare(await download(p, 'download-stl'), stl) === 0, "the reopened case's STL is the build's, byte for byte");
+    check(await p.isDisabled('[data-testid=download-aop]'), 'no AOP from a reopened case (the model worker holds another model)');
+    await p.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length, { timeout: 10_000 });
+    check((await p.inputValue('[data-testid=case-name]')) === 'Sample J, left', 'the case name is back in its field');
+    const cmp = await p.evaluate(async () => {
+      const id = window.tomolimb.cases.listed[0].id;
+      const m = await window.tomolimb.cases.modelOf(id);
+      return { name: m.name, bytes: m.stl.length };
+    });
+    check(cmp.name === 'Sample J, left' && cmp.bytes === stl.length, `the case's model for a comparison: ${JSON.stringify(cmp)}`);
+    // Export, delete (Undo once), import the file back: the same numbers again.
+    const [d] = await Promise.all([p.waitForEvent('download'), p.click('[data-testid=export-case]')]);
+    check(/^sample-j-left-\d{4}-\d\d-\d\d\.tomolimb-case$/.test(d.suggestedFilename()), `exported as ${d.suggestedFilename()}`);
+    const file = join(dir, d.suggestedFilename());
+    await d.saveAs(file);
+    await p.click('[data-testid=delete-case]');
+    await count(0);
+    check(await p.evaluate(() => document.activeElement?.dataset.testid === 'undo-delete-case'), 'the keyboard goes to Undo after a delete');
+    await p.keyboard.press('Enter');
+    await count(1);
+    await p.click('[data-testid=delete-case]');
+    await count(0);
+    await p.reload();
+    await count(0);
+    await p.setInputFiles('[data-testid=import-case]', file);
+    await count(1);
+    check(/Imported the case "Sample J, left"/.test(await p.textContent('[data-testid=cases-note]')), `import: ${await p.textContent('[data-testid=cases-note]')}`);
+    await p.click('[data-testid=open-case]');
+    await p.waitForSelector('[data-testid=status][data-state=done]');
+    sameNumbers(built, await shownNumbers(), 'imported and reopened');
+    // A damaged file (cut short) and a foreign one: one sentence naming the file; the saved case unchanged.
+    const bytes = readFileSync(file);
+    const cut = join(dir, 'cut.tomolimb-case');
+    writeFileSync(cut, bytes.subarray(0, bytes.length - 1000));
+    await p.setInputFiles('[data-testid=import-case]', cut);
+    await p.waitForSelector('[data-testid=cases-error]:not([hidden])');
+    const said = (await p.textContent('[data-testid=cases-error]')).trim();
+    check(/^cut\.tomolimb-case is cut short .*\.$/.test(said) && said.split(/\.\s/).length === 1, `a damaged file: ${said}`);
+    await p.setInputFiles('[data-testid=import-case]', join(sampleDir, 'sample.json'));
+    await p.waitForFunction(() => /sample\.json is not a tomolimb case/.test(document.querySelector('[data-testid=cases-error]').textContent));
+    await count(1);
+    // A full disk on the next save: a clear sentence, the earlier case kept as it was.
+    await p.evaluate(() => window.tomolimb.cases.failNextSave('QuotaExceededError'));
+    await p.fill('[data-testid=case-name]', 'Second case');
+    await p.click('[data-testid=save-case]');
+    await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
+    const full = await p.textContent('[data-testid=case-save-error]');
+    check(/storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were/.test(full), `a full disk: ${full}`);
+    await p.reload();
+    await count(1);
+    check((await p.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');
+    await p.click('[data-testid=open-case]');
+    await p.waitForSelector('[data-testid=status][data-state=done]');
+    sameNumbers(built, await shownNumbers(), 'after a full disk');
+    if (shots) await p.screenshot({ path: join(shots, 'cases.png'), fullPage: true });
+  } finally {
+    await ctx.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, a case saved, in French, the one-file edition)', async () => {
   // axe-core from node_modules, evaluated in the page (the app's CSP allows no
   // inline script, and nothing is fetched).
   const axeSource = readFileSync(join(root, 'node_modules/axe-core/axe.min.js'), 'utf8');
@@ -1204,6 +1317,10 @@ await test('accessibility: axe-core finds no serious or critical violation on an
     check(b.state === 'done', `the build: ${b.text}`);
     await p.waitForFunction(() => document.getElementById('slice-canvas').width > 1, null, { timeout: 10_000 });
     await scan('built');
+    await p.fill('[data-testid=case-name]', 'Axe case');
+    await p.click('[data-testid=save-case]');
+    await p.waitForFunction(() => document.querySelectorAll('[data-testid=cases-list] li').length === 1, null, { timeout: 10_000 });
+    await scan('a case saved');
     await p.selectOption('[data-testid=language]', 'fr');
     await p.selectOption('[data-testid=units]', 'cm');
     await scan('built, in French and centimetres');

@@ -114,7 +114,7 @@ export class PhotoList {
 }
 
 /** Where photos were taken from: the message key of the words for it. */
-export type PhotoSource = 'files' | 'folder' | 'drop' | 'sample';
+export type PhotoSource = 'files' | 'folder' | 'drop' | 'sample' | 'case';
 
 /** What the page says after photos were taken from `source`. */
 export function loadMessage(r: AddResult, source: PhotoSource): string {

@@ -14,7 +14,8 @@ import results from './messages/results.js';
 import camera from './messages/camera.js';
 import inspector from './messages/inspector.js';
 import rigs from './messages/rigs.js';
+import cases from './messages/cases.js';
 import core from './messages/core.js';
 import errors from './messages/errors.js';
 
-for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors, photoCheck, guide, install]) register(section);
+for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, cases, core, errors, photoCheck, guide, install]) register(section);

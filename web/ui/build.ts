@@ -18,6 +18,7 @@ import { onLanguageChange, t } from '../i18n/index.js';
 import { length, onUnitChange, unit } from '../app/units.js';
 import { errorText } from '../app/core-text.js';
 import type { PhotoCheckView } from './photo-check.js';
+import type { ShownModel } from '../app/cases.js';
 import { $ } from './dom.js';
 
 export type Status = 'idle' | 'running' | 'done' | 'error' | 'cancelled';
@@ -65,11 +66,15 @@ export interface BuildParts {
   rigs: RigPicker;
   /** The photo check: its segmented photos for the build, the build's flags for it. */
   check?: PhotoCheckView;
+  /** Told of each build (and each measuring again) shown: the saved cases can keep it. */
+  onBuilt?: (b: Built) => void;
 }
 
 export class BuildController {
   private abort: AbortController | null = null;
   last: Built | null = null;
+  /** A saved case is shown (its numbers, not a build the model worker keeps). */
+  private caseShown = false;
 
   constructor(private p: BuildParts) {
     $('build').addEventListener('click', () => void this.build());
@@ -87,6 +92,7 @@ export class BuildController {
   /** Measure the last model again with the form's measuring settings (a reference typed or clicked on the model). */
   async remeasure() {
     const built = this.last;
+    if (this.caseShown && !this.running) return setStatus('idle', () => t('cases.remeasure_needs_build'));
     if (!built || this.running) return;
     this.clearErrors();
     const form = await this.settings();
@@ -101,6 +107,7 @@ export class BuildController {
       this.p.results.aopSource = () => model.call('aop', { settings });
       this.p.results.show(result);
       this.p.results.showModel(result);
+      this.p.onBuilt?.(this.last);
       const ref = report.reference_mm;
       setStatus('done', () =>
         typeof ref === 'number'
@@ -217,7 +224,9 @@ export class BuildController {
       this.last = { result, names, files: list.items.map((p) => p.file), threshold: settings.threshold ?? 'auto', settings };
       // The model worker keeps the model: the AOP is made from it when asked.
       this.p.results.aopSource = () => model.call('aop', { settings });
+      this.caseShown = false;
       this.p.results.show(result);
+      this.p.onBuilt?.(this.last);
       this.p.rigs.offerSave(result.report.rig);
       this.p.check?.showBuilt(result.report.photo_check);
       const seconds = (performance.now() - t0) / 1000;
@@ -255,6 +264,26 @@ export class BuildController {
       this.abort = null;
       this.setBusy(false);
     }
+  }
+
+  /**
+   * Show a saved case's numbers and model as after its build, without
+   * building. What belongs to the last build goes: measuring again and the
+   * AOP (the model worker keeps that build's model, not this one), "What the
+   * app saw", "Save this set-up".
+   */
+  showCase(m: ShownModel, status: () => string): boolean {
+    if (this.running) return false;
+    this.last = null;
+    this.caseShown = true;
+    this.clearErrors();
+    this.p.rigs.hideSave();
+    this.p.inspector.hide();
+    this.p.results.aopSource = null;
+    this.p.results.show(m);
+    this.p.results.showModel(m);
+    setStatus('done', status);
+    return true;
   }
 
   /** Stop at once. */

@@ -2,7 +2,8 @@
 // focus light the ring in the 3D view, and back), the circumference plot,
 // the warnings, the 3D model, and the downloads (the command line's bytes).
 import { circumferenceNote, circumferencePlot, levelRows, reportCsvText, reportJson, summaryItems } from '../app/results.js';
-import type { Model, Report } from '../core/types.js';
+import type { Report } from '../core/types.js';
+import type { ShownModel } from '../app/cases.js';
 import { TomolimbError } from '../core/errors.js';
 import { errorText } from '../app/core-text.js';
 import { ModelView } from '../viewer/scene.js';
@@ -17,7 +18,7 @@ const SVG = 'http://www.w3.org/2000/svg';
 export class ResultsView {
   private view: ModelView | null = null;
   private viewFailed = false;
-  private last: Model | null = null;
+  private last: ShownModel | null = null;
   /** The last model as an AOP file, made by the core that keeps it (set by the build). */
   aopSource: (() => Promise<string>) | null = null;
   /** Called with the height a shift+click on the model points at (the reference level). */
@@ -80,6 +81,11 @@ export class ResultsView {
     return this.view?.cameraState() ?? null;
   }
 
+  /** The report of the numbers shown (a build's or a reopened case's), or null (test hook). */
+  get shownReport(): Report | null {
+    return this.last?.report ?? null;
+  }
+
   get hasView() {
     return !!this.view;
   }
@@ -96,7 +102,7 @@ export class ResultsView {
   }
 
   /** The numbers, the table, the plot and the downloads (`again`: the same model in another language or unit). */
-  show(m: Model, again = false) {
+  show(m: ShownModel, again = false) {
     this.last = m;
     const rep = m.report;
     const list = document.createElement('dl');
@@ -125,7 +131,7 @@ export class ResultsView {
   }
 
   /** The 3D model, with a ring per level. */
-  showModel(m: Model) {
+  showModel(m: ShownModel) {
     this.ensureView();
     this.view?.setModel({
       positions: m.positions,
