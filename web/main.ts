@@ -115,9 +115,8 @@ const builder: BuildController = new BuildController({
 });
 
 // Saved cases (IndexedDB, this device only): a build kept under its case name, reopened without building.
-const caseStorage = new IdbCaseStorage();
 const cases: CasesView = new CasesView({
-  store: new CaseStore(caseStorage),
+  store: new CaseStore(new IdbCaseStorage()),
   version: __APP_VERSION__,
   busy: () => builder.running,
   show: (rec) => {
@@ -183,15 +182,12 @@ Object.assign(globalThis, {
     get shownReport() {
       return results.shownReport;
     },
-    /** Saved cases: those listed, a case's model as STL and name, and a full disk on the next save. */
+    /** Saved cases: those listed, and a case's model as STL and name. */
     cases: {
       get listed() {
         return cases.listed;
       },
       modelOf: (id: string) => cases.modelOf(id),
-      failNextSave: (name = 'QuotaExceededError') => {
-        caseStorage.failNextPut = new DOMException('simulated by a test', name);
-      },
     },
     get busyWorkers() {
       return builder.busyWorkers;

@@ -1268,13 +1268,27 @@ await test('saved cases: save the sample build as a case, reload, reopen it (sam
     await p.setInputFiles('[data-testid=import-case]', join(sampleDir, 'sample.json'));
     await p.waitForFunction(() => /sample\.json is not a tomolimb case/.test(document.querySelector('[data-testid=cases-error]').textContent));
     await count(1);
-    // A full disk on the next save: a clear sentence, the earlier case kept as it was.
-    await p.evaluate(() => window.tomolimb.cases.failNextSave('QuotaExceededError'));
+    // A full disk, for real: Chromium's quota for this origin set just above
+    // what it uses now (DevTools' Storage.overrideQuotaForOrigin), so the
+    // browser's IndexedDB aborts the save with its own QuotaExceededError.
+    // One clear sentence; the case on the page and the earlier case kept.
+    const cdp = await ctx.newCDPSession(p);
+    const used = await p.evaluate(async () => (await navigator.storage.estimate()).usage);
+    await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: used + 20_000 });
+    const before = await shownNumbers();
+    check(await p.isChecked('[data-testid=case-photos]'), 'the reopened case with photos offers to keep them');
     await p.fill('[data-testid=case-name]', 'Second case');
     await p.click('[data-testid=save-case]');
     await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
-    const full = await p.textContent('[data-testid=case-save-error]');
-    check(/storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were/.test(full), `a full disk: ${full}`);
+    const full = (await p.textContent('[data-testid=case-save-error]')).trim();
+    check(/^This device's storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were\. Save it without its photos, or export and delete older cases, then save again\.$/.test(full), `a full disk: ${full}`);
+    console.log(`       a full disk (quota ${used + 20_000} bytes): ${full}`);
+    check(/can keep about \d+ kB more/.test(await p.textContent('[data-testid=cases-storage]')), `the storage line shows the room left: ${await p.textContent('[data-testid=cases-storage]')}`);
+    await count(1);
+    sameNumbers(before, await shownNumbers(), 'after a full disk, on the page');
+    check((await p.inputValue('[data-testid=case-name]')) === 'Second case', 'the typed name stays for saving again');
+    await cdp.send('Storage.overrideQuotaForOrigin', { origin });
+    await cdp.detach();
     await p.reload();
     await count(1);
     check((await p.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');

@@ -4,7 +4,6 @@
 // deleted and put back, a full disk leaving the store as it was, a name in
 // use refused. The one-file format: written and read back equal; every kind
 // of damage refused with one sentence naming the file; nothing saved changes.
-import 'fake-indexeddb/auto';
 import { IDBFactory } from 'fake-indexeddb';
 import { describe, expect, it } from 'vitest';
 import { CaseError, CaseStore, caseBytes, caseFileName, caseModelStl, checkCaseName, isQuotaError, makeCase, shownModel, sizeText, storageText, type CaseInput, type ShownModel } from '../../web/app/cases.js';
@@ -225,7 +224,9 @@ describe('the .tomolimb-case file', () => {
     const header = JSON.parse(new TextDecoder().decode(good.subarray(18, partsAt)));
     expect(refusal(withHeader({ ...header, tomolimb_case: 2 }))).toMatch(/newer tomolimb \(case format 2\)/);
     expect(refusal(withHeader({ ...header, report: { height_mm: 'tall' } }))).toMatch(/its report is not one tomolimb wrote/);
+    expect(refusal(withHeader({ ...header, report: { ...header.report, levels: [{ height_mm: 2, circumference_mm: '30.5' }] } }))).toMatch(/its report is not one tomolimb wrote/);
     expect(refusal(withHeader({ ...header, name: '' }))).toMatch(/description of the case cannot be read/);
+    expect(refusal(withHeader({ ...header, parts: header.parts.map((p: { bytes: number }, i: number) => (i === 0 ? { ...p, bytes: p.bytes - 0.5 } : p)) }))).toMatch(/description of the case cannot be read/);
     expect(refusal(withHeader([1, 2])) ).toMatch(/description of the case cannot be read/);
     // Parts missing (the photos dropped from the header and the file: fine; the model dropped: damaged).
     const noPhotos = withHeader({ ...header, parts: header.parts.slice(0, 4) }, good.subarray(partsAt, partsAt + header.parts.slice(0, 4).reduce((n: number, p: { bytes: number }) => n + p.bytes, 0)));

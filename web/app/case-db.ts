@@ -21,15 +21,18 @@ const done = <T>(r: IDBRequest<T>) =>
 const finished = (tx: IDBTransaction) =>
   new Promise<void>((resolve, reject) => {
     tx.oncomplete = () => resolve();
+    // A request's error is left to abort the transaction (no preventDefault:
+    // that would let the other store's write commit alone).
     tx.onabort = () => reject(tx.error ?? new DOMException('The transaction was aborted', 'AbortError'));
-    tx.onerror = (e) => e.preventDefault(); // its abort follows, with the error
   });
 
 export class IdbCaseStorage implements CaseStorage {
   private db: Promise<IDBDatabase> | null = null;
   /**
-   * Test hook: the next put writes, then fails with this error (the
-   * transaction aborted as a full disk aborts it), to show nothing is kept.
+   * Unit tests' hook (fake-indexeddb has no quota; the browser test fills
+   * Chromium's real one): the next put writes both stores, then its
+   * transaction aborts with this error as a full disk aborts it, to show
+   * that nothing is kept.
    */
   failNextPut: DOMException | null = null;
 

@@ -123,18 +123,22 @@ export function readCaseFile(bytes: Uint8Array, fileName: string): CaseRecord {
   if (typeof id !== 'string' || !id || typeof name !== 'string' || !name.trim() || typeof saved_at !== 'string' || Number.isNaN(Date.parse(saved_at))) throw damaged('header');
   if (!isObject(settings) || !Array.isArray(outlines) || !Array.isArray(parts)) throw damaged('header');
   if (!isObject(report) || !isNum(report.height_mm) || !isNum(report.volume_ml) || !Array.isArray(report.levels) || !Array.isArray(report.warnings)) throw damaged('report');
-  if (!report.levels.every((l) => isObject(l) && isNum(l.height_mm))) throw damaged('report');
+  // Each level's numbers are numbers (null where report.json writes a measure that could not be made).
+  const measure = (v: unknown) => v === undefined || v === null || isNum(v);
+  const LEVEL_NUMBERS = ['circumference_mm', 'tape_circumference_mm', 'area_mm2', 'width_a_mm', 'width_b_mm', 'below_reference_mm', 'percent_of_length'];
+  if (!report.levels.every((l) => isObject(l) && isNum(l.height_mm) && LEVEL_NUMBERS.every((k) => measure(l[k])))) throw damaged('report');
   // The parts: each where the header says, of its size and check sum.
   let at = START + headerBytes;
   const got = new Map<PartKind, Uint8Array>();
   const photos: CasePhoto[] = [];
   for (const p of parts) {
-    if (!isObject(p) || !isNum(p.bytes) || p.bytes < 0 || typeof p.crc32 !== 'string' || typeof p.kind !== 'string') throw damaged('header');
+    if (!isObject(p) || !isNum(p.bytes) || !Number.isInteger(p.bytes) || p.bytes < 0 || typeof p.crc32 !== 'string' || typeof p.kind !== 'string') throw damaged('header');
     const kind = p.kind as PartKind;
-    if (at + p.bytes > bytes.byteLength) throw new CaseError('cases.file.cut', { file });
+    const size = p.bytes;
+    if (at + size > bytes.byteLength) throw new CaseError('cases.file.cut', { file });
     // A copy: the typed arrays need their own aligned buffers.
-    const data = bytes.slice(at, at + p.bytes);
-    at += p.bytes;
+    const data = bytes.slice(at, at + size);
+    at += size;
     if (hex(crc32(data)) !== p.crc32.toLowerCase()) throw kind === 'photo' ? damaged('photo', String(p.name ?? '')) : damaged(kind === 'stl' ? 'stl' : 'model');
     if (kind === 'photo') {
       if (typeof p.name !== 'string' || !p.name) throw damaged('header');

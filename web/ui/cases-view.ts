@@ -78,7 +78,7 @@ export class CasesView {
     box.disabled = n === 0;
     if (n === 0) box.checked = false;
     const bytes = this.shown?.photos.reduce((s, p) => s + p.file.size, 0) ?? 0;
-    $('case-photos-text').textContent = t('cases.with_photos', { count: n, size: sizeText(bytes) });
+    $('case-photos-text').textContent = n ? t('cases.with_photos', { count: n, size: sizeText(bytes) }) : t('cases.with_photos_none');
   }
 
   private sayAgain() {

@@ -5,6 +5,7 @@ import type { Section } from '../index.js';
 
 const section: Section = {
   en: {
+    'cases.with_photos_none': "Keep the photos with it",
     'cases.error.delete': "This browser would not delete the case \"{name}\"; it is still saved.",
     'cases.file.unreadable': "{file} could not be read (was the USB stick taken out?): choose it again.",
     'cases.title': "Saved cases",
@@ -61,6 +62,7 @@ const section: Section = {
     'cases.file.damaged_end': "{file} is damaged (it has bytes after its last part): export the case again on the device that saved it.",
   },
   ms: {
+    'cases.with_photos_none': "Simpan foto bersamanya",
     'cases.error.delete': "Pelayar ini tidak dapat memadam kes \"{name}\"; ia masih disimpan.",
     'cases.file.unreadable': "{file} tidak dapat dibaca (adakah pemacu USB telah dicabut?): pilih fail itu semula.",
     'cases.title': "Kes yang disimpan",
@@ -117,6 +119,7 @@ const section: Section = {
     'cases.file.damaged_end': "{file} rosak (ada bait selepas bahagian terakhirnya): eksport kes itu semula pada peranti yang menyimpannya.",
   },
   fr: {
+    'cases.with_photos_none': "Garder les photos avec lui",
     'cases.error.delete': "Ce navigateur n'a pas supprimé le cas « {name} » ; il est toujours enregistré.",
     'cases.file.unreadable': "{file} n'a pas pu être lu (la clé USB a-t-elle été retirée ?) : choisissez-le à nouveau.",
     'cases.title': "Cas enregistrés",
@@ -173,6 +176,7 @@ const section: Section = {
     'cases.file.damaged_end': "{file} est endommagé (il a des octets après sa dernière partie) : exportez à nouveau le cas sur l'appareil qui l'a enregistré.",
   },
   es: {
+    'cases.with_photos_none': "Guardar las fotos con él",
     'cases.error.delete': "Este navegador no ha eliminado el caso «{name}»; sigue guardado.",
     'cases.file.unreadable': "No se ha podido leer {file} (¿se ha retirado la memoria USB?): vuelva a elegirlo.",
     'cases.title': "Casos guardados",
