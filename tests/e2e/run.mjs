@@ -69,11 +69,8 @@ const served = mkdtempSync(join(tmpdir(), 'tomolimb-e2e-'));
 cpSync(dist, served, { recursive: true });
 const { server, url } = await serve(served);
 const origin = new URL(url).origin;
-const browser = await chromium.launch({
-  executablePath: CHROMIUM,
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'],
-});
+const chromiumArgs = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'];
+const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: chromiumArgs });
 const foreign = [];
 function watch(context) {
   context.on('request', (r) => {
@@ -1181,10 +1178,10 @@ await test('saved cases: save the sample build as a case, reload, reopen it (sam
   const p = await ctx.newPage();
   watchPage(p);
   const dir = mkdtempSync(join(tmpdir(), 'tomolimb-cases-'));
-  const count = (n) => p.waitForFunction((n) => document.querySelectorAll('[data-testid=cases-list] li').length === n, n, { timeout: 10_000 });
+  const count = (n, page = p) => page.waitForFunction((n) => document.querySelectorAll('[data-testid=cases-list] li').length === n, n, { timeout: 10_000 });
   // What the page shows of the numbers: the summary, the table, the plot, the warnings.
-  const shownNumbers = () =>
-    p.evaluate(() => ({
+  const shownNumbers = (page = p) =>
+    page.evaluate(() => ({
       report: JSON.stringify(window.tomolimb.shownReport),
       summary: document.getElementById('summary').textContent,
       table: [...document.querySelectorAll('#levels-table tbody tr')].map((tr) => tr.textContent),
@@ -1268,34 +1265,70 @@ await test('saved cases: save the sample build as a case, reload, reopen it (sam
     await p.setInputFiles('[data-testid=import-case]', join(sampleDir, 'sample.json'));
     await p.waitForFunction(() => /sample\.json is not a tomolimb case/.test(document.querySelector('[data-testid=cases-error]').textContent));
     await count(1);
-    // A full disk, for real: Chromium's quota for this origin set just above
-    // what it uses now (DevTools' Storage.overrideQuotaForOrigin), so the
-    // browser's IndexedDB aborts the save with its own QuotaExceededError.
-    // One clear sentence; the case on the page and the earlier case kept.
-    const cdp = await ctx.newCDPSession(p);
-    const used = await p.evaluate(async () => (await navigator.storage.estimate()).usage);
-    await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: used + 20_000 });
-    const before = await shownNumbers();
-    check(await p.isChecked('[data-testid=case-photos]'), 'the reopened case with photos offers to keep them');
-    await p.fill('[data-testid=case-name]', 'Second case');
-    await p.click('[data-testid=save-case]');
-    await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
-    const full = (await p.textContent('[data-testid=case-save-error]')).trim();
-    check(/^This device's storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were\. Save it without its photos, or export and delete older cases, then save again\.$/.test(full), `a full disk: ${full}`);
-    console.log(`       a full disk (quota ${used + 20_000} bytes): ${full}`);
-    check(/can keep about \d+ kB more/.test(await p.textContent('[data-testid=cases-storage]')), `the storage line shows the room left: ${await p.textContent('[data-testid=cases-storage]')}`);
-    await count(1);
-    sameNumbers(before, await shownNumbers(), 'after a full disk, on the page');
-    check((await p.inputValue('[data-testid=case-name]')) === 'Second case', 'the typed name stays for saving again');
-    await cdp.send('Storage.overrideQuotaForOrigin', { origin });
-    await cdp.detach();
-    await p.reload();
-    await count(1);
-    check((await p.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');
-    await p.click('[data-testid=open-case]');
-    await p.waitForSelector('[data-testid=status][data-state=done]');
-    sameNumbers(built, await shownNumbers(), 'after a full disk');
     if (shots) await p.screenshot({ path: join(shots, 'cases.png'), fullPage: true });
+    // A full disk, for real: Chromium's quota for the origin set below what it
+    // already uses (DevTools' Storage.overrideQuotaForOrigin), so its
+    // IndexedDB refuses the save with its own QuotaExceededError. Chromium
+    // asks how much room is left once and then trusts its own count for about
+    // 30 s, so the quota is lowered in a browser that has not written yet: a
+    // second launch on a profile where the first launch imported the case
+    // (which also shows a case outlives closing the browser).
+    const profile = mkdtempSync(join(tmpdir(), 'tomolimb-profile-'));
+    const launch = async () => {
+      const pc = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: chromiumArgs, viewport: { width: 1366, height: 768 } });
+      watch(pc);
+      const q = pc.pages()[0] ?? (await pc.newPage());
+      watchPage(q);
+      await q.goto(url);
+      return { pc, q };
+    };
+    try {
+      let { pc, q } = await launch();
+      try {
+        await q.setInputFiles('[data-testid=import-case]', file);
+        await count(1, q);
+      } finally {
+        await pc.close();
+      }
+      ({ pc, q } = await launch());
+      try {
+        await count(1, q);
+        const cdp = await pc.newCDPSession(q);
+        await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: 1000 });
+        await q.click('[data-testid=open-case]');
+        await q.waitForSelector('[data-testid=status][data-state=done]');
+        const before = await shownNumbers(q);
+        sameNumbers(built, before, 'reopened in another launch of the browser');
+        await q.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length, { timeout: 10_000 });
+        check(await q.isChecked('[data-testid=case-photos]'), 'a reopened case with photos offers to keep them');
+        await q.fill('[data-testid=case-name]', 'Second case');
+        await q.click('[data-testid=save-case]');
+        await q.waitForSelector('[data-testid=case-save-error]:not([hidden]), [data-testid=case-save-msg]:not(:empty)');
+        check(!(await q.textContent('[data-testid=case-save-msg]')), `saved beyond the quota: ${await q.textContent('[data-testid=case-save-msg]')}`);
+        const full = (await q.textContent('[data-testid=case-save-error]')).trim();
+        check(/^This device's storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were\. Save it without its photos, or export and delete older cases, then save again\.$/.test(full), `a full disk: ${full}`);
+        console.log(`       a full disk (the origin's quota set to 1000 bytes): ${full}`);
+        // Nothing lost: the case on the page, the name typed, the case saved before.
+        await count(1, q);
+        sameNumbers(before, await shownNumbers(q), 'after a full disk, on the page');
+        check((await q.inputValue('[data-testid=case-name]')) === 'Second case', 'the typed name stays for saving again');
+        await q.reload();
+        await count(1, q);
+        check((await q.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');
+        await q.click('[data-testid=open-case]');
+        await q.waitForSelector('[data-testid=status][data-state=done]');
+        sameNumbers(built, await shownNumbers(q), 'the earlier case after a full disk');
+        // With room again the same save goes through: it was the quota that stopped it.
+        await cdp.send('Storage.overrideQuotaForOrigin', { origin });
+        await q.fill('[data-testid=case-name]', 'Second case');
+        await q.click('[data-testid=save-case]');
+        await count(2, q);
+      } finally {
+        await pc.close();
+      }
+    } finally {
+      rmSync(profile, { recursive: true, force: true });
+    }
   } finally {
     await ctx.close();
     rmSync(dir, { recursive: true, force: true });
