@@ -1206,6 +1206,7 @@ await test('saved cases: save the sample build as a case, reload, reopen it (sam
     await p.click('[data-testid=save-case]');
     await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
     check(/Type a case name/.test(await p.textContent('[data-testid=case-save-error]')), 'an unnamed case is refused with a sentence');
+    check((await p.getAttribute('[data-testid=case-name]', 'aria-invalid')) !== null, 'the name field is marked when the name is refused');
     await p.fill('[data-testid=case-name]', 'Sample J, left');
     await p.check('[data-testid=case-photos]');
     await p.press('[data-testid=case-name]', 'Enter');
@@ -1312,6 +1313,7 @@ await test('saved cases: save the sample build as a case, reload, reopen it (sam
         await count(1, q);
         sameNumbers(before, await shownNumbers(q), 'after a full disk, on the page');
         check((await q.inputValue('[data-testid=case-name]')) === 'Second case', 'the typed name stays for saving again');
+        check((await q.getAttribute('[data-testid=case-name]', 'aria-invalid')) === null, 'a full disk does not mark the name as wrong');
         await q.reload();
         await count(1, q);
         check((await q.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');

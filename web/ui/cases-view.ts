@@ -42,6 +42,8 @@ export class CasesView {
   private errorWords: Words | null = null;
   private saveWords: Words | null = null;
   private saveErrorWords: Words | null = null;
+  /** The save was refused for its name (not for a full disk): the name field is marked. */
+  private nameRefused = false;
   private estimate: { usage?: number; quota?: number } | null = null;
   private persisted: boolean | null = null;
 
@@ -107,12 +109,13 @@ export class CasesView {
     el.hidden = !words;
   }
 
-  private setSaveError(words: Words | null) {
+  private setSaveError(words: Words | null, nameRefused = this.nameRefused) {
     this.saveErrorWords = words;
+    this.nameRefused = !!words && nameRefused;
     const el = $('case-save-error');
     el.textContent = words?.() ?? '';
     el.hidden = !words;
-    $('case-name').toggleAttribute('aria-invalid', !!words);
+    $('case-name').toggleAttribute('aria-invalid', this.nameRefused);
   }
 
   /** A CaseError's sentence, said again in another language; anything else is a bug and goes on. */
@@ -192,7 +195,7 @@ export class CasesView {
       this.saveWords = () => t(photos.length ? 'cases.saved_photos' : 'cases.saved', { name, size: sizeText(bytes) });
       $('case-save-msg').textContent = this.saveWords();
     } catch (e) {
-      this.setSaveError(this.words(e));
+      this.setSaveError(this.words(e), e instanceof CaseError && /^cases\.error\.(no_name|long_name|name_taken)$/.test(e.key));
       await this.refresh();
     } finally {
       button.disabled = !this.shown;
