@@ -68,9 +68,23 @@ export const CLINIC_CASES = [
       'turn-error-deg': 2, 'exposure': 0.1, 'white-balance': 0.04, 'colour': 'skin',
     },
   }),
-  // 16 views 23.5 degrees apart: 376 degrees in all (the last view past the first).
+  // 16 views 23.5 degrees apart: 376 degrees in all (the last view past the first), a white
+  // plaster model on a dark cloth, as in the public 16-view plaster set the issue was tried on.
   mk({
     name: 'clinic-16-views-376', shape: 'Mean_Skin_Shape.stl', scale_mm: 410, distance_mm: 800, focal_35mm: 27.3, views: 16,
+    direction: 'ccw', light: 'room', camera_height_mm: heightFor(800, 5, 125),
+    clinic: {
+      'step-deg': 23.5, 'turn-error-deg': 1, 'pitch-deg': 5, 'roll-deg': 0.6, 'k1': -0.025,
+      'background': '46,44,48', 'background-gradient': 0.2, 'cloth': 0.8, 'vignette': 0.15,
+      'disc-radius-mm': 165, 'disc-colour': 'white', 'disc-marks-deg': 10,
+      'light-azimuth-deg': 30, 'light-elevation-deg': 55, 'ambient': 0.3, 'exposure': 0.06, 'white-balance': 0.02, 'colour': 'plaster',
+    },
+  }),
+  // What no photo can measure, and must say so: the same 376-degree set on a beige wall that the
+  // white plaster's lit top matches (175,171,162 against 175,170,160). Its target is the warning
+  // (expect_warning), not the figures, which the table prints beside it.
+  mk({
+    name: 'clinic-camouflage-376', expect_warning: 'core.warning.top_fades', shape: 'Mean_Skin_Shape.stl', scale_mm: 410, distance_mm: 800, focal_35mm: 27.3, views: 16,
     direction: 'ccw', light: 'room', camera_height_mm: heightFor(800, 5, 125),
     clinic: {
       'step-deg': 23.5, 'turn-error-deg': 1, 'pitch-deg': 5, 'roll-deg': 0.6, 'k1': -0.025,

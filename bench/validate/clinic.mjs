@@ -20,6 +20,7 @@ const TAPE = {
   'clinic-blue-cloth': { distance: 3, height: 4 },
   'clinic-green-wall-no-disc': { distance: 1, height: -2 },
   'clinic-16-views-376': { distance: -2, height: 3 },
+  'clinic-camouflage-376': { distance: -2, height: 3 },
   'clinic-dark-wall-window': { distance: 2, height: -4 },
   'clinic-everything': { distance: -3, height: 3 },
 };
@@ -94,6 +95,12 @@ function estimates(name, report, truth) {
   ];
 }
 
+/** What a set that must be warned about lacks: its warning (by message key). */
+function warningMisses(c, report) {
+  const keys = (report.messages ?? []).map((m) => m.key);
+  return keys.includes(c.expect_warning) ? [] : [`no warning ${c.expect_warning} (warned: ${keys.join(', ') || 'nothing'})`];
+}
+
 export async function runClinic({ log, outRoot, only }) {
   const cases = CLINIC_CASES.filter((c) => !only || only.includes(c.name));
   const rows = [['case', 'volume %', 'height %', 'max |circ| %', 'max |area| %', 'levels', 'seconds']];
@@ -114,7 +121,9 @@ export async function runClinic({ log, outRoot, only }) {
     const cmp = compare(run.report, set.truth);
     rows.push([c.name, fmt(cmp.volume), fmt(cmp.height), fmt(cmp.circumference), fmt(cmp.area), `${cmp.found}/${cmp.levels.length}`, run.seconds.toFixed(1)]);
     est.push(estimates(c.name, run.report, set.truth));
-    const miss = misses(cmp, run.report, set.truth);
+    // A set no photo can measure passes by saying so; the others by their figures.
+    const miss = c.expect_warning ? warningMisses(c, run.report) : misses(cmp, run.report, set.truth);
+    if (c.expect_warning && !miss.length) rows[rows.length - 1][0] += ' (warned, as it must)';
     if (miss.length) failures.push({ case: c.name, misses: miss });
     results.push({ case: c.name, photos: set.dir, cmp, camera: run.report.camera, warnings: run.report.warnings, args: run.args });
   }
