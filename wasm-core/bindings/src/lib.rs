@@ -12,7 +12,7 @@ use recon::decode::{self, DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::grid::Grey;
 use recon::pipeline;
-use recon::radon::{self, Filter, Interpolation, IradonOptions, PlanCache, PlanKey};
+use recon::radon::{self, Filter, Interpolation, IradonOptions, PlanBytes, PlanCache, PlanKey};
 use recon::segment::background::{BackgroundMeta, BackgroundModel};
 use recon::segment::{self, ThresholdMode};
 use recon::settings::{RawSettings, Settings};
@@ -21,6 +21,7 @@ use recon::ReconError;
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 use std::cell::{OnceCell, RefCell};
+use std::thread::LocalKey;
 use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
@@ -590,6 +591,24 @@ thread_local! {
     static STACK_PLANS: RefCell<PlanCache<radon::FbpPlan>> = const { RefCell::new(PlanCache::new(4, 64 << 20)) };
 }
 
+/// The plan `cache` keeps for these parameters (made by `make` when it has
+/// none), given to `run`: the one lookup of `iradon` and `iradonStack`.
+fn with_plan<P: PlanBytes, R>(
+    cache: &'static LocalKey<RefCell<PlanCache<P>>>,
+    make: fn(usize, &[f64], &IradonOptions) -> recon::Result<P>,
+    n_det: usize,
+    thetas_deg: &[f64],
+    (filter, interpolation, circle, output_size): (&str, &str, bool, usize),
+    run: impl FnOnce(&mut P) -> Result<R, JsValue>,
+) -> Result<R, JsValue> {
+    thetas_ok(thetas_deg)?;
+    let opts = iradon_options(filter, interpolation, circle, output_size)?;
+    cache.with_borrow_mut(|cache| {
+        // The plan first: it refuses an empty detector or no angles.
+        run(cache.get(PlanKey::new(n_det, thetas_deg, &opts), || make(n_det, thetas_deg, &opts)).map_err(fail)?)
+    })
+}
+
 /// scikit-image's iradon. `output_size` 0 means scikit-image's default.
 /// The reference (recon::radon::iradon) to f64 precision: linear inside the
 /// detector runs the fast loop (within 1e-12), anything else is bit for bit.
@@ -603,12 +622,8 @@ pub fn iradon(
     circle: bool,
     output_size: usize,
 ) -> Result<Vec<f64>, JsValue> {
-    thetas_ok(thetas_deg)?;
-    let opts = iradon_options(filter, interpolation, circle, output_size)?;
-    IRADON_PLANS.with_borrow_mut(|cache| {
-        let plan = cache
-            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::CallPlan::new(n_det, thetas_deg, &opts))
-            .map_err(fail)?;
+    let options = (filter, interpolation, circle, output_size);
+    with_plan(&IRADON_PLANS, radon::CallPlan::new, n_det, thetas_deg, options, |plan| {
         let o = plan.output_size();
         let mut out = vec![0.0; o * o];
         plan.reconstruct(sinogram, &mut out).map_err(fail)?;
@@ -632,13 +647,8 @@ pub fn iradon_stack(
     circle: bool,
     output_size: usize,
 ) -> Result<Vec<f32>, JsValue> {
-    thetas_ok(thetas_deg)?;
-    let opts = iradon_options(filter, interpolation, circle, output_size)?;
-    STACK_PLANS.with_borrow_mut(|cache| {
-        // The plan first: it refuses an empty detector or no angles.
-        let plan = cache
-            .get(PlanKey::new(n_det, thetas_deg, &opts), || radon::FbpPlan::new(n_det, thetas_deg, &opts))
-            .map_err(fail)?;
+    let options = (filter, interpolation, circle, output_size);
+    with_plan(&STACK_PLANS, radon::FbpPlan::new, n_det, thetas_deg, options, |plan| {
         let per = n_det * thetas_deg.len();
         if n_slices.checked_mul(per) != Some(sinograms.len()) {
             return Err(fail(ReconError::parameter(

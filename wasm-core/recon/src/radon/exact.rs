@@ -10,13 +10,13 @@
 //! computes and then zeroes, are skipped, and out-of-range tests that the
 //! geometry proves never fail are left out.
 
-use super::filter::fourier_filter;
+use super::filter::{fourier_filter, FftPair};
 use super::iradon::{interp_cubic, interp_linear, interp_nearest, spline_second_derivatives};
+use super::plan::Real;
 use super::{Geometry, Interpolation, IradonOptions};
-use crate::error::{ReconError, Result};
-use rustfft::{num_complex::Complex, Fft, FftPlanner};
+use crate::error::Result;
+use rustfft::num_complex::Complex;
 use std::f64::consts::PI;
-use std::sync::Arc;
 
 /// Angles accumulated per pass over a row.
 const PASS: usize = 4;
@@ -27,12 +27,10 @@ pub struct IradonPlan {
     /// Linear, and every reconstructed pixel's detector position provably
     /// strictly inside the projection: no range test needed.
     fast: bool,
-    fwd: Arc<dyn Fft<f64>>,
-    inv: Arc<dyn Fft<f64>>,
+    ffts: FftPair<f64>,
     /// skimage's filter, unnormalised (the reference divides after the inverse FFT).
     filter: Vec<f64>,
     buf: Vec<Complex<f64>>,
-    scratch: Vec<Complex<f64>>,
     /// Filtered projections, angle-major, `n_rows` each.
     filtered: Vec<f64>,
     /// Fast path: per angle and sample k, (value, next value - value).
@@ -47,48 +45,25 @@ pub struct IradonPlan {
 impl IradonPlan {
     pub fn new(n_det: usize, thetas_deg: &[f64], opts: &IradonOptions) -> Result<IradonPlan> {
         let g = Geometry::new(n_det, thetas_deg, opts)?;
-        let size = g.output_size;
-        let radius = (size / 2) as isize;
-        let spans = (0..size)
-            .map(|i| {
-                if !opts.circle {
-                    return (0, size);
-                }
-                // The reference zeroes xpr^2 + ypr^2 > radius^2, in integers.
-                let x = i as isize - radius;
-                let inside = |j: usize| {
-                    let y = j as isize - radius;
-                    x * x + y * y <= radius * radius
-                };
-                match (0..size).find(|&j| inside(j)) {
-                    Some(j0) => (j0, (j0..size).find(|&j| !inside(j)).unwrap_or(size)),
-                    None => (0, 0),
-                }
-            })
-            .collect();
+        let radius = (g.output_size / 2) as isize;
+        let spans = g.spans(opts.circle);
         // Largest |t| a reconstructed pixel sees is its distance from the
         // centre, at most radius with the circle; the slack covers rounding.
         let half = (g.n_rows / 2) as f64;
         let top = (g.n_rows - 1) as f64 - half;
         let fast = opts.circle && opts.interpolation == Interpolation::Linear && radius as f64 + 1e-6 < half.min(top);
-        let mut planner = FftPlanner::new();
-        let fwd = planner.plan_fft_forward(g.fft_len);
-        let inv = planner.plan_fft_inverse(g.fft_len);
-        let scratch_len = fwd.get_inplace_scratch_len().max(inv.get_inplace_scratch_len());
         let n_angles = g.angles_rad.len();
         Ok(IradonPlan {
             interpolation: opts.interpolation,
             fast,
             filter: fourier_filter(g.fft_len, opts.filter),
             buf: vec![Complex::new(0.0, 0.0); g.fft_len],
-            scratch: vec![Complex::new(0.0, 0.0); scratch_len],
+            ffts: FftPair::new(g.fft_len),
             filtered: vec![0.0; if fast { g.n_rows } else { g.n_rows * n_angles }],
             lines: if fast { vec![[0.0; 2]; g.n_rows * n_angles] } else { Vec::new() },
             second: Vec::new(),
             sin_cos: g.angles_rad.iter().map(|a| a.sin_cos()).collect(),
             spans,
-            fwd,
-            inv,
             g,
         })
     }
@@ -101,13 +76,7 @@ impl IradonPlan {
     /// (`output_size^2`, row-major), exactly as [`super::iradon`].
     pub fn reconstruct(&mut self, sinogram: &[f64], out: &mut [f64]) -> Result<()> {
         self.g.check_sinogram(sinogram.len())?;
-        let size = self.g.output_size;
-        if out.len() != size * size {
-            return Err(ReconError::parameter(
-                "out",
-                format!("the output buffer holds {} values, not {size} x {size}", out.len()),
-            ));
-        }
+        self.g.check_output(out.len())?;
         self.filter_projections(sinogram);
         out.fill(0.0);
         if self.fast {
@@ -118,7 +87,7 @@ impl IradonPlan {
         // The reference scales every pixel and zeroes those outside the
         // circle; here they were never touched and stay 0.
         let scale = PI / (2 * self.g.angles_rad.len()) as f64;
-        for (row, &(j0, j1)) in out.chunks_exact_mut(size).zip(&self.spans) {
+        for (row, &(j0, j1)) in out.chunks_exact_mut(self.g.output_size).zip(&self.spans) {
             for v in &mut row[j0..j1] {
                 *v *= scale;
             }
@@ -138,11 +107,7 @@ impl IradonPlan {
             for (b, row) in self.buf[g.pad_before..].iter_mut().zip(sinogram.chunks_exact(n_angles)) {
                 b.re = row[a];
             }
-            self.fwd.process_with_scratch(&mut self.buf, &mut self.scratch);
-            for (b, hk) in self.buf.iter_mut().zip(&self.filter) {
-                *b *= *hk;
-            }
-            self.inv.process_with_scratch(&mut self.buf, &mut self.scratch);
+            self.ffts.apply(&mut self.buf, &self.filter);
             let col = if self.fast { &mut self.filtered[..n] } else { &mut self.filtered[a * n..(a + 1) * n] };
             for (o, b) in col.iter_mut().zip(&self.buf) {
                 *o = b.re * norm;
@@ -158,12 +123,7 @@ impl IradonPlan {
             }
         }
         if self.interpolation == Interpolation::Cubic {
-            let mut m = Vec::new();
-            self.second.clear();
-            for col in self.filtered.chunks_exact(n) {
-                spline_second_derivatives(col, &mut m);
-                self.second.extend_from_slice(&m);
-            }
+            splines(&self.filtered, n, &mut self.second);
         }
     }
 
@@ -205,25 +165,50 @@ impl IradonPlan {
         }
     }
 
-    /// Any interpolation and range: the reference's per-sample functions.
     fn backproject_general(&self, out: &mut [f64]) {
-        let n = self.g.n_rows;
-        let size = self.g.output_size;
-        let radius = (size / 2) as isize;
-        let half = (n / 2) as isize;
-        for (i, row) in out.chunks_exact_mut(size).enumerate() {
-            let (j0, j1) = self.spans[i];
-            let xpr = (i as isize - radius) as f64;
-            for (a, (col, &(s, c))) in self.filtered.chunks_exact(n).zip(&self.sin_cos).enumerate() {
-                let xs = xpr * s;
-                for (j, acc) in row.iter_mut().enumerate().take(j1).skip(j0) {
-                    let t = (j as isize - radius) as f64 * c - xs;
-                    *acc += match self.interpolation {
-                        Interpolation::Linear => interp_linear(col, half, t),
-                        Interpolation::Nearest => interp_nearest(col, half, t),
-                        Interpolation::Cubic => interp_cubic(col, &self.second[a * n..(a + 1) * n], half, t),
-                    };
-                }
+        let sin_cos = &self.sin_cos;
+        backproject_general(&self.g, &self.spans, self.interpolation, sin_cos, &self.filtered, &self.second, out);
+    }
+}
+
+/// The second derivatives of each `n`-sample column's cubic spline, one after the other.
+pub(crate) fn splines<T: Real>(filtered: &[T], n: usize, second: &mut Vec<f64>) {
+    let mut m = Vec::new();
+    second.clear();
+    for col in filtered.chunks_exact(n) {
+        spline_second_derivatives(col, &mut m);
+        second.extend_from_slice(&m);
+    }
+}
+
+/// Any interpolation and range: the reference's per-sample functions, in
+/// f64 on `T` samples, each pixel summed in `T` over the angles in order
+/// (bit for bit the reference for f64). `second`: [`splines`] for cubic.
+pub(crate) fn backproject_general<T: Real>(
+    g: &Geometry,
+    spans: &[(usize, usize)],
+    interpolation: Interpolation,
+    sin_cos: &[(f64, f64)],
+    filtered: &[T],
+    second: &[f64],
+    out: &mut [T],
+) {
+    let n = g.n_rows;
+    let size = g.output_size;
+    let radius = (size / 2) as isize;
+    let half = (n / 2) as isize;
+    for (i, row) in out.chunks_exact_mut(size).enumerate() {
+        let (j0, j1) = spans[i];
+        let xpr = (i as isize - radius) as f64;
+        for (a, (col, &(s, c))) in filtered.chunks_exact(n).zip(sin_cos).enumerate() {
+            let xs = xpr * s;
+            for (j, acc) in row.iter_mut().enumerate().take(j1).skip(j0) {
+                let t = (j as isize - radius) as f64 * c - xs;
+                *acc += T::of_f64(match interpolation {
+                    Interpolation::Linear => interp_linear(col, half, t),
+                    Interpolation::Nearest => interp_nearest(col, half, t),
+                    Interpolation::Cubic => interp_cubic(col, &second[a * n..(a + 1) * n], half, t),
+                });
             }
         }
     }
@@ -266,6 +251,6 @@ fn accumulate<const N: usize>(
 impl super::cache::PlanBytes for IradonPlan {
     fn bytes(&self) -> usize {
         8 * (self.filtered.capacity() + self.second.capacity() + self.filter.capacity())
-            + 16 * (self.lines.capacity() + self.buf.capacity() + self.scratch.capacity())
+            + 16 * (self.lines.capacity() + self.buf.capacity() + self.ffts.scratch_len())
     }
 }

@@ -1,8 +1,43 @@
 //! The Fourier filters exactly as skimage's `_get_fourier_filter` builds them.
 
 use super::Filter;
-use rustfft::{num_complex::Complex, FftPlanner};
+use rustfft::{num_complex::Complex, Fft, FftNum, FftPlanner};
 use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// The forward and inverse FFT of one length, planned once, with the
+/// scratch both use: a projection is filtered by [`FftPair::apply`].
+pub(crate) struct FftPair<T: FftNum> {
+    fwd: Arc<dyn Fft<T>>,
+    inv: Arc<dyn Fft<T>>,
+    scratch: Vec<Complex<T>>,
+}
+
+impl<T: FftNum> FftPair<T> {
+    pub fn new(len: usize) -> FftPair<T> {
+        let mut planner = FftPlanner::new();
+        let fwd = planner.plan_fft_forward(len);
+        let inv = planner.plan_fft_inverse(len);
+        let scratch =
+            vec![Complex::new(T::zero(), T::zero()); fwd.get_inplace_scratch_len().max(inv.get_inplace_scratch_len())];
+        FftPair { fwd, inv, scratch }
+    }
+
+    /// `buf` to the frequency domain, times `h` bin by bin, and back
+    /// (unnormalised, as rustfft).
+    pub fn apply(&mut self, buf: &mut [Complex<T>], h: &[T]) {
+        self.fwd.process_with_scratch(buf, &mut self.scratch);
+        for (b, &hk) in buf.iter_mut().zip(h) {
+            *b = *b * hk;
+        }
+        self.inv.process_with_scratch(buf, &mut self.scratch);
+    }
+
+    /// Complex values the scratch holds (for a plan's memory figure).
+    pub fn scratch_len(&self) -> usize {
+        self.scratch.capacity()
+    }
+}
 
 /// The frequency response of `filter` for an FFT of even length `size`
 /// (bin k is frequency `fftfreq(size)[k]`). Ramp comes from the FFT of the

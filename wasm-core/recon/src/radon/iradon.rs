@@ -2,6 +2,7 @@
 //! This is the reference the fast [`super::FbpPlan`] is tested against.
 
 use super::filter::fourier_filter;
+use super::plan::Real;
 use super::{Geometry, Interpolation, IradonOptions};
 use crate::error::Result;
 use rustfft::{num_complex::Complex, FftPlanner};
@@ -79,9 +80,10 @@ fn filter_projections(sinogram: &[f64], g: &Geometry, opts: &IradonOptions) -> V
     out
 }
 
-/// `np.interp(t, x, col, left=0, right=0)` with `x = k - half`.
+/// `np.interp(t, x, col, left=0, right=0)` with `x = k - half`. For f32
+/// samples (FbpPlan's general mode) the difference is taken in f32.
 #[inline]
-pub(crate) fn interp_linear(col: &[f64], half: isize, t: f64) -> f64 {
+pub(crate) fn interp_linear<T: Real>(col: &[T], half: isize, t: f64) -> f64 {
     let lo = -half as f64;
     let hi = (col.len() as isize - 1 - half) as f64;
     if !(t >= lo && t <= hi) {
@@ -90,15 +92,15 @@ pub(crate) fn interp_linear(col: &[f64], half: isize, t: f64) -> f64 {
     let k0 = t.floor();
     let k = (k0 as isize + half) as usize;
     match col.get(k + 1) {
-        Some(next) => (next - col[k]) * (t - k0) + col[k],
-        None => col[k], // t == hi exactly
+        Some(&next) => (next - col[k]).as_f64() * (t - k0) + col[k].as_f64(),
+        None => col[k].as_f64(), // t == hi exactly
     }
 }
 
 /// `interp1d(x, col, kind="nearest", bounds_error=False, fill_value=0)`:
 /// the neighbour whose cell `(x[i-1]+x[i])/2 < t <= (x[i]+x[i+1])/2` holds t.
 #[inline]
-pub(crate) fn interp_nearest(col: &[f64], half: isize, t: f64) -> f64 {
+pub(crate) fn interp_nearest<T: Real>(col: &[T], half: isize, t: f64) -> f64 {
     let lo = -half as f64;
     let hi = (col.len() as isize - 1 - half) as f64;
     if !(t >= lo && t <= hi) {
@@ -107,7 +109,7 @@ pub(crate) fn interp_nearest(col: &[f64], half: isize, t: f64) -> f64 {
     let k0 = t.floor();
     // Midpoints are exact half-integers, so this comparison is exact.
     let k = if t > k0 + 0.5 { k0 + 1.0 } else { k0 };
-    col[(k as isize + half) as usize]
+    col[(k as isize + half) as usize].as_f64()
 }
 
 /// Second derivatives of the not-a-knot cubic spline through `y` at unit

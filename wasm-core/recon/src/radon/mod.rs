@@ -182,6 +182,47 @@ impl Geometry {
         Ok(Geometry { n_det, n_rows, pad_before, fft_len, output_size, angles_rad })
     }
 
+    /// Per output row, the half-open range of columns reconstructed: with
+    /// `circle`, the pixels the reference keeps (xpr^2 + ypr^2 <= radius^2
+    /// in integers; it zeroes the rest), else the whole row.
+    pub fn spans(&self, circle: bool) -> Vec<(usize, usize)> {
+        let size = self.output_size;
+        let radius = (size / 2) as isize;
+        (0..size)
+            .map(|i| {
+                let x = i as isize - radius;
+                let room = radius * radius - x * x;
+                if !circle {
+                    return (0, size);
+                }
+                if room < 0 {
+                    return (0, 0);
+                }
+                // The integer square root of room, exactly.
+                let mut w = (room as f64).sqrt() as isize;
+                while w * w > room {
+                    w -= 1;
+                }
+                while (w + 1) * (w + 1) <= room {
+                    w += 1;
+                }
+                ((radius - w).max(0) as usize, ((radius + w + 1) as usize).min(size))
+            })
+            .collect()
+    }
+
+    /// An output buffer of `len` values must be `output_size^2`.
+    pub fn check_output(&self, len: usize) -> Result<()> {
+        let size = self.output_size;
+        if size.checked_mul(size) != Some(len) {
+            return Err(ReconError::parameter(
+                "out",
+                format!("the output buffer holds {len} values, not {size} x {size}"),
+            ));
+        }
+        Ok(())
+    }
+
     pub fn check_sinogram(&self, len: usize) -> Result<()> {
         let n_angles = self.angles_rad.len();
         if self.n_det.checked_mul(n_angles) != Some(len) {

@@ -7,34 +7,29 @@
 //! projections and a back-projection that touches only pixels inside the
 //! circle.
 
-use super::filter::{fourier_filter, symmetrised};
+use super::exact::{backproject_general, splines};
+use super::filter::{fourier_filter, symmetrised, FftPair};
 use super::{Geometry, Interpolation, IradonOptions};
 use crate::error::{ReconError, Result};
-use rustfft::{num_complex::Complex, Fft, FftNum, FftPlanner};
+use rustfft::{num_complex::Complex, FftNum};
 use std::f64::consts::PI;
 use std::ops::{AddAssign, MulAssign};
-use std::sync::Arc;
 
 /// The float type a plan works in: f32 (stacks) or f64 (per-call iradon).
-pub trait Real: FftNum + PartialOrd + AddAssign + MulAssign {
+pub trait Real: FftNum + PartialOrd + AddAssign + MulAssign + Into<f64> {
     /// 1.5 * 2^(mantissa bits): adding it leaves round(u) in the low bits.
     const MAGIC: Self;
     fn of_f64(v: f64) -> Self;
     fn as_f64(self) -> f64;
     /// The low 22 bits of the representation: the index `MAGIC` left there.
     fn low_bits(self) -> usize;
-    /// The first pixels of [`accumulate_pair`] in whole SIMD vectors, the
-    /// same operations per lane; returns how many it did (none without
-    /// simd128: the plain build runs the scalar loop for all).
+    /// The first pixels of [`accumulate`] in whole SIMD vectors, the same
+    /// operations per lane; returns how many it did (none without simd128:
+    /// the plain build runs the scalar loop for all).
     #[inline(always)]
-    fn pair_lanes<const N: usize>(
-        _row: &mut [Self],
-        _mirror: &mut [Self],
-        _t0: [Self; N],
-        _cos: [Self; N],
-        _lines: [&[[Self; 2]]; N],
-        _mirror_lines: [&[[Self; 2]]; N],
-        _below: Self,
+    fn lanes<const N: usize, const W: usize>(
+        _outs: &mut [&mut [Self]; W],
+        _pass: &Pass<'_, Self, [Self; 2], N, W>,
     ) -> usize {
         0
     }
@@ -51,33 +46,40 @@ pub trait Real: FftNum + PartialOrd + AddAssign + MulAssign {
     }
 }
 
-impl Real for f32 {
-    const MAGIC: f32 = 12_582_912.0;
-    #[inline(always)]
-    fn of_f64(v: f64) -> f32 {
-        v as f32
-    }
-    #[inline(always)]
-    fn as_f64(self) -> f64 {
-        self as f64
-    }
-    #[inline(always)]
-    fn low_bits(self) -> usize {
-        (self.to_bits() & 0x3f_ffff) as usize
-    }
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    #[inline(always)]
-    fn pair_lanes<const N: usize>(
-        row: &mut [f32],
-        mirror: &mut [f32],
-        t0: [f32; N],
-        cos: [f32; N],
-        lines: [&[[f32; 2]]; N],
-        mirror_lines: [&[[f32; 2]]; N],
-        below: f32,
-    ) -> usize {
-        super::simd::pair_f32(row, mirror, t0, cos, lines, mirror_lines, below)
-    }
+/// `Real` for one width: its `MAGIC`, its SIMD lanes (`simd::$lanes`), and
+/// any further SIMD overrides.
+macro_rules! real {
+    ($t:ty, $magic:expr, $lanes:ident; $($extra:tt)*) => {
+        #[allow(clippy::unnecessary_cast)]
+        impl Real for $t {
+            const MAGIC: $t = $magic;
+            #[inline(always)]
+            fn of_f64(v: f64) -> $t {
+                v as $t
+            }
+            #[inline(always)]
+            fn as_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn low_bits(self) -> usize {
+                (self.to_bits() & 0x3f_ffff) as usize
+            }
+            #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+            #[inline(always)]
+            fn lanes<const N: usize, const W: usize>(outs: &mut [&mut [$t]; W], pass: &Pass<'_, $t, [$t; 2], N, W>) -> usize {
+                super::simd::$lanes(outs, pass)
+            }
+            $($extra)*
+        }
+    };
+}
+
+real!(f64, 6_755_399_441_055_744.0, lanes_f64;);
+real!(
+    f32,
+    12_582_912.0,
+    lanes_f32;
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
     #[inline(always)]
     fn batch_at(line: [[f32; BATCH]; 2], t: f32) -> [f32; BATCH] {
@@ -88,36 +90,7 @@ impl Real for f32 {
     fn batch_add(a: &mut [f32; BATCH], v: [f32; BATCH]) {
         super::simd::batch_add_f32(a, v)
     }
-}
-
-impl Real for f64 {
-    const MAGIC: f64 = 6_755_399_441_055_744.0;
-    #[inline(always)]
-    fn of_f64(v: f64) -> f64 {
-        v
-    }
-    #[inline(always)]
-    fn as_f64(self) -> f64 {
-        self
-    }
-    #[inline(always)]
-    fn low_bits(self) -> usize {
-        (self.to_bits() & 0x3f_ffff) as usize
-    }
-    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-    #[inline(always)]
-    fn pair_lanes<const N: usize>(
-        row: &mut [f64],
-        mirror: &mut [f64],
-        t0: [f64; N],
-        cos: [f64; N],
-        lines: [&[[f64; 2]]; N],
-        mirror_lines: [&[[f64; 2]]; N],
-        below: f64,
-    ) -> usize {
-        super::simd::pair_f64(row, mirror, t0, cos, lines, mirror_lines, below)
-    }
-}
+);
 
 /// Slices back-projected together by [`FbpPlanOf::reconstruct_stack`]: the
 /// slices of a stack share every position and table index, so these are
@@ -125,27 +98,36 @@ impl Real for f64 {
 /// `BATCH` samples (four f32 in a SIMD register).
 pub const BATCH: usize = 4;
 
+/// N groups' part of one pass along a row span, for W outputs that share
+/// each position: the span itself (W = 1); with its point mirror (-x, -y),
+/// walked backwards (W = 2); and with the quarter turn, the span turned
+/// and its mirror (W = 4, the turned ones kept in the span's order, see
+/// `FbpPlanOf::backproject_fast`). Output w reads `tables[n][w]`.
+pub struct Pass<'a, T, L, const N: usize, const W: usize> {
+    /// Position at the span's first pixel, per group; it grows by `cos` a pixel.
+    pub t0: [T; N],
+    pub cos: [T; N],
+    pub tables: [[&'a [L]; W]; N],
+    /// centre - 1/2: `t + below + MAGIC` leaves floor(t + centre) in the low bits.
+    pub below: T,
+}
+
 /// What the fast loop accumulates per pixel: one slice's value (`T`), or
 /// `BATCH` slices' values at the same pixel (`[T; BATCH]`), with each
 /// table entry (b, s) per slice. Each lane gets the same operations in the
 /// same order as the single slice, so a slice's bits do not depend on
 /// whether it was back-projected alone or in a batch.
 trait Pixel<T: Real>: Copy {
-    type Line: Copy;
+    type Line: Copy + 'static;
     fn zero() -> Self;
     fn add(&mut self, v: Self);
     /// b + t s, per slice.
     fn at(line: Self::Line, t: T) -> Self;
-    /// The SIMD part of [`accumulate_pair`] (see [`Real::pair_lanes`]).
+    /// The SIMD part of [`accumulate`] (see [`Real::lanes`]).
     #[inline(always)]
-    fn pair_lanes<const N: usize>(
-        _row: &mut [Self],
-        _mirror: &mut [Self],
-        _t0: [T; N],
-        _cos: [T; N],
-        _lines: [&[Self::Line]; N],
-        _mirror_lines: [&[Self::Line]; N],
-        _below: T,
+    fn lanes<const N: usize, const W: usize>(
+        _outs: &mut [&mut [Self]; W],
+        _pass: &Pass<'_, T, Self::Line, N, W>,
     ) -> usize {
         0
     }
@@ -166,16 +148,8 @@ impl<T: Real> Pixel<T> for T {
         b + t * s
     }
     #[inline(always)]
-    fn pair_lanes<const N: usize>(
-        row: &mut [T],
-        mirror: &mut [T],
-        t0: [T; N],
-        cos: [T; N],
-        lines: [&[[T; 2]]; N],
-        mirror_lines: [&[[T; 2]]; N],
-        below: T,
-    ) -> usize {
-        T::pair_lanes(row, mirror, t0, cos, lines, mirror_lines, below)
+    fn lanes<const N: usize, const W: usize>(outs: &mut [&mut [T]; W], pass: &Pass<'_, T, [T; 2], N, W>) -> usize {
+        T::lanes(outs, pass)
     }
 }
 
@@ -228,17 +202,19 @@ pub struct FbpPlanOf<T: Real> {
     g: Geometry,
     interpolation: Interpolation,
     mode: Mode,
-    fwd: Arc<dyn Fft<T>>,
-    inv: Arc<dyn Fft<T>>,
-    scratch: Vec<Complex<T>>,
+    ffts: FftPair<T>,
     buf: Vec<Complex<T>>,
-    /// Symmetrised filter divided by the FFT length (rustfft does not normalise).
+    /// Symmetrised filter divided by the FFT length (rustfft does not
+    /// normalise) and times skimage's final pi / (2 n_angles).
     filter: Vec<T>,
-    /// Filtered projections, angle-major, `n_rows` each.
+    /// Each group's filtered column, `n_rows` each (in the general mode a
+    /// group is one projection, in angle order).
     filtered: Vec<T>,
+    /// The general mode's cubic splines (see `exact::splines`).
+    second: Vec<f64>,
+    /// The general mode's (sin, cos) per angle.
+    sin_cos: Vec<(f64, f64)>,
     groups: Vec<Group<T>>,
-    /// Combined columns, `stride` each, sample k at `MARGIN + k`.
-    columns: Vec<T>,
     /// Per combined column and sample interval, (b, s) with value `b + t s`.
     lines: Vec<[T; 2]>,
     /// The same for each combined column mirrored about t = 0, so the pixel
@@ -249,6 +225,13 @@ pub struct FbpPlanOf<T: Real> {
     batch_mirror_lines: Vec<[[T; BATCH]; 2]>,
     /// `BATCH` slices' output, pixel by pixel.
     batch_out: Vec<[T; BATCH]>,
+    /// The fast loop's quarter turn, when the angles and the pixels have
+    /// it: per group, the group whose table the turned pixel reads (see
+    /// [`quarter_turns`]).
+    turns: Option<Vec<(usize, bool)>>,
+    /// The turned pixels' sums, one slice's and `BATCH` slices'.
+    turned: Vec<T>,
+    batch_turned: Vec<[T; BATCH]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
@@ -257,56 +240,32 @@ pub struct FbpPlanOf<T: Real> {
 impl<T: Real> FbpPlanOf<T> {
     pub fn new(n_det: usize, thetas_deg: &[f64], opts: &IradonOptions) -> Result<Self> {
         let g = Geometry::new(n_det, thetas_deg, opts)?;
-        let size = g.output_size;
-        let radius = (size / 2) as isize;
-        let spans: Vec<(usize, usize)> = (0..size)
-            .map(|i| {
-                let x = i as isize - radius;
-                if !opts.circle {
-                    return (0, size);
-                }
-                let room = radius * radius - x * x;
-                if room < 0 {
-                    return (0, 0);
-                }
-                let mut w = (room as f64).sqrt() as isize;
-                while w * w > room {
-                    w -= 1;
-                }
-                while (w + 1) * (w + 1) <= room {
-                    w += 1;
-                }
-                let lo = (radius - w).max(0) as usize;
-                let hi = ((radius + w + 1) as usize).min(size);
-                (lo, hi)
-            })
-            .collect();
+        let spans = g.spans(opts.circle);
         let fast = fast_geometry(&g, opts);
         let mode = if fast { Mode::Fast } else { Mode::Exact };
         let groups = group_angles::<T>(&g.angles_rad, fast);
+        let turns = if fast && quarter_symmetric(&spans) { quarter_turns(&groups, &g.angles_rad) } else { None };
         let stride = g.n_rows + 2 * MARGIN;
-        let norm = 1.0 / g.fft_len as f64;
+        // rustfft does not normalise, and skimage scales the sum by pi / (2 n_angles): both go into the filter.
+        let norm = PI / (2 * g.angles_rad.len()) as f64 / g.fft_len as f64;
         let filter = symmetrised(&fourier_filter(g.fft_len, opts.filter)).iter().map(|h| T::of_f64(h * norm)).collect();
-        let mut planner = FftPlanner::new();
-        let fwd = planner.plan_fft_forward(g.fft_len);
-        let inv = planner.plan_fft_inverse(g.fft_len);
-        let scratch_len = fwd.get_inplace_scratch_len().max(inv.get_inplace_scratch_len());
-        let n_angles = g.angles_rad.len();
         Ok(FbpPlanOf {
             interpolation: opts.interpolation,
             mode,
-            fwd,
-            inv,
-            scratch: vec![Complex::new(T::zero(), T::zero()); scratch_len],
+            ffts: FftPair::new(g.fft_len),
             buf: vec![Complex::new(T::zero(), T::zero()); g.fft_len],
             filter,
-            filtered: vec![T::zero(); g.n_rows * n_angles],
-            columns: vec![T::zero(); stride * groups.len()],
+            filtered: vec![T::zero(); g.n_rows * groups.len()],
+            second: Vec::new(),
+            sin_cos: g.angles_rad.iter().map(|a| a.sin_cos()).collect(),
             lines: vec![[T::zero(); 2]; stride * groups.len()],
             mirror_lines: vec![[T::zero(); 2]; stride * groups.len()],
             batch_lines: Vec::new(),
             batch_mirror_lines: Vec::new(),
             batch_out: Vec::new(),
+            turns,
+            turned: Vec::new(),
+            batch_turned: Vec::new(),
             groups,
             stride,
             spans,
@@ -329,25 +288,23 @@ impl<T: Real> FbpPlanOf<T> {
     /// precision of `T`.
     pub fn reconstruct(&mut self, sinogram: &[T], out: &mut [T]) -> Result<()> {
         self.g.check_sinogram(sinogram.len())?;
-        let size = self.g.output_size;
-        if out.len() != size * size {
-            return Err(ReconError::parameter(
-                "out",
-                format!("the output buffer holds {} values, not {size} x {size}", out.len()),
-            ));
-        }
+        self.g.check_output(out.len())?;
         self.filter_projections(sinogram);
         out.fill(T::zero());
         match self.mode {
             Mode::Fast => {
-                self.combine_columns();
-                self.backproject_fast(out, &self.lines, &self.mirror_lines);
+                self.line_tables();
+                let mut turned = std::mem::take(&mut self.turned);
+                self.backproject_fast(out, &self.lines, &self.mirror_lines, &mut turned);
+                self.turned = turned;
             }
-            Mode::Exact => self.backproject_exact(out),
-        }
-        let scale = T::of_f64(PI / (2 * self.g.angles_rad.len()) as f64);
-        for v in out.iter_mut() {
-            *v *= scale;
+            Mode::Exact => {
+                if self.interpolation == Interpolation::Cubic {
+                    splines(&self.filtered, self.g.n_rows, &mut self.second);
+                }
+                let (g, spans, filtered) = (&self.g, &self.spans, &self.filtered);
+                backproject_general(g, spans, self.interpolation, &self.sin_cos, filtered, &self.second, out);
+            }
         }
         Ok(())
     }
@@ -391,7 +348,7 @@ impl<T: Real> FbpPlanOf<T> {
         self.batch_mirror_lines.resize(entries, [[T::zero(); BATCH]; 2]);
         for (l, sino) in sinos.chunks_exact(per).enumerate() {
             self.filter_projections(sino);
-            self.combine_columns();
+            self.line_tables();
             for (b, &[v, s]) in self.batch_lines.iter_mut().zip(&self.lines) {
                 b[0][l] = v;
                 b[1][l] = s;
@@ -404,79 +361,63 @@ impl<T: Real> FbpPlanOf<T> {
         let mut out = std::mem::take(&mut self.batch_out);
         out.clear();
         out.resize(area, [T::zero(); BATCH]);
-        self.backproject_fast(&mut out, &self.batch_lines, &self.batch_mirror_lines);
-        let scale = T::of_f64(PI / (2 * self.g.angles_rad.len()) as f64);
+        let mut turned = std::mem::take(&mut self.batch_turned);
+        self.backproject_fast(&mut out, &self.batch_lines, &self.batch_mirror_lines, &mut turned);
+        self.batch_turned = turned;
         for (l, slice) in slices.chunks_exact_mut(area).enumerate() {
             for (o, p) in slice.iter_mut().zip(&out) {
-                *o = p[l] * scale;
+                *o = p[l];
             }
         }
         self.batch_out = out;
     }
 
-    /// Two real projections ride in one complex FFT (real and imaginary
-    /// parts); exact because the filter is symmetric, see `symmetrised`.
+    /// Each group's projections summed on its first member's detector axis
+    /// (sample k, x = k - half, of a mirrored member is its sample at -x,
+    /// index 2 half - k), then filtered: the filter is linear and symmetric,
+    /// so that is the sum of the filtered projections, for half the FFTs.
+    /// Two groups ride in one complex FFT (real and imaginary parts); exact
+    /// because the filter is symmetric, see `symmetrised`.
     fn filter_projections(&mut self, sinogram: &[T]) {
         let g = &self.g;
         let n_angles = g.angles_rad.len();
-        let mut a = 0;
-        while a < n_angles {
-            let pair = a + 1 < n_angles;
+        let n = g.n_rows;
+        let twice_half = 2 * (n / 2);
+        for (pair, out) in self.groups.chunks(2).zip(self.filtered.chunks_mut(2 * n)) {
             self.buf.fill(Complex::new(T::zero(), T::zero()));
-            for (d, row) in sinogram.chunks_exact(n_angles).enumerate() {
-                let im = if pair { row[a + 1] } else { T::zero() };
-                self.buf[g.pad_before + d] = Complex::new(row[a], im);
+            for (part, group) in pair.iter().enumerate() {
+                for &(a, mirrored) in &group.members {
+                    for (d, row) in sinogram.chunks_exact(n_angles).enumerate() {
+                        let k = g.pad_before + d;
+                        let k = if mirrored { twice_half.checked_sub(k) } else { Some(k) };
+                        if let Some(b) = k.and_then(|k| self.buf.get_mut(k)) {
+                            *(if part == 0 { &mut b.re } else { &mut b.im }) += row[a];
+                        }
+                    }
+                }
             }
-            self.fwd.process_with_scratch(&mut self.buf, &mut self.scratch);
-            for (b, h) in self.buf.iter_mut().zip(&self.filter) {
-                *b = *b * *h;
-            }
-            self.inv.process_with_scratch(&mut self.buf, &mut self.scratch);
-            let n = g.n_rows;
-            let (first, rest) = self.filtered[a * n..].split_at_mut(n);
+            self.ffts.apply(&mut self.buf, &self.filter);
+            let (first, second) = out.split_at_mut(n.min(out.len()));
             for (o, b) in first.iter_mut().zip(&self.buf) {
                 *o = b.re;
             }
-            if pair {
-                for (o, b) in rest[..n].iter_mut().zip(&self.buf) {
-                    *o = b.im;
-                }
+            for (o, b) in second.iter_mut().zip(&self.buf) {
+                *o = b.im;
             }
-            a += 2;
         }
     }
 
-    /// Sums each group's projections into one column on the first member's
-    /// detector axis: sample k (x = k - half) of a mirrored member is its
-    /// sample at -x, index 2 half - k.
-    fn combine_columns(&mut self) {
+    /// Each group's line tables from its filtered column; interval k spans
+    /// [k, k+1] in column index u = t + centre, with `MARGIN` zero samples
+    /// on either side of the column.
+    fn line_tables(&mut self) {
         let n = self.g.n_rows;
-        let twice_half = 2 * (n / 2);
-        self.columns.fill(T::zero());
-        for (group, col) in self.groups.iter().zip(self.columns.chunks_exact_mut(self.stride)) {
-            let col = &mut col[MARGIN..MARGIN + n];
-            for &(a, mirrored) in &group.members {
-                let p = &self.filtered[a * n..(a + 1) * n];
-                if mirrored {
-                    for (k, c) in col.iter_mut().enumerate() {
-                        if let Some(&v) = twice_half.checked_sub(k).and_then(|m| p.get(m)) {
-                            *c += v;
-                        }
-                    }
-                } else {
-                    for (c, &v) in col.iter_mut().zip(p) {
-                        *c += v;
-                    }
-                }
-            }
-        }
-        // Interval k spans [k, k+1] in column index u = t + centre.
         let centre = n / 2 + MARGIN;
-        let stride = self.stride;
-        let tables = self.lines.chunks_exact_mut(stride).zip(self.mirror_lines.chunks_exact_mut(stride));
-        for (col, (lines, mirror)) in self.columns.chunks_exact(stride).zip(tables) {
-            line_table(centre, lines, |u| col.get(u).copied());
-            line_table(centre, mirror, |u| (2 * centre).checked_sub(u).and_then(|m| col.get(m)).copied());
+        let sample = |col: &[T], u: usize| u.checked_sub(MARGIN).and_then(|k| col.get(k)).copied();
+        let tables = self.lines.chunks_exact_mut(self.stride).zip(self.mirror_lines.chunks_exact_mut(self.stride));
+        for (col, (lines, mirror)) in self.filtered.chunks_exact(n).zip(tables) {
+            line_table(centre, lines, |u| sample(col, u));
+            line_table(centre, mirror, |u| (2 * centre).checked_sub(u).and_then(|m| sample(col, m)));
         }
     }
 
@@ -484,10 +425,70 @@ impl<T: Real> FbpPlanOf<T> {
     /// stay in L1. Along a row t = y cos - x sin grows by cos per pixel; each
     /// sample interval k holds (b, s) with value b + t s on it, so a pixel
     /// costs one truncation, one paired load and one multiply-add, and its
-    /// point mirror (-x, -y) reuses the truncation.
-    fn backproject_fast<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line]) {
+    /// point mirror (-x, -y) reuses the truncation. With the quarter turn
+    /// (see [`quarter_turns`]) the pixels (y, -x) and (-y, x) reuse it too:
+    /// the span's quarter (x < 0, y >= 0) and its mirror are walked, the
+    /// turned pixels' sums kept in `turned` at the pixel they turn from and
+    /// moved to their place at the end.
+    fn backproject_fast<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line], turned: &mut Vec<P>) {
         let size = self.g.output_size;
         let r = size / 2;
+        let stride = self.stride;
+        let Some(turns) = &self.turns else {
+            return self.backproject_paired(out, lines, mlines);
+        };
+        let quad = |g: usize| {
+            let (h, mirrored) = turns[g];
+            let (a, b) = if mirrored { (mlines, lines) } else { (lines, mlines) };
+            [table(lines, g, stride), table(mlines, g, stride), table(a, h, stride), table(b, h, stride)]
+        };
+        // All zero between calls: the move below zeroes what it takes.
+        if turned.len() != size * size {
+            turned.clear();
+            turned.resize(size * size, P::zero());
+        }
+        {
+            let (top, bottom) = out.split_at_mut(r * size);
+            let (turned_top, turned_bottom) = turned.split_at_mut(r * size);
+            for (i, ((row, turned_row), &(j0, j1))) in
+                top.chunks_exact_mut(size).zip(turned_top.chunks_exact_mut(size)).zip(&self.spans).enumerate()
+            {
+                // The mirror row 2r - i, `r - i` rows into the bottom half.
+                let m = (r - i) * size;
+                let outs = [
+                    &mut row[r..j1],
+                    &mut bottom[m + j0..m + r + 1],
+                    &mut turned_row[r..j1],
+                    &mut turned_bottom[m + j0..m + r + 1],
+                ];
+                self.row(i, r, outs, quad);
+            }
+            self.row(r, r, [&mut bottom[r..r + 1]], |g| [table(lines, g, stride)]);
+        }
+        // Pixel (i, j) turns to (j, 2r - i); what the pass wrote is exactly
+        // what is moved, so the buffer is left all zero for the next call.
+        for (i, (turned_row, &(j0, j1))) in turned.chunks_exact_mut(size).zip(&self.spans).enumerate() {
+            let (from, to) = if i < r {
+                (r, j1)
+            } else if i > r {
+                (j0, r + 1)
+            } else {
+                continue;
+            };
+            for (j, v) in turned_row.iter_mut().enumerate().take(to).skip(from) {
+                out[j * size + 2 * r - i] = std::mem::replace(v, P::zero());
+            }
+        }
+    }
+
+    /// [`Self::backproject_fast`] without the quarter turn: each row of the
+    /// top half with its point mirror where their spans mirror each other.
+    fn backproject_paired<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line]) {
+        let size = self.g.output_size;
+        let r = size / 2;
+        let stride = self.stride;
+        let pair = |g: usize| [table(lines, g, stride), table(mlines, g, stride)];
+        let single = |g: usize| [table(lines, g, stride)];
         // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
         // other about column r, as they do inside the circle.
         let pairable = |i: usize| {
@@ -499,11 +500,10 @@ impl<T: Real> FbpPlanOf<T> {
         for (i, row) in top.chunks_exact_mut(size).enumerate() {
             let (j0, j1) = self.spans[i];
             if pairable(i) {
-                let m = 2 * r - i - r;
-                let mrow = &mut bottom[m * size..(m + 1) * size];
-                self.row(i, &mut row[j0..j1], Some(&mut mrow[j0..j1]), lines, mlines);
+                let m = (r - i) * size;
+                self.row(i, j0, [&mut row[j0..j1], &mut bottom[m + j0..m + j1]], pair);
             } else if j0 < j1 {
-                self.row(i, &mut row[j0..j1], None, lines, mlines);
+                self.row(i, j0, [&mut row[j0..j1]], single);
             }
         }
         for (m, row) in bottom.chunks_exact_mut(size).enumerate() {
@@ -511,103 +511,44 @@ impl<T: Real> FbpPlanOf<T> {
             let (j0, j1) = self.spans[i];
             let paired = i > r && i <= 2 * r && pairable(2 * r - i);
             if !paired && j0 < j1 {
-                self.row(i, &mut row[j0..j1], None, lines, mlines);
+                self.row(i, j0, [&mut row[j0..j1]], single);
             }
         }
     }
 
-    /// One output row's span (and its point mirror, written in reverse),
-    /// three groups per pass so the rows are loaded and stored a third as often.
-    fn row<P: Pixel<T>>(
+    /// Row `i` from column `j0` (see [`Pass`] for the W outputs), `PASS`
+    /// groups per pass so the outputs are loaded and stored a third as often.
+    fn row<'t, P: Pixel<T>, const W: usize>(
         &self,
         i: usize,
-        row: &mut [P],
-        mut mirror: Option<&mut [P]>,
-        lines: &[P::Line],
-        mlines: &[P::Line],
+        j0: usize,
+        mut outs: [&mut [P]; W],
+        tables: impl Fn(usize) -> [&'t [P::Line]; W],
     ) {
         let radius = T::of_f64((self.g.output_size / 2) as f64);
         let centre = T::of_f64((self.g.n_rows / 2 + MARGIN) as f64);
-        let j0 = self.spans[i].0;
+        let below = centre - T::of_f64(0.5);
         let x = T::of_f64(i as f64) - radius;
         let y0 = T::of_f64(j0 as f64) - radius;
-        let stride = self.stride;
+        let t0 = |q: &Group<T>| y0 * q.cos - x * q.sin;
+        let groups = &self.groups;
         let mut g = 0;
-        while g < self.groups.len() {
-            let n = (self.groups.len() - g).min(PASS);
-            let gs = &self.groups[g..g + n];
-            let t0 = |q: &Group<T>| y0 * q.cos - x * q.sin;
-            let ts: [T; PASS] = std::array::from_fn(|k| gs.get(k).map_or(T::zero(), t0));
-            let cs: [T; PASS] = std::array::from_fn(|k| gs.get(k).map_or(T::zero(), |q| q.cos));
-            match (n, mirror.as_deref_mut()) {
-                (PASS, Some(m)) => accumulate_pair(
-                    row,
-                    m,
-                    ts,
-                    cs,
-                    std::array::from_fn(|k| table(lines, g + k, stride)),
-                    std::array::from_fn(|k| table(mlines, g + k, stride)),
-                    centre,
-                ),
-                (PASS, None) => accumulate(row, ts, cs, std::array::from_fn(|k| table(lines, g + k, stride)), centre),
-                (_, mut m) => {
-                    for (k, q) in gs.iter().enumerate() {
-                        accumulate(row, [t0(q)], [q.cos], [table(lines, g + k, stride)], centre);
-                        if let Some(m) = m.as_deref_mut() {
-                            mirror_only(m, t0(q), q.cos, table(mlines, g + k, stride), centre);
-                        }
-                    }
-                }
-            }
-            g += n;
-        }
-    }
-
-    /// skimage's per-pixel arithmetic in f64 over the f32 filtered projections.
-    fn backproject_exact(&self, out: &mut [T]) {
-        let size = self.g.output_size;
-        let n = self.g.n_rows;
-        let radius = (size / 2) as isize;
-        let half = (n / 2) as isize;
-        let lo = -half as f64;
-        let hi = (n as isize - 1 - half) as f64;
-        // Cubic: each projection (in f64) and its spline second derivatives.
-        let mut m = Vec::new();
-        let mut col_f64: Vec<f64> = Vec::new();
-        for (a, angle) in self.g.angles_rad.iter().enumerate() {
-            let col = &self.filtered[a * n..(a + 1) * n];
-            if self.interpolation == Interpolation::Cubic {
-                col_f64.clear();
-                col_f64.extend(col.iter().map(|v| v.as_f64()));
-                super::iradon::spline_second_derivatives(&col_f64, &mut m);
-            }
-            let (s, c) = (angle.sin(), angle.cos());
-            for (i, (row, &(j0, j1))) in out.chunks_exact_mut(size).zip(&self.spans).enumerate() {
-                let x = (i as isize - radius) as f64;
-                for (j, acc) in row.iter_mut().enumerate().take(j1).skip(j0) {
-                    let t = (j as isize - radius) as f64 * c - x * s;
-                    if !(t >= lo && t <= hi) {
-                        continue;
-                    }
-                    let k0 = t.floor();
-                    let k = (k0 as isize + half) as usize;
-                    let v = match self.interpolation {
-                        Interpolation::Linear => match (col.get(k), col.get(k + 1)) {
-                            (Some(&v0), Some(&v1)) => (v1 - v0).as_f64() * (t - k0) + v0.as_f64(),
-                            (Some(&v0), None) => v0.as_f64(),
-                            _ => 0.0,
-                        },
-                        Interpolation::Nearest => {
-                            let k = if t > k0 + 0.5 { k + 1 } else { k };
-                            col.get(k).map_or(0.0, |&v| v.as_f64())
-                        }
-                        Interpolation::Cubic => super::iradon::interp_cubic(&col_f64, &m, half, t),
-                    };
-                    *acc += T::of_f64(v);
-                }
+        while g < groups.len() {
+            if groups.len() - g >= PASS {
+                let pass = Pass {
+                    t0: std::array::from_fn(|k| t0(&groups[g + k])),
+                    cos: std::array::from_fn(|k| groups[g + k].cos),
+                    tables: std::array::from_fn(|k| tables(g + k)),
+                    below,
+                };
+                accumulate::<T, P, PASS, W>(&mut outs, &pass);
+                g += PASS;
+            } else {
+                let q = &groups[g];
+                accumulate::<T, P, 1, W>(&mut outs, &Pass { t0: [t0(q)], cos: [q.cos], tables: [tables(g)], below });
+                g += 1;
             }
         }
-        // Pixels outside the circle are outside every span: they stay zero.
     }
 }
 
@@ -652,35 +593,84 @@ fn group_angles<T: Real>(angles: &[f64], pair: bool) -> Vec<Group<T>> {
     groups
 }
 
-/// Adds N groups' interpolated values along one output row: pixel j of the
-/// row sees t = t0 + j cos in each group.
+/// Whether the reconstructed pixels are the same set after a quarter turn
+/// about the centre pixel (r, r), (i, j) -> (j, 2r - i), each row's span
+/// centred on column r: an odd side, with the circle or without.
+fn quarter_symmetric(spans: &[(usize, usize)]) -> bool {
+    let size = spans.len();
+    let r = size / 2;
+    let inside = |i: usize, j: usize| spans.get(i).is_some_and(|&(j0, j1)| j0 <= j && j < j1);
+    size % 2 == 1
+        && spans
+            .iter()
+            .enumerate()
+            .all(|(i, &(j0, j1))| j0 < j1 && j0 + j1 - 1 == 2 * r && (j0..j1).all(|j| inside(j, 2 * r - i)))
+}
+
+/// For each group g (base angle theta), the group h whose column gives the
+/// pixel turned a quarter, (x, y) -> (y, -x), at g's position of the
+/// untouched pixel: t_h(turned) = t_(h + 90)(pixel), so h at theta - 90
+/// reads its table at that position, h at theta + 90 its mirrored table
+/// (`true`). None unless every group has one (each used once).
+fn quarter_turns<T>(groups: &[Group<T>], angles: &[f64]) -> Option<Vec<(usize, bool)>> {
+    let base = |g: &Group<T>| angles[g.members[0].0];
+    let near = |d: f64| d < 1e-9 || 2.0 * PI - d < 1e-9;
+    let mut used = vec![false; groups.len()];
+    let mut turns = Vec::with_capacity(groups.len());
+    for g in groups {
+        let want = base(g) - PI / 2.0;
+        let found = groups.iter().enumerate().find_map(|(h, q)| {
+            let d = (base(q) - want).rem_euclid(2.0 * PI);
+            let d_opposite = (base(q) - want - PI).rem_euclid(2.0 * PI);
+            (!used[h]).then_some(()).and_then(|_| {
+                if near(d) {
+                    Some((h, false))
+                } else if near(d_opposite) {
+                    Some((h, true))
+                } else {
+                    None
+                }
+            })
+        })?;
+        used[found.0] = true;
+        turns.push(found);
+    }
+    Some(turns)
+}
+
+/// Adds a pass's interpolated values to its W outputs: pixel j of the span
+/// sees t = t0 + j cos in each group; output w reads table w at the index
+/// of that t (even outputs walk forwards, odd ones backwards).
 #[inline(always)]
-fn accumulate<T: Real, P: Pixel<T>, const N: usize>(
-    row: &mut [P],
-    t0: [T; N],
-    cos: [T; N],
-    lines: [&[P::Line]; N],
-    centre: T,
+fn accumulate<T: Real, P: Pixel<T>, const N: usize, const W: usize>(
+    outs: &mut [&mut [P]; W],
+    pass: &Pass<'_, T, P::Line, N, W>,
 ) {
+    let len = outs[0].len();
+    debug_assert!(outs.iter().all(|o| o.len() == len));
+    let done = P::lanes(outs, pass);
     // Adding 1.5 * 2^23 (f32; 2^52 for f64) leaves round(u - 1/2) = floor(u)
     // in the low mantissa bits, cheaper than a saturating cast; at a knot it
     // may pick the left interval, which has the same value there. Two
     // additions because 1.5 * 2^23 + (centre - 1/2) is not representable in f32.
-    let below = centre - T::of_f64(0.5);
-    let mut jf = T::zero();
-    for acc in row.iter_mut() {
-        let mut sum = P::zero();
+    let mut jf = T::of_f64(done as f64);
+    for j in done..len {
+        let mut sums = [P::zero(); W];
         for n in 0..N {
-            let t = t0[n] + jf * cos[n];
-            let k = (t + below + T::MAGIC).low_bits();
-            let l = lines[n];
-            sum.add(P::at(l[k.min(l.len() - 1)], t));
+            let t = pass.t0[n] + jf * pass.cos[n];
+            let k = (t + pass.below + T::MAGIC).low_bits();
+            for (sum, l) in sums.iter_mut().zip(pass.tables[n]) {
+                sum.add(P::at(l[k.min(l.len() - 1)], t));
+            }
         }
-        acc.add(sum);
+        for (w, (out, sum)) in outs.iter_mut().zip(sums).enumerate() {
+            out[if w % 2 == 0 { j } else { len - 1 - j }].add(sum);
+        }
         jf += T::one();
     }
 }
 
+/// Group g's table in a table set of `stride` entries a group.
 fn table<L>(v: &[L], g: usize, stride: usize) -> &[L] {
     &v[g * stride..(g + 1) * stride]
 }
@@ -696,60 +686,15 @@ fn line_table<T: Real>(centre: usize, lines: &mut [[T; 2]], value: impl Fn(usize
     }
 }
 
-/// As [`accumulate`], and also adds to the point-mirrored row (`mirror`,
-/// walked backwards): it sees -t, read from the mirrored table at the same index.
-#[inline(always)]
-fn accumulate_pair<T: Real, P: Pixel<T>, const N: usize>(
-    row: &mut [P],
-    mirror: &mut [P],
-    t0: [T; N],
-    cos: [T; N],
-    lines: [&[P::Line]; N],
-    mirror_lines: [&[P::Line]; N],
-    centre: T,
-) {
-    let below = centre - T::of_f64(0.5);
-    let done = P::pair_lanes(row, mirror, t0, cos, lines, mirror_lines, below);
-    // Pixel j pairs with mirror[len - 1 - j]: the SIMD part did both ends.
-    let rest = &mut row[done..];
-    let mirror_len = mirror.len();
-    let mirror = &mut mirror[..mirror_len - done];
-    let mut jf = T::of_f64(done as f64);
-    for (acc, macc) in rest.iter_mut().zip(mirror.iter_mut().rev()) {
-        let mut sum = P::zero();
-        let mut msum = P::zero();
-        for n in 0..N {
-            let t = t0[n] + jf * cos[n];
-            let k = (t + below + T::MAGIC).low_bits();
-            let (l, m) = (lines[n], mirror_lines[n]);
-            sum.add(P::at(l[k.min(l.len() - 1)], t));
-            msum.add(P::at(m[k.min(m.len() - 1)], t));
-        }
-        acc.add(sum);
-        macc.add(msum);
-        jf += T::one();
-    }
-}
-
-/// The mirrored half of [`accumulate_pair`] alone, for leftover groups.
-fn mirror_only<T: Real, P: Pixel<T>>(mirror: &mut [P], t0: T, cos: T, mirror_lines: &[P::Line], centre: T) {
-    let below = centre - T::of_f64(0.5);
-    let mut jf = T::zero();
-    for macc in mirror.iter_mut().rev() {
-        let t = t0 + jf * cos;
-        let k = (t + below + T::MAGIC).low_bits();
-        macc.add(P::at(mirror_lines[k.min(mirror_lines.len() - 1)], t));
-        jf += T::one();
-    }
-}
-
 impl<T: Real> super::cache::PlanBytes for FbpPlanOf<T> {
     fn bytes(&self) -> usize {
         let s = std::mem::size_of::<T>();
-        s * (self.filter.capacity() + self.filtered.capacity() + self.columns.capacity())
+        s * (self.filter.capacity() + self.filtered.capacity())
+            + 8 * self.second.capacity()
             + 2 * s
-                * (self.scratch.capacity() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
+                * (self.ffts.scratch_len() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
             + 2 * BATCH * s * (self.batch_lines.capacity() + self.batch_mirror_lines.capacity())
-            + BATCH * s * self.batch_out.capacity()
+            + BATCH * s * (self.batch_out.capacity() + self.batch_turned.capacity())
+            + s * self.turned.capacity()
     }
 }
