@@ -102,12 +102,14 @@ pub const BATCH: usize = 4;
 /// each position: the span itself (W = 1); with its point mirror (-x, -y),
 /// walked backwards (W = 2); and with the quarter turn, the span turned
 /// and its mirror (W = 4, the turned ones kept in the span's order, see
-/// `FbpPlanOf::backproject_fast`). Output w reads `tables[n][w]`.
+/// `FbpPlanOf::backproject_fast`). Each group's table holds the W outputs'
+/// entries side by side, so one index finds all W in one place: output w
+/// reads `tables[n][k][w]`.
 pub struct Pass<'a, T, L, const N: usize, const W: usize> {
     /// Position at the span's first pixel, per group; it grows by `cos` a pixel.
     pub t0: [T; N],
     pub cos: [T; N],
-    pub tables: [[&'a [L]; W]; N],
+    pub tables: [&'a [[L; W]]; N],
     /// centre - 1/2: `t + below + MAGIC` leaves floor(t + centre) in the low bits.
     pub below: T,
 }
@@ -229,9 +231,10 @@ pub struct FbpPlanOf<T: Real> {
     /// it: per group, the group whose table the turned pixel reads (see
     /// [`quarter_turns`]).
     turns: Option<Vec<(usize, bool)>>,
-    /// The turned pixels' sums, one slice's and `BATCH` slices'.
-    turned: Vec<T>,
-    batch_turned: Vec<[T; BATCH]>,
+    /// The fast loop's side-by-side tables and turned sums, one slice's
+    /// and `BATCH` slices'.
+    one: Scratch<T, [T; 2]>,
+    batch: Scratch<[T; BATCH], [[T; BATCH]; 2]>,
     stride: usize,
     /// Per output row, the half-open range of columns to reconstruct.
     spans: Vec<(usize, usize)>,
@@ -264,8 +267,8 @@ impl<T: Real> FbpPlanOf<T> {
             batch_mirror_lines: Vec::new(),
             batch_out: Vec::new(),
             turns,
-            turned: Vec::new(),
-            batch_turned: Vec::new(),
+            one: Scratch::default(),
+            batch: Scratch::default(),
             groups,
             stride,
             spans,
@@ -294,9 +297,9 @@ impl<T: Real> FbpPlanOf<T> {
         match self.mode {
             Mode::Fast => {
                 self.line_tables();
-                let mut turned = std::mem::take(&mut self.turned);
-                self.backproject_fast(out, &self.lines, &self.mirror_lines, &mut turned);
-                self.turned = turned;
+                let mut one = std::mem::take(&mut self.one);
+                self.backproject_fast(out, &self.lines, &self.mirror_lines, &mut one);
+                self.one = one;
             }
             Mode::Exact => {
                 if self.interpolation == Interpolation::Cubic {
@@ -361,9 +364,9 @@ impl<T: Real> FbpPlanOf<T> {
         let mut out = std::mem::take(&mut self.batch_out);
         out.clear();
         out.resize(area, [T::zero(); BATCH]);
-        let mut turned = std::mem::take(&mut self.batch_turned);
-        self.backproject_fast(&mut out, &self.batch_lines, &self.batch_mirror_lines, &mut turned);
-        self.batch_turned = turned;
+        let mut batch = std::mem::take(&mut self.batch);
+        self.backproject_fast(&mut out, &self.batch_lines, &self.batch_mirror_lines, &mut batch);
+        self.batch = batch;
         for (l, slice) in slices.chunks_exact_mut(area).enumerate() {
             for (o, p) in slice.iter_mut().zip(&out) {
                 *o = p[l];
@@ -429,19 +432,31 @@ impl<T: Real> FbpPlanOf<T> {
     /// (see [`quarter_turns`]) the pixels (y, -x) and (-y, x) reuse it too:
     /// the span's quarter (x < 0, y >= 0) and its mirror are walked, the
     /// turned pixels' sums kept in `turned` at the pixel they turn from and
-    /// moved to their place at the end.
-    fn backproject_fast<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line], turned: &mut Vec<P>) {
+    /// moved to their place at the end. The tables the outputs read at one
+    /// index are put side by side first (`Scratch`), one place for all.
+    fn backproject_fast<P: Pixel<T>>(
+        &self,
+        out: &mut [P],
+        lines: &[P::Line],
+        mlines: &[P::Line],
+        scratch: &mut Scratch<P, P::Line>,
+    ) {
         let size = self.g.output_size;
         let r = size / 2;
         let stride = self.stride;
         let Some(turns) = &self.turns else {
-            return self.backproject_paired(out, lines, mlines);
+            side_by_side(&mut scratch.pairs, self.groups.len(), stride, |g, k| {
+                [lines[g * stride + k], mlines[g * stride + k]]
+            });
+            return self.backproject_paired(out, lines, &scratch.pairs);
         };
-        let quad = |g: usize| {
+        side_by_side(&mut scratch.quads, self.groups.len(), stride, |g, k| {
             let (h, mirrored) = turns[g];
             let (a, b) = if mirrored { (mlines, lines) } else { (lines, mlines) };
-            [table(lines, g, stride), table(mlines, g, stride), table(a, h, stride), table(b, h, stride)]
-        };
+            [lines[g * stride + k], mlines[g * stride + k], a[h * stride + k], b[h * stride + k]]
+        });
+        let quads = &scratch.quads;
+        let turned = &mut scratch.turned;
         // All zero between calls: the move below zeroes what it takes.
         if turned.len() != size * size {
             turned.clear();
@@ -461,9 +476,9 @@ impl<T: Real> FbpPlanOf<T> {
                     &mut turned_row[r..j1],
                     &mut turned_bottom[m + j0..m + r + 1],
                 ];
-                self.row(i, r, outs, quad);
+                self.row(i, r, outs, |g| table(quads, g, stride));
             }
-            self.row(r, r, [&mut bottom[r..r + 1]], |g| [table(lines, g, stride)]);
+            self.row(r, r, [&mut bottom[r..r + 1]], |g| single(table(lines, g, stride)));
         }
         // Pixel (i, j) turns to (j, 2r - i); what the pass wrote is exactly
         // what is moved, so the buffer is left all zero for the next call.
@@ -483,12 +498,12 @@ impl<T: Real> FbpPlanOf<T> {
 
     /// [`Self::backproject_fast`] without the quarter turn: each row of the
     /// top half with its point mirror where their spans mirror each other.
-    fn backproject_paired<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], mlines: &[P::Line]) {
+    fn backproject_paired<P: Pixel<T>>(&self, out: &mut [P], lines: &[P::Line], pairs: &[[P::Line; 2]]) {
         let size = self.g.output_size;
         let r = size / 2;
         let stride = self.stride;
-        let pair = |g: usize| [table(lines, g, stride), table(mlines, g, stride)];
-        let single = |g: usize| [table(lines, g, stride)];
+        let pair = |g: usize| table(pairs, g, stride);
+        let single = |g: usize| single(table(lines, g, stride));
         // Row i pairs with row 2r - i (x -> -x) when their spans mirror each
         // other about column r, as they do inside the circle.
         let pairable = |i: usize| {
@@ -523,7 +538,7 @@ impl<T: Real> FbpPlanOf<T> {
         i: usize,
         j0: usize,
         mut outs: [&mut [P]; W],
-        tables: impl Fn(usize) -> [&'t [P::Line]; W],
+        tables: impl Fn(usize) -> &'t [[P::Line; W]],
     ) {
         let radius = T::of_f64((self.g.output_size / 2) as f64);
         let centre = T::of_f64((self.g.n_rows / 2 + MARGIN) as f64);
@@ -649,6 +664,7 @@ fn accumulate<T: Real, P: Pixel<T>, const N: usize, const W: usize>(
     let len = outs[0].len();
     debug_assert!(outs.iter().all(|o| o.len() == len));
     let done = P::lanes(outs, pass);
+    let last: [usize; N] = std::array::from_fn(|n| pass.tables[n].len().saturating_sub(1));
     // Adding 1.5 * 2^23 (f32; 2^52 for f64) leaves round(u - 1/2) = floor(u)
     // in the low mantissa bits, cheaper than a saturating cast; at a knot it
     // may pick the left interval, which has the same value there. Two
@@ -659,8 +675,9 @@ fn accumulate<T: Real, P: Pixel<T>, const N: usize, const W: usize>(
         for n in 0..N {
             let t = pass.t0[n] + jf * pass.cos[n];
             let k = (t + pass.below + T::MAGIC).low_bits();
-            for (sum, l) in sums.iter_mut().zip(pass.tables[n]) {
-                sum.add(P::at(l[k.min(l.len() - 1)], t));
+            let entry = &pass.tables[n][k.min(last[n])];
+            for (sum, &line) in sums.iter_mut().zip(entry) {
+                sum.add(P::at(line, t));
             }
         }
         for (w, (out, sum)) in outs.iter_mut().zip(sums).enumerate() {
@@ -673,6 +690,46 @@ fn accumulate<T: Real, P: Pixel<T>, const N: usize, const W: usize>(
 /// Group g's table in a table set of `stride` entries a group.
 fn table<L>(v: &[L], g: usize, stride: usize) -> &[L] {
     &v[g * stride..(g + 1) * stride]
+}
+
+/// A table of one output's entries as a [`Pass`] reads it.
+fn single<L>(v: &[L]) -> &[[L; 1]] {
+    v.as_chunks::<1>().0
+}
+
+/// Fills `v` with `groups` tables of `stride` entries, entry k of group g
+/// being `entry(g, k)`: the W tables a pass reads at one index, side by side.
+fn side_by_side<L, const W: usize>(
+    v: &mut Vec<[L; W]>,
+    groups: usize,
+    stride: usize,
+    entry: impl Fn(usize, usize) -> [L; W],
+) {
+    v.clear();
+    v.extend((0..groups).flat_map(|g| (0..stride).map(move |k| (g, k))).map(|(g, k)| entry(g, k)));
+}
+
+/// What the fast loop keeps between calls for one pixel type `P` with
+/// table entries `L`: the side-by-side tables of the paired and the turned
+/// pass, and the turned pixels' sums (all zero between calls).
+struct Scratch<P, L> {
+    pairs: Vec<[L; 2]>,
+    quads: Vec<[L; 4]>,
+    turned: Vec<P>,
+}
+
+impl<P, L> Default for Scratch<P, L> {
+    fn default() -> Self {
+        Scratch { pairs: Vec::new(), quads: Vec::new(), turned: Vec::new() }
+    }
+}
+
+impl<P, L> Scratch<P, L> {
+    fn bytes(&self) -> usize {
+        std::mem::size_of::<[L; 2]>() * self.pairs.capacity()
+            + std::mem::size_of::<[L; 4]>() * self.quads.capacity()
+            + std::mem::size_of::<P>() * self.turned.capacity()
+    }
 }
 
 /// Fills `lines[k]` with (b, s) such that `b + t s` interpolates the samples
@@ -694,7 +751,8 @@ impl<T: Real> super::cache::PlanBytes for FbpPlanOf<T> {
             + 2 * s
                 * (self.ffts.scratch_len() + self.buf.capacity() + self.lines.capacity() + self.mirror_lines.capacity())
             + 2 * BATCH * s * (self.batch_lines.capacity() + self.batch_mirror_lines.capacity())
-            + BATCH * s * (self.batch_out.capacity() + self.batch_turned.capacity())
-            + s * self.turned.capacity()
+            + BATCH * s * self.batch_out.capacity()
+            + self.one.bytes()
+            + self.batch.bytes()
     }
 }

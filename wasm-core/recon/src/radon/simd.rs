@@ -24,7 +24,7 @@ macro_rules! lanes {
             pass: &Pass<'_, $t, [$t; 2], N, W>,
         ) -> usize {
             let len = outs[0].len();
-            if outs.iter().any(|o| o.len() != len) || pass.tables.iter().flatten().any(|l| l.is_empty()) {
+            if outs.iter().any(|o| o.len() != len) || pass.tables.iter().any(|l| l.is_empty()) {
                 return 0;
             }
             let done = len - len % $lanes;
@@ -32,8 +32,7 @@ macro_rules! lanes {
             let below = $splat(pass.below);
             let t0: [v128; N] = core::array::from_fn(|n| $splat(pass.t0[n]));
             let cos: [v128; N] = core::array::from_fn(|n| $splat(pass.cos[n]));
-            let last: [usize; N] =
-                core::array::from_fn(|n| pass.tables[n].iter().map(|l| l.len() - 1).min().unwrap_or(0));
+            let last: [usize; N] = core::array::from_fn(|n| pass.tables[n].len() - 1);
             let mut j = 0;
             while j < done {
                 let jf = $iota(j);
@@ -41,8 +40,8 @@ macro_rules! lanes {
                 for n in 0..N {
                     let t = $add(t0[n], $mul(jf, cos[n]));
                     let ks = $indices($add($add(t, below), magic), last[n]);
-                    for (sum, l) in sums.iter_mut().zip(pass.tables[n]) {
-                        let (b, s) = $gather(l, ks);
+                    for (w, sum) in sums.iter_mut().enumerate() {
+                        let (b, s) = $gather(pass.tables[n], ks, w);
                         *sum = $add(*sum, $add(b, $mul(t, s)));
                     }
                 }
@@ -87,34 +86,39 @@ fn indices_f32(u: v128, last: usize) -> [usize; 4] {
 
 #[inline(always)]
 fn indices_f64(u: v128, last: usize) -> [usize; 2] {
-    let k = |bits: i64| ((bits as u64 & 0x3f_ffff) as usize).min(last);
-    [k(i64x2_extract_lane::<0>(u)), k(i64x2_extract_lane::<1>(u))]
+    // The low 22 bits of each f64 lane are the low half of its two u32
+    // lanes, the high half zero after the mask: mask and clamp in one go.
+    let k = u32x4_min(v128_and(u, i64x2_splat(0x3f_ffff)), u32x4_splat(last as u32));
+    [u32x4_extract_lane::<0>(k) as usize, u32x4_extract_lane::<2>(k) as usize]
 }
 
-/// The (b, s) pairs at four indices (each at most the table's last), as a
-/// vector of b and a vector of s.
+/// Output w's (b, s) pairs at four indices (each at most the table's
+/// last), as a vector of b and a vector of s.
 #[inline(always)]
-fn gather_f32(table: &[[f32; 2]], ks: [usize; 4]) -> (v128, v128) {
-    debug_assert!(ks.iter().all(|&k| k < table.len()));
+fn gather_f32<const W: usize>(table: &[[[f32; 2]; W]], ks: [usize; 4], w: usize) -> (v128, v128) {
+    debug_assert!(ks.iter().all(|&k| k < table.len()) && w < W);
     let base = table.as_ptr();
-    // SAFETY: the caller clamped each index to the table's last entry, and
-    // each entry is 8 bytes.
+    // SAFETY: the caller clamped each index to the table's last entry, w is
+    // one of its W pairs, and each pair is 8 bytes.
     unsafe {
-        let at = |k: usize| base.add(k) as *const u64;
+        let at = |k: usize| (base.add(k) as *const [f32; 2]).add(w) as *const u64;
         let lo = v128_load64_lane::<1>(v128_load64_zero(at(ks[0])), at(ks[1]));
         let hi = v128_load64_lane::<1>(v128_load64_zero(at(ks[2])), at(ks[3]));
         (i32x4_shuffle::<0, 2, 4, 6>(lo, hi), i32x4_shuffle::<1, 3, 5, 7>(lo, hi))
     }
 }
 
-/// The (b, s) pairs at two indices (each at most the table's last).
+/// Output w's (b, s) pairs at two indices (each at most the table's last).
 #[inline(always)]
-fn gather_f64(table: &[[f64; 2]], [k0, k1]: [usize; 2]) -> (v128, v128) {
-    debug_assert!(k0 < table.len() && k1 < table.len());
+fn gather_f64<const W: usize>(table: &[[[f64; 2]; W]], [k0, k1]: [usize; 2], w: usize) -> (v128, v128) {
+    debug_assert!(k0 < table.len() && k1 < table.len() && w < W);
     let base = table.as_ptr();
-    // SAFETY: the caller clamped both indices to the table's last entry, and
-    // each entry is 16 bytes.
-    let (a, b) = unsafe { (v128_load(base.add(k0) as *const v128), v128_load(base.add(k1) as *const v128)) };
+    // SAFETY: the caller clamped both indices to the table's last entry, w
+    // is one of its W pairs, and each pair is 16 bytes.
+    let (a, b) = unsafe {
+        let at = |k: usize| (base.add(k) as *const [f64; 2]).add(w) as *const v128;
+        (v128_load(at(k0)), v128_load(at(k1)))
+    };
     (i64x2_shuffle::<0, 2>(a, b), i64x2_shuffle::<1, 3>(a, b))
 }
 
