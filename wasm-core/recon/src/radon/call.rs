@@ -15,17 +15,18 @@ use super::{Geometry, IradonOptions};
 use crate::error::Result;
 
 pub enum CallPlan {
-    Fast(FbpPlanOf<f64>),
-    Exact(IradonPlan),
+    // Both boxed: a few hundred bytes of fields each, kept in a cache.
+    Fast(Box<FbpPlanOf<f64>>),
+    Exact(Box<IradonPlan>),
 }
 
 impl CallPlan {
     pub fn new(n_det: usize, thetas_deg: &[f64], opts: &IradonOptions) -> Result<CallPlan> {
         let g = Geometry::new(n_det, thetas_deg, opts)?;
         Ok(if fast_geometry(&g, opts) {
-            CallPlan::Fast(FbpPlanOf::new(n_det, thetas_deg, opts)?)
+            CallPlan::Fast(Box::new(FbpPlanOf::new(n_det, thetas_deg, opts)?))
         } else {
-            CallPlan::Exact(IradonPlan::new(n_det, thetas_deg, opts)?)
+            CallPlan::Exact(Box::new(IradonPlan::new(n_det, thetas_deg, opts)?))
         })
     }
 
