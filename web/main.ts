@@ -21,6 +21,7 @@ import { setUpGuide } from './ui/guide.js';
 import { setUpInstall } from './ui/install.js';
 import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
+import { CompareView } from './ui/compare-view.js';
 import { $ } from './ui/dom.js';
 
 setUpLanguage(globalThis.localStorage, navigator.languages ?? [navigator.language]);
@@ -102,6 +103,8 @@ const inspector: Inspector = new Inspector({
 
 const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
 results.onHeight = (h) => builder.setReference(h);
+// An earlier model against the one built, in the model worker (which is idle between builds).
+const comparison = new CompareView({ results, run: (args) => cores.model.call('compare', args), busy: () => builder.running });
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
 document.getElementById('print')?.addEventListener('click', () => window.print());
@@ -153,6 +156,15 @@ Object.assign(globalThis, {
     /** What the app saw: the photo shown (0-based), the keyboard cursor on it, the marks. */
     get inspector() {
       return { photo: inspector.shown, cursor: inspector.cursorAt, marks: inspector.marks.toCore() };
+    },
+    /** The comparison shown: compare.json's object, the map (mm per vertex of `positions`), its scale; null before one. */
+    get comparison() {
+      return comparison.state;
+    },
+    /** The model shown: its STL and the mesh the 3D view draws. */
+    get model() {
+      const m = results.model;
+      return m ? { stl: m.stl, positions: m.positions, indices: m.indices } : null;
     },
     get busyWorkers() {
       return builder.busyWorkers;

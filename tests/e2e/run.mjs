@@ -154,7 +154,7 @@ let hostedReport = null;
 
 await test('the page loads with every test hook and labelled controls', async () => {
   await page.goto(url);
-  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units']) {
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units', 'compare-file']) {
     check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
   }
   check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
@@ -277,6 +277,140 @@ await test('Save for CAD/CAM writes an AOP of the model; shift+click on the mode
   await page.fill('[data-testid=reference-mm]', '');
   await page.press('[data-testid=reference-mm]', 'Enter');
   await page.waitForFunction((n) => window.tomolimb.report?.reference_mm == null && window.tomolimb.report.levels.length === n, hostedReport.levels.length, { timeout: 20_000 });
+});
+
+// ---- comparing with an earlier model (issue 10, item 7) --------------------------
+/** A binary STL of positions (x y z per vertex) and triangles (three indices each). */
+function stlOf(positions, indices, triangles = indices.length / 3) {
+  const out = Buffer.alloc(84 + 50 * triangles);
+  out.writeUInt32LE(triangles, 80);
+  for (let t = 0; t < triangles; t++) {
+    for (let j = 0; j < 3; j++) {
+      const v = indices[3 * t + j];
+      for (let c = 0; c < 3; c++) out.writeFloatLE(positions[3 * v + c], 84 + 50 * t + 12 + 12 * j + 4 * c);
+    }
+  }
+  return out;
+}
+/** The enclosed volume (mm³) by the divergence theorem, in doubles, from the coordinates as float32 (as an STL holds them). */
+function volumeOf(positions, indices) {
+  const p = (v, c) => Math.fround(positions[3 * v + c]);
+  let six = 0;
+  for (let t = 0; t < indices.length; t += 3) {
+    const [a, b, c] = [indices[t], indices[t + 1], indices[t + 2]];
+    six += p(a, 0) * (p(b, 1) * p(c, 2) - p(b, 2) * p(c, 1)) - p(a, 1) * (p(b, 0) * p(c, 2) - p(b, 2) * p(c, 0)) + p(a, 2) * (p(b, 0) * p(c, 1) - p(b, 1) * p(c, 0));
+  }
+  return six / 6;
+}
+/** The map over the middle 80% of the model's height: its median, a high percentile of |d|, and how many vertices had a number. */
+const mapFigures = (page) =>
+  page.evaluate(() => {
+    const s = window.tomolimb.comparison;
+    const P = s.positions;
+    let lo = Infinity, hi = -Infinity;
+    for (let i = 1; i < P.length; i += 3) (lo = Math.min(lo, P[i])), (hi = Math.max(hi, P[i]));
+    const d = [];
+    let n = 0;
+    for (let v = 0; v < s.radial.length; v++) {
+      const y = P[3 * v + 1];
+      if (y < lo + 0.1 * (hi - lo) || y > lo + 0.9 * (hi - lo)) continue;
+      n++;
+      if (Number.isFinite(s.radial[v])) d.push(s.radial[v]);
+    }
+    d.sort((a, b) => a - b);
+    const abs = d.map(Math.abs).sort((a, b) => a - b);
+    return { name: s.name, median: d[Math.floor(d.length / 2)], p95: abs[Math.floor(0.95 * abs.length)], numbered: d.length / n, comparison: s.comparison, limit: s.limit, mapOn: s.mapOn };
+  });
+
+await test('compare with an earlier model: a copy grown 2 mm radially reads 2 mm (the map over the middle 80%) and its exact volume change, the model with itself 0; a bad or open file gets one sentence naming it and the comparison stays', async () => {
+  check(await page.isVisible('#compare'), 'no "Compare with an earlier model" after a build');
+  const m = await page.evaluate(() => {
+    const m = window.tomolimb.model;
+    // The current model's volume from its STL's own triangles (not the core's number).
+    const dv = new DataView(m.stl.buffer, m.stl.byteOffset, m.stl.byteLength);
+    const n = dv.getUint32(80, true);
+    let six = 0;
+    for (let t = 0; t < n; t++) {
+      const q = (j, c) => dv.getFloat32(84 + 50 * t + 12 + 12 * j + 4 * c, true);
+      six += q(0, 0) * (q(1, 1) * q(2, 2) - q(1, 2) * q(2, 1)) - q(0, 1) * (q(1, 0) * q(2, 2) - q(1, 2) * q(2, 0)) + q(0, 2) * (q(1, 0) * q(2, 1) - q(1, 1) * q(2, 0));
+    }
+    return { positions: Array.from(m.positions), indices: Array.from(m.indices), volume: six / 6 };
+  });
+  // The grown copy: each vertex 2 mm further out along the horizontal spoke from the axis at its height
+  // (the mean of the vertices in its 5 mm band), so along those spokes the copy is 2 mm larger exactly.
+  const P = m.positions, nv = P.length / 3;
+  let ymin = Infinity;
+  for (let v = 0; v < nv; v++) ymin = Math.min(ymin, P[3 * v + 1]);
+  const band = (v) => Math.floor((P[3 * v + 1] - ymin) / 5);
+  const axes = new Map();
+  for (let v = 0; v < nv; v++) {
+    const a = axes.get(band(v)) ?? [0, 0, 0];
+    a[0] += P[3 * v], a[1] += P[3 * v + 2], a[2]++;
+    axes.set(band(v), a);
+  }
+  const grown = P.slice();
+  for (let v = 0; v < nv; v++) {
+    const [sx, sz, k] = axes.get(band(v));
+    const dx = P[3 * v] - sx / k, dz = P[3 * v + 2] - sz / k, r = Math.hypot(dx, dz);
+    if (r > 1e-6) (grown[3 * v] += (2 * dx) / r), (grown[3 * v + 2] += (2 * dz) / r);
+  }
+  const vGrown = volumeOf(grown, m.indices);
+  // The earlier model is the grown copy: the current one is 2 mm smaller all round.
+  const exactPct = (100 * (m.volume - vGrown)) / vGrown;
+  await page.setInputFiles('[data-testid=compare-file]', { name: 'grown-2mm.stl', mimeType: 'model/stl', buffer: stlOf(grown, m.indices) });
+  await page.waitForFunction(() => window.tomolimb.comparison?.name === 'grown-2mm.stl', null, { timeout: 60_000 });
+  const g = await mapFigures(page);
+  console.log(`       grown 2 mm: map median ${g.median.toFixed(3)} mm over the middle 80% (${(100 * g.numbered).toFixed(1)}% of its vertices mapped), volume ${g.comparison.volume_change_pct.toFixed(3)}% (exact ${exactPct.toFixed(3)}%), turn ${g.comparison.rotation_deg.toFixed(2)} deg, shift ${g.comparison.shift_mm.map((x) => x.toFixed(2)).join(', ')} mm, scale ±${g.limit} mm`);
+  check(Math.abs(g.median + 2) < 0.2, `the map's median over the middle 80% is ${g.median.toFixed(3)} mm, not -2 mm`);
+  check(g.numbered > 0.99, `only ${(100 * g.numbered).toFixed(1)}% of the middle vertices have a difference`);
+  check(Math.abs(g.comparison.volume_change_pct - exactPct) < 0.5, `volume change ${g.comparison.volume_change_pct.toFixed(3)}%, exact ${exactPct.toFixed(3)}%`);
+  // What the page shows: the volume change in ml and %, a row per level, the legend; the plain model and back.
+  const summary = await page.textContent('#compare-summary');
+  check(/Volume change.*ml \(.*%\)/.test(summary) && /Height, earlier and now/.test(summary) && /turned .* about the vertical axis/.test(summary), `the summary: ${summary}`);
+  check((await page.locator('#compare-table tbody tr').count()) === g.comparison.levels.length && g.comparison.levels.length > 3, 'one table row per compared level');
+  // A row in the middle: the level of the results table it stands for, the radial change about -2 mm, a tape
+  // about 2π·2 mm shorter round (a 2 mm offset of a convex section), the page's numbers those of the comparison.
+  const rows = await page.$$eval('#compare-table tbody tr', (trs) => trs.map((tr) => Array.from(tr.children, (c) => c.textContent.trim())));
+  const reportLevels = await page.evaluate(() => window.tomolimb.report.levels.map((l) => l.height_mm));
+  check(rows.length === reportLevels.length, `${rows.length} rows for the ${reportLevels.length} levels of the results table`);
+  const k = Math.floor(rows.length / 2), lv = g.comparison.levels[k];
+  const cell = (s) => Number(s.replace('−', '-').replace(/,/g, ''));
+  console.log(`       row ${k}: ${rows[k].join(' | ')}`);
+  check(Math.abs(cell(rows[k][0]) - reportLevels[k]) < 0.051 && Math.abs(lv.height_mm - reportLevels[k]) < 1e-9, `row ${k} is at ${rows[k][0]} mm, the level at ${reportLevels[k]} mm`);
+  check(Math.abs(cell(rows[k][5]) + 2) < 0.2 && Math.abs(cell(rows[k][5]) - lv.radial_mean_mm) < 0.051, `row ${k}'s radial change ${rows[k][5]} (the comparison's ${lv.radial_mean_mm})`);
+  check(Math.abs(cell(rows[k][3]) - lv.tape_circumference_change_mm) < 0.051 && lv.tape_circumference_change_mm < -0.8 * 4 * Math.PI && lv.tape_circumference_change_mm > -1.1 * 4 * Math.PI, `row ${k}'s tape change ${rows[k][3]} mm (the comparison's ${lv.tape_circumference_change_mm}, about -4π expected)`);
+  check(Math.abs(cell(rows[k][1]) - lv.tape_circumference_a_mm) < 0.051 && Math.abs(cell(rows[k][2]) - lv.tape_circumference_b_mm) < 0.051 && cell(rows[k][4]) < 0, `row ${k}'s tapes and area: ${rows[k]}`);
+  check(await page.isVisible('#compare-legend'), 'no legend with the map');
+  check((await page.getAttribute('#compare-scale', 'style')).includes('linear-gradient'), 'the legend has no colour bar');
+  const ticks = await page.$$eval('#compare-ticks span', (s) => s.map((e) => e.textContent));
+  check(ticks.length === 5 && ticks[2] === '0' && ticks[4] === `+${g.limit}`, `the legend's ticks: ${ticks}`);
+  await page.click('[data-testid=compare-toggle]');
+  check(!(await page.evaluate(() => window.tomolimb.comparison.mapOn)) && !(await page.isVisible('#compare-legend')), 'the plain model again hides the map and its legend');
+  check((await page.textContent('[data-testid=compare-toggle]')) === 'Show the difference map', 'the button offers the map back');
+  await page.click('[data-testid=compare-toggle]');
+  check(await page.evaluate(() => window.tomolimb.comparison.mapOn), 'the map comes back');
+  if (shots) await page.screenshot({ path: join(shots, 'compare.png'), fullPage: true });
+
+  // Files that cannot be compared: one sentence naming each, and the comparison shown stays.
+  const said = async (name, buffer) => {
+    await page.setInputFiles('[data-testid=compare-file]', { name, mimeType: 'application/octet-stream', buffer });
+    await page.waitForSelector('[data-testid=compare-error]:not([hidden])', { timeout: 30_000 });
+    return (await page.textContent('[data-testid=compare-error]')).trim();
+  };
+  const notModel = await said('notes.txt', Buffer.from('not a model at all\n'));
+  check(notModel === 'notes.txt cannot be compared: it is not an STL or AOP file that tomolimb can read.', `a text file: ${notModel}`);
+  const open = await said('open.stl', stlOf(grown, m.indices, m.indices.length / 3 - 1));
+  check(open === 'open.stl cannot be compared: it is not a closed surface (it has holes), so it has no volume to compare.', `an open mesh: ${open}`);
+  check((await page.evaluate(() => window.tomolimb.comparison.name)) === 'grown-2mm.stl' && (await page.isVisible('[data-testid=compare-result]')), 'a file that cannot be compared replaced the comparison shown');
+
+  // The model with itself: nothing changed anywhere.
+  await page.setInputFiles('[data-testid=compare-file]', { name: 'same.stl', mimeType: 'model/stl', buffer: stlOf(P, m.indices) });
+  await page.waitForFunction(() => window.tomolimb.comparison?.name === 'same.stl', null, { timeout: 60_000 });
+  check(await page.isHidden('[data-testid=compare-error]'), 'the error stayed after a good comparison');
+  const same = await mapFigures(page);
+  console.log(`       with itself: map median ${same.median.toFixed(4)} mm, 95% within ${same.p95.toFixed(4)} mm, volume ${same.comparison.volume_change_pct.toFixed(4)}%, turn ${same.comparison.rotation_deg.toFixed(3)} deg`);
+  check(Math.abs(same.median) < 0.02 && same.p95 < 0.1, `the model against itself: median ${same.median} mm, 95% within ${same.p95} mm`);
+  check(Math.abs(same.comparison.volume_change_pct) < 0.05, `the model against itself changed volume by ${same.comparison.volume_change_pct}%`);
 });
 
 // ---- languages and units (issue 12) ---------------------------------------------
@@ -1175,7 +1309,7 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
   }
 });
 
-await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, in French, the one-file edition)', async () => {
+await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, compared, in French, the one-file edition)', async () => {
   // axe-core from node_modules, evaluated in the page (the app's CSP allows no
   // inline script, and nothing is fetched).
   const axeSource = readFileSync(join(root, 'node_modules/axe-core/axe.min.js'), 'utf8');
@@ -1204,6 +1338,10 @@ await test('accessibility: axe-core finds no serious or critical violation on an
     check(b.state === 'done', `the build: ${b.text}`);
     await p.waitForFunction(() => document.getElementById('slice-canvas').width > 1, null, { timeout: 10_000 });
     await scan('built');
+    // A comparison (the model with itself): its summary, table, legend and buttons.
+    await p.setInputFiles('[data-testid=compare-file]', { name: 'model.stl', mimeType: 'model/stl', buffer: await download(p, 'download-stl') });
+    await p.waitForSelector('[data-testid=compare-result]:not([hidden])', { timeout: 60_000 });
+    await scan('built, compared');
     await p.selectOption('[data-testid=language]', 'fr');
     await p.selectOption('[data-testid=units]', 'cm');
     await scan('built, in French and centimetres');

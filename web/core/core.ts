@@ -219,6 +219,16 @@ export function createCore(b: Bindings): CoreOps {
       const rec = kept;
       return guard(() => rec.aop(settings));
     },
+
+    compare: ({ earlier, earlierName, current, currentName, points, levels }) =>
+      guard(() => {
+        const c = b.compareMapped(earlier, earlierName, current, currentName, points, levels ? Float64Array.from(levels) : undefined);
+        try {
+          return { comparison: c.comparison(), radial: c.radial() };
+        } finally {
+          c.free();
+        }
+      }),
   };
 }
 

@@ -3,7 +3,7 @@
 // implementation (core.ts) runs behind this list in the app's workers, the
 // command line's workers and in-process in the library, so the sequence of
 // core calls is written once (after Squoosh's worker bridge).
-import type { DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, Outlines, PhotoFlag, PhotoInfo, PhotoMeasures, PhotoSource, Prepared, Report, Settings, SilhouetteMeta, Thumbnail } from './types.js';
+import type { Comparison, DecodePlan, DiscEdges, FirstPass, LearnedBackground, Model, Outlines, PhotoFlag, PhotoInfo, PhotoMeasures, PhotoSource, Prepared, Report, Settings, SilhouetteMeta, Thumbnail } from './types.js';
 
 export interface PrepareArgs {
   photo: PhotoSource;
@@ -77,6 +77,23 @@ export interface IradonStackArgs {
   outputSize: number;
 }
 
+/** Two models to compare: the earlier (an STL or AOP file) and the current (STL), and where to read the map. */
+export interface CompareArgs {
+  earlier: Uint8Array;
+  earlierName: string;
+  current: Uint8Array;
+  currentName: string;
+  /** x y z per point, in the current model's frame (the vertices the 3D view draws). */
+  points: Float32Array;
+  levels?: number[];
+}
+
+/** compare.json's object, and per point the radial difference (current minus earlier, mm; NaN where there is none). */
+export interface Compared {
+  comparison: Comparison;
+  radial: Float32Array;
+}
+
 export interface CoreOps {
   /** The settings and (when given) the photo count, before any photo is read. */
   check(a: { settings: Settings; photoCount?: number }): void;
@@ -106,6 +123,8 @@ export interface CoreOps {
   remeasure(a: { settings: Settings }): Remeasured;
   /** The kept model as an AOP file (AAOP1) for CAD/CAM, as the settings ask (side, spokes, slice spacing). */
   aop(a: { settings: Settings }): string;
+  /** An earlier model against the current one: aligned, compared level by level, and the radial map at the points. */
+  compare(a: CompareArgs): Compared;
 }
 
 /** The kept model's measurements again: the report with its levels replaced, and their outlines. */
@@ -156,6 +175,8 @@ export const OPERATIONS: { [K in OpName]: Moves<K> } = {
   iradonStack: { args: (a) => [buffer(a.sinograms)], result: (r) => [buffer(r)] },
   remeasure: {},
   aop: {},
+  // The models are copied (the page keeps the current one); the map moves back.
+  compare: { result: (r) => [buffer(r.radial)] },
 };
 
 /** Runs operations somewhere: in this realm, or in a worker or a pool of them. */

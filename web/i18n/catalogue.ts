@@ -16,5 +16,6 @@ import inspector from './messages/inspector.js';
 import rigs from './messages/rigs.js';
 import core from './messages/core.js';
 import errors from './messages/errors.js';
+import compare from './messages/compare.js';
 
-for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors, photoCheck, guide, install]) register(section);
+for (const section of [common, page, build, form, photos, results, camera, inspector, background, rigs, core, errors, photoCheck, guide, install, compare]) register(section);

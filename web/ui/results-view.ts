@@ -22,6 +22,18 @@ export class ResultsView {
   aopSource: (() => Promise<string>) | null = null;
   /** Called with the height a shift+click on the model points at (the reference level). */
   onHeight: ((heightMm: number) => void) | null = null;
+  /** Called when a new model is shown in the 3D view (a comparison of the one before no longer applies). */
+  onModel: (() => void) | null = null;
+
+  /** The model shown (its STL and the vertices the 3D view draws), or null before a build. */
+  get model(): Model | null {
+    return this.last;
+  }
+
+  /** Colour the 3D model per vertex (the comparison's map), or plain again (null). */
+  showColours(colours: Float32Array | null) {
+    this.view?.setColours(colours);
+  }
 
   constructor() {
     $('dl-stl').addEventListener('click', () => this.last && save('model.stl', this.last.stl as Uint8Array<ArrayBuffer>, 'model/stl'));
@@ -135,6 +147,7 @@ export class ResultsView {
       levels: m.report.levels.map((l) => l.height_mm),
       outlines: m.outlines,
     });
+    this.onModel?.();
   }
 
   private showTable(rep: Report) {

@@ -16,6 +16,7 @@ export interface ModelData {
 
 const RING = 0x1f6fb2;
 const RING_HI = 0xe8590c;
+const MODEL = 0xd9c4a6;
 
 export class ModelView {
   private renderer: THREE.WebGLRenderer;
@@ -126,7 +127,7 @@ export class ModelView {
     g.setIndex(new THREE.BufferAttribute(d.indices, 1));
     g.computeBoundingSphere();
     g.computeBoundingBox();
-    this.model = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: 0xd9c4a6, roughness: 0.75, metalness: 0 }));
+    this.model = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: MODEL, roughness: 0.75, metalness: 0 }));
     this.scene.add(this.model);
     d.outlines.forEach((ol, i) => {
       if (ol.length < 3) return;
@@ -150,6 +151,37 @@ export class ModelView {
     this.camera.updateProjectionMatrix();
     this.controls.update();
     this.hovered = this.selected = null;
+    this.render();
+  }
+
+  /**
+   * Colour the model per vertex (r g b, 0-1, one per vertex of the model
+   * last set: the comparison's map), or back to its plain colour (null).
+   */
+  setColours(colours: Float32Array | null) {
+    if (!this.model) return;
+    const g = this.model.geometry;
+    const m = this.model.material as THREE.MeshStandardMaterial;
+    if (colours && colours.length === g.getAttribute('position').count * 3) {
+      // The page's colours are sRGB (as the legend's CSS); the renderer works in linear light.
+      const linear = new Float32Array(colours.length);
+      const c = new THREE.Color();
+      for (let i = 0; i < colours.length; i += 3) {
+        c.setRGB(colours[i], colours[i + 1], colours[i + 2], THREE.SRGBColorSpace);
+        linear[i] = c.r;
+        linear[i + 1] = c.g;
+        linear[i + 2] = c.b;
+      }
+      g.setAttribute('color', new THREE.BufferAttribute(linear, 3));
+      m.vertexColors = true;
+      m.color.setHex(0xffffff);
+    } else {
+      g.deleteAttribute('color');
+      m.vertexColors = false;
+      m.color.setHex(MODEL);
+    }
+    // Another shader (with or without vertex colours).
+    m.needsUpdate = true;
     this.render();
   }
 

@@ -25,7 +25,7 @@ use ts_rs::TS;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &'static str = r#"import type { BackgroundMeta, CoreError, DecodePlan, DiscEdges, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
+const TS_TYPES: &'static str = r#"import type { BackgroundMeta, Comparison, CoreError, DecodePlan, DiscEdges, Outlines, Overlays, PhotoInfo, RawSettings, Report, SilhouetteMeta, SliceGrid } from "../../web/core/generated/index.js";"#;
 
 #[wasm_bindgen]
 extern "C" {
@@ -700,6 +700,46 @@ pub fn compare_models(
     let ma = recon::compare::read_model(a, a_name).map_err(fail)?;
     let mb = recon::compare::read_model(b, b_name).map_err(fail)?;
     recon::compare::compare_json(&ma, &mb, levels_mm.as_deref()).map_err(fail)
+}
+
+/// `compareModels` for the app: the comparison, and the colour map's
+/// numbers: at each point of `points` (x y z per point, in `b`'s frame: the
+/// vertices of the model the app draws) the signed radial difference to `a`
+/// in mm, positive where `b` grew (NaN where `a` has no section there).
+#[wasm_bindgen(js_name = compareMapped)]
+pub fn compare_mapped(
+    a: &[u8],
+    a_name: &str,
+    b: &[u8],
+    b_name: &str,
+    points: &[f32],
+    levels_mm: Option<Vec<f64>>,
+) -> Result<Compared, JsValue> {
+    let ma = recon::compare::read_model(a, a_name).map_err(fail)?;
+    let mb = recon::compare::read_model(b, b_name).map_err(fail)?;
+    let pts: Vec<[f32; 3]> = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    let (comparison, radial) =
+        recon::compare::compare_mapped(&ma, &mb, levels_mm.as_deref(), &pts).map_err(fail)?;
+    Ok(Compared { comparison, radial })
+}
+
+#[wasm_bindgen]
+pub struct Compared {
+    comparison: recon::compare::Comparison,
+    radial: Vec<f32>,
+}
+
+#[wasm_bindgen]
+impl Compared {
+    /// compare.json's object.
+    #[wasm_bindgen(unchecked_return_type = "Comparison")]
+    pub fn comparison(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.comparison, "comparison")
+    }
+    /// Per point, b minus a along a's spoke, mm.
+    pub fn radial(&self) -> Vec<f32> {
+        self.radial.clone()
+    }
 }
 
 /// An AOP file (from a CAD/CAM system or a scanner) as a closed mesh in

@@ -10,6 +10,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use recon::calibrate::turntable::DiscEdges;
+use recon::compare::Comparison;
 use recon::decode::{DecodePlan, PhotoInfo};
 use recon::error::CoreError;
 use recon::messages::Message;
@@ -50,6 +51,7 @@ fn generate() -> BTreeMap<String, String> {
     DiscEdges::export_all(&cfg).expect("export DiscEdges");
     PhotoMeasures::export_all(&cfg).expect("export PhotoMeasures");
     PhotoFlag::export_all(&cfg).expect("export PhotoFlag");
+    Comparison::export_all(&cfg).expect("export Comparison");
     let mut files = BTreeMap::new();
     for entry in fs::read_dir(&dir).expect("read the generated folder") {
         let path = entry.expect("entry").path();

@@ -8,12 +8,14 @@
 use crate::error::{ReconError, Result};
 use crate::grid::Mesh;
 use crate::measure::{self, polygon};
+use crate::messages::{self, Text};
 use serde::Serialize;
+use ts_rs::TS;
 
 /// Spokes round each level for the alignment and the radial difference.
 const SPOKES: usize = 360;
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct LevelChange {
     pub height_mm: f64,
     pub tape_circumference_a_mm: f64,
@@ -26,7 +28,7 @@ pub struct LevelChange {
     pub radial_mean_mm: f64,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct Radial {
     pub mean_mm: f64,
     pub min_mm: f64,
@@ -39,7 +41,7 @@ pub struct Radial {
     pub to_mm: f64,
 }
 
-#[derive(Clone, Debug, Serialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, PartialEq, TS)]
 pub struct Comparison {
     pub volume_a_ml: f64,
     pub volume_b_ml: f64,
@@ -91,11 +93,114 @@ fn place(p: [f64; 2], c: [f64; 2], t: f64, to: [f64; 2]) -> [f64; 2] {
     [to[0] + co * dx + s * dz, to[1] - s * dx + co * dz]
 }
 
+/// How `b` was put on `a`: lifted onto the turntable plane, then turned
+/// about its mean axis and moved onto `a`'s.
+#[derive(Clone, Copy, Debug)]
+struct Placement {
+    /// `b`'s lowest y, taken off every point (`standing`).
+    b_base: f64,
+    b_axis: [f64; 2],
+    /// Seen from above, counter-clockwise positive (radians).
+    turn: f64,
+    a_axis: [f64; 2],
+}
+
+impl Placement {
+    /// A point of `b` (as given) in `a`'s standing frame.
+    fn apply(&self, p: [f32; 3]) -> [f64; 3] {
+        let q = place([p[0] as f64, p[2] as f64], self.b_axis, self.turn, self.a_axis);
+        [q[0], p[1] as f64 - self.b_base, q[1]]
+    }
+}
+
 /// Compare `a` (earlier) with `b` (later). `levels_mm`: where to compare the
 /// sections (default every 20 mm from 20 mm up to 10 mm below the shorter
 /// model's top).
 pub fn compare(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<Comparison> {
-    let fail = |why: &str| ReconError::reconstruction(format!("the models cannot be compared: {why}"));
+    compare_placed(a, b, levels_mm).map(|(c, _, _)| c)
+}
+
+/// `compare`, and at each of `points` (in `b`'s frame as given: the vertices
+/// of the model the app draws, say) the signed radial difference to `a` in
+/// mm, b minus a, positive where `b` grew: the point placed on `a` as
+/// `compare` aligned them, measured along the horizontal spoke from `a`'s
+/// axis (its section's centroid) at the point's height. NaN where `a` has no
+/// section at that height (above its top) or the spoke misses it.
+pub fn compare_mapped(
+    a: &Mesh,
+    b: &Mesh,
+    levels_mm: Option<&[f64]>,
+    points: &[[f32; 3]],
+) -> Result<(Comparison, Vec<f32>)> {
+    let (c, a, placement) = compare_placed(a, b, levels_mm)?;
+    let profiles = Profiles::of(&a);
+    Ok((c, points.iter().map(|&p| profiles.difference(placement.apply(p)) as f32).collect()))
+}
+
+/// Spokes round each of `a`'s profiles for the map.
+const MAP_SPOKES: usize = 720;
+/// Height between `a`'s profiles for the map, mm: the radius between two is
+/// interpolated linearly, so the error is the surface's curvature along the
+/// height times a step squared over 8 (about 0.01 mm for a 20 mm radius of
+/// curvature).
+const MAP_STEP_MM: f64 = 1.0;
+
+/// `a`'s outer section every MAP_STEP_MM from its base: its centroid and the
+/// radii on MAP_SPOKES spokes from it.
+struct Profiles {
+    rows: Vec<Option<([f64; 2], Vec<Option<f64>>)>>,
+}
+
+impl Profiles {
+    fn of(a: &Mesh) -> Self {
+        let n = (measure::height_mm(a, 0.0) / MAP_STEP_MM).ceil() as usize;
+        let rows = (0..=n)
+            .map(|j| {
+                let l = outer(a, j as f64 * MAP_STEP_MM)?;
+                let c = polygon::centroid(&l);
+                let radii = (0..MAP_SPOKES)
+                    .map(|k| {
+                        let t = std::f64::consts::TAU * k as f64 / MAP_SPOKES as f64;
+                        polygon::ray_exit(&l, c, [t.cos(), t.sin()])
+                    })
+                    .collect();
+                Some((c, radii))
+            })
+            .collect();
+        Profiles { rows }
+    }
+
+    /// The point's distance from row j's centroid minus row j's radius in
+    /// the point's direction (between the two nearest spokes, linearly).
+    fn row_difference(&self, j: usize, p: [f64; 3]) -> Option<f64> {
+        let (c, radii) = self.rows.get(j)?.as_ref()?;
+        let (dx, dz) = (p[0] - c[0], p[2] - c[1]);
+        let k = dz.atan2(dx).rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU * MAP_SPOKES as f64;
+        let k0 = (k.floor() as usize) % MAP_SPOKES;
+        let w = k - k.floor();
+        let (r0, r1) = (radii[k0]?, radii[(k0 + 1) % MAP_SPOKES]?);
+        Some(dx.hypot(dz) - (r0 + w * (r1 - r0)))
+    }
+
+    /// Row by row, then between the two rows about the point's height.
+    fn difference(&self, p: [f64; 3]) -> f64 {
+        let at = p[1] / MAP_STEP_MM;
+        if at.is_nan() || at < 0.0 {
+            return f64::NAN;
+        }
+        let j = at.floor() as usize;
+        let w = at - at.floor();
+        match (self.row_difference(j, p), self.row_difference(j + 1, p)) {
+            (Some(d0), Some(d1)) => d0 + w * (d1 - d0),
+            _ => f64::NAN,
+        }
+    }
+}
+
+/// `compare`, with `a` standing on the turntable plane and how `b` was put on it.
+fn compare_placed(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<(Comparison, Mesh, Placement)> {
+    let fail = |why: Text| ReconError::reconstruction(why.plain());
+    let b_base = b.positions.iter().map(|p| p[1]).fold(f32::INFINITY, f32::min) as f64;
     let (a, b) = (standing(a), standing(b));
     let (ha, hb) = (measure::height_mm(&a, 0.0), measure::height_mm(&b, 0.0));
     let h = ha.min(hb);
@@ -112,7 +217,7 @@ pub fn compare(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<Comparis
         }
     }
     if rows.len() < 3 {
-        return Err(fail("they do not overlap in height"));
+        return Err(fail(messages::MODELS_DO_NOT_OVERLAP));
     }
     // The turn that fits the profiles best, to the spoke, then refined by
     // a parabola through its neighbours.
@@ -169,7 +274,7 @@ pub fn compare(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<Comparis
         }
     }
     if count == 0 {
-        return Err(fail("no spoke from the first model's axis meets the second"));
+        return Err(fail(messages::MODELS_NO_SPOKE));
     }
 
     let levels_at: Vec<f64> = match levels_mm {
@@ -198,10 +303,11 @@ pub fn compare(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<Comparis
     }
     let (va, vb) = (measure::volume_mm3(&a), measure::volume_mm3(&b));
     if !(va > 0.0 && vb > 0.0) {
-        return Err(fail("a model has no volume (is it closed and facing outwards?)"));
+        return Err(fail(messages::MODELS_NO_VOLUME));
     }
     let deg = t_above.to_degrees();
-    Ok(Comparison {
+    let placement = Placement { b_base, b_axis: cb, turn: t_above, a_axis: ca };
+    let c = Comparison {
         volume_a_ml: va / 1000.0,
         volume_b_ml: vb / 1000.0,
         volume_change_ml: (vb - va) / 1000.0,
@@ -212,14 +318,22 @@ pub fn compare(a: &Mesh, b: &Mesh, levels_mm: Option<&[f64]>) -> Result<Comparis
         shift_mm: [ca[0] - cb[0], ca[1] - cb[1]],
         radial: Radial { mean_mm: sum / count as f64, min_mm: lo, max_mm: hi, from_mm: from, to_mm: to },
         levels,
-    })
+    };
+    Ok((c, a, placement))
 }
 
 /// A model file to compare: an STL (as tomolimb writes it, standing on the
 /// turntable plane), or an AOP, stood on its proximal end with the distal
 /// end up, as a model on the turntable usually stands. `name` says which
-/// (by its extension) and names it in errors.
+/// (by its extension) and names it in errors. It must be closed: the volume
+/// of an open surface means nothing.
 pub fn read_model(bytes: &[u8], name: &str) -> Result<Mesh> {
+    let m = read_any(bytes, name)?;
+    crate::mesh::check_closed(&m).map_err(|_| ReconError::input(name, messages::MODEL_NOT_CLOSED.plain()))?;
+    Ok(m)
+}
+
+fn read_any(bytes: &[u8], name: &str) -> Result<Mesh> {
     if name.to_ascii_lowercase().ends_with(".aop") {
         let m = crate::aop::to_mesh(&crate::aop::read(bytes, name)?);
         // Upside down: a turn about x, (x, y, z) -> (x, top - y, -z).
@@ -316,6 +430,43 @@ mod tests {
     }
 
     #[test]
+    fn the_map_of_a_copy_grown_by_2_mm_reads_2_mm_at_every_vertex() {
+        let a = limb(0.0, 0.0, [0.0, 0.0]);
+        let b = limb(2.0, 30f64.to_radians(), [6.0, -4.0]);
+        // Lifted 3 mm off the plane as given: the map works in b's frame.
+        let lifted: Vec<[f32; 3]> = b.positions.iter().map(|p| [p[0], p[1] + 3.0, p[2]]).collect();
+        let b = Mesh { positions: lifted, triangles: b.triangles };
+        let (c, map) = compare_mapped(&a, &b, None, &b.positions).unwrap();
+        assert_eq!(c, compare(&a, &b, None).unwrap());
+        assert_eq!(map.len(), b.positions.len());
+        // Away from the ends (a tenth of the height each), every vertex.
+        let (mut lo, mut hi, mut n) = (f32::INFINITY, f32::NEG_INFINITY, 0);
+        for (p, &d) in b.positions.iter().zip(&map) {
+            let y = (p[1] - 3.0) as f64;
+            if y > 0.1 * H && y < 0.9 * H {
+                lo = lo.min(d);
+                hi = hi.max(d);
+                n += 1;
+            }
+        }
+        eprintln!("map of the 2 mm copy: {n} vertices from {lo:.4} to {hi:.4} mm");
+        // The tolerance: the alignment's turn is good to about 0.05 degrees
+        // (the fit to the spoke refined by a parabola), which on this ellipse
+        // (its radius changes by up to 10 mm per radian) is 0.01 mm; the
+        // mesh's chords (720 round) sag 0.001 mm; the interpolation between
+        // spokes (half a degree) and between profiles (1 mm) adds under
+        // 0.01 mm where the shape is this smooth. 0.05 mm leaves room for all.
+        assert!(n > 100_000 && lo > 1.95 && hi < 2.05, "{lo} to {hi}");
+        // Every vertex has a number except the ones above a's top.
+        let top = measure::height_mm(&a, 0.0) as f32;
+        assert!(b.positions.iter().zip(&map).all(|(p, d)| d.is_finite() || p[1] - 3.0 > top - 2.0));
+        // Compared with itself: nothing anywhere but the very top.
+        let (_, same) = compare_mapped(&a, &a, None, &a.positions).unwrap();
+        let worst = a.positions.iter().zip(&same).filter(|(p, _)| (p[1] as f64) < 0.9 * H).map(|(_, d)| d.abs()).fold(0f32, f32::max);
+        assert!(worst < 1e-3, "{worst}");
+    }
+
+    #[test]
     fn an_aop_stands_on_its_proximal_end() {
         let text =
             "AAOP1\nEND COMMENTS\nCYLINDRICAL\nNONE\n0\n4\n90\n3\n0\n0\n10\n20\n1\n1\n1\n1\n5\n5\n5\n5\n5\n5\n5\n5\n";
@@ -327,6 +478,15 @@ mod tests {
             m.positions.iter().filter(|p| p[0].abs() == 1.0 || p[2].abs() == 1.0).map(|p| p[1]).collect();
         assert!(!narrow.is_empty() && narrow.iter().all(|&y| y == 20.0), "{narrow:?}");
         assert!(read_model(b"solid x", "a.stl").is_err());
+    }
+
+    #[test]
+    fn an_open_model_is_an_error_naming_it() {
+        let mut m = limb(0.0, 0.0, [0.0, 0.0]);
+        m.triangles.pop();
+        let stl = crate::stl::write_binary(&m, "open");
+        let e = read_model(&stl, "open.stl").unwrap_err().to_string();
+        assert_eq!(e, "open.stl: is not a closed surface (it has holes or loose edges), so its volume cannot be compared");
     }
 
     #[test]

@@ -365,6 +365,16 @@ messages! {
         "the silhouettes do not share enough image rows to find the turntable axis; check that every photo shows the whole object";
     AXIS_TOO_FEW_ROWS = "core.error.axis_too_few_rows": "too few usable image rows to find the turntable axis";
     AOP_CANNOT_WRITE = "core.error.aop_cannot_write": "the model cannot be written as an AOP file: {why}";
+
+    // Errors of a comparison of two models (recon's compare).
+    MODEL_NOT_CLOSED = "core.error.model_not_closed":
+        "is not a closed surface (it has holes or loose edges), so its volume cannot be compared";
+    MODELS_DO_NOT_OVERLAP = "core.error.models_do_not_overlap":
+        "the models cannot be compared: they do not overlap in height";
+    MODELS_NO_SPOKE = "core.error.models_no_spoke":
+        "the models cannot be compared: no spoke from the first model's axis meets the second";
+    MODELS_NO_VOLUME = "core.error.models_no_volume":
+        "the models cannot be compared: a model has no volume (is it closed and facing outwards?)";
 }
 
 #[cfg(test)]

@@ -102,4 +102,8 @@ export const CORE_MESSAGES: Record<string, { en: string; placeholders: readonly 
   'core.error.axis_rows_not_shared': { en: "the silhouettes do not share enough image rows to find the turntable axis; check that every photo shows the whole object", placeholders: [] },
   'core.error.axis_too_few_rows': { en: "too few usable image rows to find the turntable axis", placeholders: [] },
   'core.error.aop_cannot_write': { en: "the model cannot be written as an AOP file: {why}", placeholders: ['why'] },
+  'core.error.model_not_closed': { en: "is not a closed surface (it has holes or loose edges), so its volume cannot be compared", placeholders: [] },
+  'core.error.models_do_not_overlap': { en: "the models cannot be compared: they do not overlap in height", placeholders: [] },
+  'core.error.models_no_spoke': { en: "the models cannot be compared: no spoke from the first model's axis meets the second", placeholders: [] },
+  'core.error.models_no_volume': { en: "the models cannot be compared: a model has no volume (is it closed and facing outwards?)", placeholders: [] },
 };

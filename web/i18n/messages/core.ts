@@ -111,6 +111,10 @@ const section: Section = {
     'core.error.axis_rows_not_shared': "siluet tidak berkongsi cukup baris imej untuk mencari paksi meja putar; semak bahawa setiap foto menunjukkan keseluruhan objek",
     'core.error.axis_too_few_rows': "terlalu sedikit baris imej yang boleh digunakan untuk mencari paksi meja putar",
     'core.error.aop_cannot_write': "model tidak dapat ditulis sebagai fail AOP: {why}",
+    'core.error.model_not_closed': "bukan permukaan tertutup (ia berlubang atau bertepi longgar), jadi isi padunya tidak dapat dibandingkan",
+    'core.error.models_do_not_overlap': "model-model itu tidak dapat dibandingkan: ketinggian mereka tidak bertindih",
+    'core.error.models_no_spoke': "model-model itu tidak dapat dibandingkan: tiada jejari dari paksi model pertama yang bertemu model kedua",
+    'core.error.models_no_volume': "model-model itu tidak dapat dibandingkan: satu model tiada isi padu (adakah ia tertutup dan menghadap ke luar?)",
   },
   fr: {
     'core.error.reference_above_model': "est à {reference_mm} mm au-dessus du plateau, mais le modèle ne fait que {height_mm:1} mm de haut",
@@ -214,6 +218,10 @@ const section: Section = {
     'core.error.axis_rows_not_shared': "les silhouettes n'ont pas assez de lignes d'image en commun pour trouver l'axe du plateau ; vérifiez que chaque photo montre tout l'objet",
     'core.error.axis_too_few_rows': "trop peu de lignes d'image utilisables pour trouver l'axe du plateau",
     'core.error.aop_cannot_write': "le modèle ne peut pas être écrit en fichier AOP : {why}",
+    'core.error.model_not_closed': "n'est pas une surface fermée (elle a des trous ou des bords libres), son volume ne peut donc pas être comparé",
+    'core.error.models_do_not_overlap': "les modèles ne peuvent pas être comparés : ils ne se recouvrent pas en hauteur",
+    'core.error.models_no_spoke': "les modèles ne peuvent pas être comparés : aucun rayon issu de l'axe du premier modèle ne rencontre le second",
+    'core.error.models_no_volume': "les modèles ne peuvent pas être comparés : un modèle n'a pas de volume (est-il fermé et orienté vers l'extérieur ?)",
   },
   es: {
     'core.error.reference_above_model': "está a {reference_mm} mm sobre la plataforma, pero el modelo solo mide {height_mm:1} mm de alto",
@@ -317,6 +325,10 @@ const section: Section = {
     'core.error.axis_rows_not_shared': "las siluetas no comparten suficientes filas de imagen para hallar el eje de la plataforma; compruebe que cada foto muestra el objeto entero",
     'core.error.axis_too_few_rows': "demasiado pocas filas de imagen útiles para hallar el eje de la plataforma",
     'core.error.aop_cannot_write': "el modelo no se puede escribir como archivo AOP: {why}",
+    'core.error.model_not_closed': "no es una superficie cerrada (tiene agujeros o bordes sueltos), así que su volumen no se puede comparar",
+    'core.error.models_do_not_overlap': "los modelos no se pueden comparar: no se solapan en altura",
+    'core.error.models_no_spoke': "los modelos no se pueden comparar: ningún radio desde el eje del primer modelo alcanza el segundo",
+    'core.error.models_no_volume': "los modelos no se pueden comparar: un modelo no tiene volumen (¿está cerrado y orientado hacia fuera?)",
   },
 };
 export default section;
