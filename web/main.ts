@@ -104,7 +104,7 @@ const inspector: Inspector = new Inspector({
 const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
 results.onHeight = (h) => builder.setReference(h);
 // An earlier model against the one built, in the model worker (which is idle between builds).
-const comparison = new CompareView({ results, run: (args) => cores.model.call('compare', args), busy: () => builder.running });
+const comparison = CompareView.create({ results, run: (args) => cores.model.call('compare', args), busy: () => builder.running });
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
 document.getElementById('print')?.addEventListener('click', () => window.print());

@@ -394,7 +394,11 @@ await test('compare with an earlier model: a copy grown 2 mm radially reads 2 mm
   // Files that cannot be compared: one sentence naming each, and the comparison shown stays.
   const said = async (name, buffer) => {
     await page.setInputFiles('[data-testid=compare-file]', { name, mimeType: 'application/octet-stream', buffer });
-    await page.waitForSelector('[data-testid=compare-error]:not([hidden])', { timeout: 30_000 });
+    // The sentence about this file (the one before may still be shown while this one is read).
+    await page.waitForFunction((n) => {
+      const e = document.querySelector('[data-testid=compare-error]');
+      return e && !e.hidden && e.textContent.startsWith(n);
+    }, name, { timeout: 30_000 });
     return (await page.textContent('[data-testid=compare-error]')).trim();
   };
   const notModel = await said('notes.txt', Buffer.from('not a model at all\n'));

@@ -1,5 +1,5 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BLUE, colourOf, compareErrorText, compareRows, compareSummary, legend, NO_VALUE, RED, scaleLimit, signed, vertexColours, WHITE } from '../../web/app/compare.js';
+import { BLUE, colourOf, compareErrorText, compareRows, compareSummary, legend, NO_VALUE, RED, scaleLimit, SIDE_NORMAL_Y, sideOnly, signed, vertexColours, WHITE } from '../../web/app/compare.js';
 import type { CoreOps } from '../../web/core/operations.js';
 import type { Comparison } from '../../web/core/types.js';
 import { TomolimbError } from '../../web/core/errors.js';
@@ -61,6 +61,19 @@ describe('the colour map', () => {
     expect(Array.from(vertexColours([0, NaN, 2], 2))).toEqual([...WHITE, ...NO_VALUE, ...RED].map(Math.fround));
   });
 
+  it('colours only the side wall: where the normal leans more than 53° from horizontal (a flat base, a distal cap) is not compared', () => {
+    const radial = new Float32Array([1, 2, 3, 4, 5]);
+    // Horizontal, 45° up, 60° down, straight up, and a zero normal.
+    const s = Math.SQRT1_2, c60 = Math.sin(Math.PI / 3);
+    const normals = [1, 0, 0, s, s, 0, 0, -c60, 0.5, 0, 2, 0, 0, 0, 0];
+    expect(Array.from(sideOnly(radial, normals))).toEqual([1, 2, NaN, NaN, NaN]);
+    expect(SIDE_NORMAL_Y).toBeGreaterThan(s);
+    expect(SIDE_NORMAL_Y).toBeLessThan(c60);
+    // The map given is not changed; normals of another mesh are not used.
+    expect(Array.from(radial)).toEqual([1, 2, 3, 4, 5]);
+    expect(Array.from(sideOnly(radial, [0, 1, 0]))).toEqual([1, 2, 3, 4, 5]);
+  });
+
   it('scales to a round number holding 95% of the differences, one spike not counted', () => {
     const grown = Array.from({ length: 1000 }, (_, i) => 2 + 0.1 * Math.sin(i));
     expect(scaleLimit(grown)).toBe(3);
@@ -92,7 +105,7 @@ describe('the comparison in words', () => {
   it('lists the volume change in ml and %, both heights, the alignment and the radial difference', () => {
     const s = Object.fromEntries(compareSummary(comparison, 'mm'));
     expect(s['Volume change']).toBe('+52.5 ml (+5.3%)');
-    expect(s['Volume, earlier and now']).toBe('1,000.0 ml, 1,052.5 ml');
+    expect(s['Volume, earlier and now']).toBe('1000.0 ml, 1052.5 ml');
     expect(s['Height, earlier and now']).toBe('200.0 mm, 201.5 mm');
     expect(s['Alignment found']).toBe('turned −12.3° about the vertical axis, moved +1.3 mm left–right and −0.5 mm front–back');
     expect(s['Radial difference']).toBe('+2.0 mm on average (+1.5 mm to +2.6 mm), from 20.0 mm to 180.0 mm above the turntable');
@@ -117,7 +130,7 @@ function boxStl(w: number, h: number, open = false): Uint8Array {
   const v = (i: number) => [(i & 1 ? w : 0) - w / 2, i & 2 ? h : 0, (i & 4 ? w : 0) - w / 2];
   // Outward, counter-clockwise seen from outside.
   const faces = [
-    [0, 2, 6, 4], [1, 5, 7, 3], [0, 4, 5, 1], [2, 3, 7, 6], [0, 1, 3, 2], [4, 6, 7, 5],
+    [4, 6, 2, 0], [3, 7, 5, 1], [1, 5, 4, 0], [6, 7, 3, 2], [2, 3, 1, 0], [5, 7, 6, 4],
   ];
   const tris = faces.flatMap(([a, b, c, d]) => [[a, b, c], [a, c, d]]);
   if (open) tris.pop();
@@ -153,10 +166,10 @@ describe('comparing in the core, and what the page says when it cannot', () => {
     expect(r.radial[2]).toBeNaN();
   });
 
-  it('names the file in one sentence: not a model, open, nothing to compare', () => {
+  it('names the file in one sentence: not a model, open, empty', () => {
     expect(sentence(new TextEncoder().encode('{"not": "a model"}'), 'notes.json')).toBe('notes.json cannot be compared: it is not an STL or AOP file that tomolimb can read.');
     expect(sentence(boxStl(60, 100, true), 'open.stl')).toBe('open.stl cannot be compared: it is not a closed surface (it has holes), so it has no volume to compare.');
-    expect(sentence(boxStl(60, 100).slice(0, 84), 'empty.stl')).toBe('empty.stl cannot be compared: it does not overlap this model in height.');
+    expect(sentence(boxStl(60, 100).slice(0, 84), 'empty.stl')).toBe('empty.stl cannot be compared: it is not an STL or AOP file that tomolimb can read.');
     // Another problem: the core's own words after the file's name.
     const other = new TomolimbError('reconstruction', 'the models cannot be compared: a model has no volume (is it closed and facing outwards?)', { key: 'core.error.models_no_volume', values: {} });
     expect(compareErrorText(other, 'inside-out.stl')).toBe('inside-out.stl: the models cannot be compared: a model has no volume (is it closed and facing outwards?).');

@@ -40,7 +40,29 @@ export function colourOf(d: number, limit: number): Rgb {
   const s = Math.max(-1, Math.min(1, d / limit));
   const to = s < 0 ? BLUE : RED;
   const w = Math.abs(s);
-  return [WHITE[0] + w * (to[0] - WHITE[0]), WHITE[1] + w * (to[1] - WHITE[1]), WHITE[2] + w * (to[2] - WHITE[2])];
+  // Weighted so that the ends are the colours themselves (white at 0, blue or red at the limit).
+  return [(1 - w) * WHITE[0] + w * to[0], (1 - w) * WHITE[1] + w * to[1], (1 - w) * WHITE[2] + w * to[2]];
+}
+
+/**
+ * How far from horizontal a vertex's normal may lean (its |y| at most this)
+ * for the map to colour it: the difference is measured along a horizontal
+ * spoke, which on a surface leaning further (a flat base, the cap of the
+ * distal end) says little (at 0.8, 53° from horizontal, it reads a normal
+ * offset about 1.7 times over; on a flat cap it is the distance to the rim).
+ */
+export const SIDE_NORMAL_Y = 0.8;
+
+/** The map with NaN (grey, not compared) where the surface faces up or down more than SIDE_NORMAL_Y allows. */
+export function sideOnly(radial: Float32Array, normals: ArrayLike<number>): Float32Array {
+  const out = radial.slice();
+  if (normals.length !== 3 * radial.length) return out;
+  for (let i = 0; i < out.length; i++) {
+    const [x, y, z] = [normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]];
+    const len = Math.hypot(x, y, z);
+    if (!(len > 0) || Math.abs(y) > SIDE_NORMAL_Y * len) out[i] = NaN;
+  }
+  return out;
 }
 
 /** r g b per vertex (0-1), for the 3D view's vertex colours. */

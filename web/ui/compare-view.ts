@@ -7,7 +7,7 @@
 import type { Comparison, Model } from '../core/types.js';
 import type { CompareArgs, Compared } from '../core/operations.js';
 import { TomolimbError } from '../core/errors.js';
-import { compareErrorText, compareRows, compareSummary, legend, scaleLimit, vertexColours } from '../app/compare.js';
+import { compareErrorText, compareRows, compareSummary, legend, scaleLimit, sideOnly, vertexColours } from '../app/compare.js';
 import { onUnitChange, unit } from '../app/units.js';
 import { onLanguageChange, t } from '../i18n/index.js';
 import type { ResultsView } from './results-view.js';
@@ -61,8 +61,13 @@ export class CompareView {
   private mapOn = true;
   private error: { e: TomolimbError; file: string } | null = null;
 
-  constructor(private d: CompareDeps) {
-    instance = this;
+  /** The page's comparison, the one `compareWith` (saved cases) goes to. */
+  static create(d: CompareDeps): CompareView {
+    instance = new CompareView(d);
+    return instance;
+  }
+
+  private constructor(private d: CompareDeps) {
     const input = $<HTMLInputElement>('compare-input');
     input.addEventListener('change', () => void this.fromInput(input));
     $('compare-toggle').addEventListener('click', () => this.toggle());
@@ -129,10 +134,12 @@ export class CompareView {
     $('compare-status').textContent = '';
     // Another model was built meanwhile: this comparison is of the one before.
     if (this.d.results.model?.stl !== m.stl) return false;
-    const limit = scaleLimit(r.radial);
+    // Only the side wall: a flat base or the distal cap has no meaningful horizontal difference.
+    const radial = sideOnly(r.radial, m.normals);
+    const limit = scaleLimit(radial);
     // The same earlier model at other levels keeps the map as it was (on or off).
     const again = this.shown?.earlier === earlier;
-    this.shown = { name: earlier.name, earlier, levels, comparison: r.comparison, radial: r.radial, stl: m.stl, positions: m.positions, limit, colours: vertexColours(r.radial, limit) };
+    this.shown = { name: earlier.name, earlier, levels, comparison: r.comparison, radial, stl: m.stl, positions: m.positions, limit, colours: vertexColours(radial, limit) };
     if (!again) this.mapOn = true;
     this.d.results.showColours(this.mapOn ? this.shown.colours : null);
     this.render();

@@ -718,8 +718,7 @@ pub fn compare_mapped(
     let ma = recon::compare::read_model(a, a_name).map_err(fail)?;
     let mb = recon::compare::read_model(b, b_name).map_err(fail)?;
     let pts: Vec<[f32; 3]> = points.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
-    let (comparison, radial) =
-        recon::compare::compare_mapped(&ma, &mb, levels_mm.as_deref(), &pts).map_err(fail)?;
+    let (comparison, radial) = recon::compare::compare_mapped(&ma, &mb, levels_mm.as_deref(), &pts).map_err(fail)?;
     Ok(Compared { comparison, radial })
 }
 

@@ -460,9 +460,17 @@ mod tests {
         // Every vertex has a number except the ones above a's top.
         let top = measure::height_mm(&a, 0.0) as f32;
         assert!(b.positions.iter().zip(&map).all(|(p, d)| d.is_finite() || p[1] - 3.0 > top - 2.0));
-        // Compared with itself: nothing anywhere but the very top.
+        // Compared with itself: nothing anywhere on the side wall (the base
+        // cap's centre, at y = 0, lies 45 mm inside the rim along its spoke:
+        // the app greys out the caps, whose normals are vertical).
         let (_, same) = compare_mapped(&a, &a, None, &a.positions).unwrap();
-        let worst = a.positions.iter().zip(&same).filter(|(p, _)| (p[1] as f64) < 0.9 * H).map(|(_, d)| d.abs()).fold(0f32, f32::max);
+        let worst = a
+            .positions
+            .iter()
+            .zip(&same)
+            .filter(|(p, _)| p[1] > 0.0 && (p[1] as f64) < 0.9 * H)
+            .map(|(_, d)| d.abs())
+            .fold(0f32, f32::max);
         assert!(worst < 1e-3, "{worst}");
     }
 
@@ -486,7 +494,10 @@ mod tests {
         m.triangles.pop();
         let stl = crate::stl::write_binary(&m, "open");
         let e = read_model(&stl, "open.stl").unwrap_err().to_string();
-        assert_eq!(e, "open.stl: is not a closed surface (it has holes or loose edges), so its volume cannot be compared");
+        assert_eq!(
+            e,
+            "open.stl: is not a closed surface (it has holes or loose edges), so its volume cannot be compared"
+        );
     }
 
     #[test]
