@@ -148,8 +148,12 @@ const MAP_STEP_MM: f64 = 1.0;
 /// `a`'s outer section every MAP_STEP_MM from its base: its centroid and the
 /// radii on MAP_SPOKES spokes from it.
 struct Profiles {
-    rows: Vec<Option<([f64; 2], Vec<Option<f64>>)>>,
+    rows: Vec<Option<Profile>>,
 }
+
+/// One of `a`'s sections for the map: its centroid, and the radius on each
+/// spoke from it (None where the spoke misses).
+type Profile = ([f64; 2], Vec<Option<f64>>);
 
 impl Profiles {
     fn of(a: &Mesh) -> Self {
