@@ -5,7 +5,7 @@ import './styles.css';
 // The words first: every part below renders in the language chosen.
 import './i18n/catalogue.js';
 import { setUpLanguage } from './ui/language.js';
-import { t } from './i18n/index.js';
+import { dateTime, t } from './i18n/index.js';
 import { edition } from 'virtual:platform';
 import { startCores } from './ui/cores.js';
 import { PhotoListView } from './ui/photo-list.js';
@@ -22,6 +22,9 @@ import { setUpInstall } from './ui/install.js';
 import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
 import { CompareView } from './ui/compare-view.js';
+import { CaseStore, shownModel } from './app/cases.js';
+import { IdbCaseStorage } from './app/case-db.js';
+import { CasesView } from './ui/cases-view.js';
 import { $ } from './ui/dom.js';
 
 setUpLanguage(globalThis.localStorage, navigator.languages ?? [navigator.language]);
@@ -101,7 +104,28 @@ const inspector: Inspector = new Inspector({
   rebuild: () => void builder.build(),
 });
 
-const builder: BuildController = new BuildController({ cores, photos, form, results, inspector, rigs, check });
+const builder: BuildController = new BuildController({
+  cores,
+  photos,
+  form,
+  results,
+  inspector,
+  rigs,
+  check,
+  onBuilt: (b) => cases.setShown({ model: b.result, settings: b.settings, photos: b.names.map((name, i) => ({ name, file: b.files[i] })) }),
+});
+
+// Saved cases (IndexedDB, this device only): a build kept under its case name, reopened without building.
+const cases: CasesView = new CasesView({
+  store: new CaseStore(new IdbCaseStorage()),
+  version: __APP_VERSION__,
+  busy: () => builder.running,
+  show: (rec) => {
+    const date = new Date(rec.saved_at);
+    builder.showCase(shownModel(rec), () => t(rec.photos.length ? 'cases.opened_photos' : 'cases.opened', { name: rec.name, date: dateTime(date) }));
+  },
+  takePhotos: (files) => photos.take(files, 'case'),
+});
 results.onHeight = (h) => builder.setReference(h);
 // An earlier model against the one built, in the model worker (which is idle between builds).
 const comparison = CompareView.create({ results, run: (args) => cores.model.call('compare', args), busy: () => builder.running });
@@ -165,6 +189,17 @@ Object.assign(globalThis, {
     get model() {
       const m = results.model;
       return m ? { stl: m.stl, positions: m.positions, indices: m.indices } : null;
+    },
+    /** The numbers shown now: the last build's, or a reopened case's. */
+    get shownReport() {
+      return results.shownReport;
+    },
+    /** Saved cases: those listed, and a case's model as STL and name. */
+    cases: {
+      get listed() {
+        return cases.listed;
+      },
+      modelOf: (id: string) => cases.modelOf(id),
     },
     get busyWorkers() {
       return builder.busyWorkers;

@@ -69,11 +69,8 @@ const served = mkdtempSync(join(tmpdir(), 'tomolimb-e2e-'));
 cpSync(dist, served, { recursive: true });
 const { server, url } = await serve(served);
 const origin = new URL(url).origin;
-const browser = await chromium.launch({
-  executablePath: CHROMIUM,
-  headless: true,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'],
-});
+const chromiumArgs = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'];
+const browser = await chromium.launch({ executablePath: CHROMIUM, headless: true, args: chromiumArgs });
 const foreign = [];
 function watch(context) {
   context.on('request', (r) => {
@@ -154,7 +151,7 @@ let hostedReport = null;
 
 await test('the page loads with every test hook and labelled controls', async () => {
   await page.goto(url);
-  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units', 'compare-file']) {
+  for (const id of ['photos', 'distance-mm', 'camera-height-mm', 'focal-px', 'levels-mm', 'reconstruct', 'status', 'download-stl', 'download-report', 'rig-select', 'import-rig', 'export-rig', 'rename-rig', 'delete-rig', 'rig-name', 'save-rig', 'camera-table', 'turn-chart', 'language', 'units', 'case-name', 'save-case', 'case-photos', 'cases-list', 'import-case', 'compare-file']) {
     check((await page.locator(`[data-testid=${id}]`).count()) === 1, `[data-testid=${id}] is missing`);
   }
   check((await page.getAttribute('[data-testid=photos]', 'multiple')) !== null, 'the photo input must take several files');
@@ -1313,7 +1310,172 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
   }
 });
 
-await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, compared, in French, the one-file edition)', async () => {
+await test('saved cases: save the sample build as a case, reload, reopen it (same numbers, model shown), export, delete, import it back; a damaged file gets one sentence; a full disk keeps the earlier cases', async () => {
+  const ctx = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
+  watch(ctx);
+  const p = await ctx.newPage();
+  watchPage(p);
+  const dir = mkdtempSync(join(tmpdir(), 'tomolimb-cases-'));
+  const count = (n, page = p) => page.waitForFunction((n) => document.querySelectorAll('[data-testid=cases-list] li').length === n, n, { timeout: 10_000 });
+  // What the page shows of the numbers: the summary, the table, the plot, the warnings.
+  const shownNumbers = (page = p) =>
+    page.evaluate(() => ({
+      report: JSON.stringify(window.tomolimb.shownReport),
+      summary: document.getElementById('summary').textContent,
+      table: [...document.querySelectorAll('#levels-table tbody tr')].map((tr) => tr.textContent),
+      plot: [...document.querySelectorAll('#plot-svg circle')].map((c) => `${c.getAttribute('cx')},${c.getAttribute('cy')}`),
+      warnings: document.getElementById('warnings').textContent,
+    }));
+  const sameNumbers = (a, b, when) => {
+    for (const k of Object.keys(a)) check(JSON.stringify(a[k]) === JSON.stringify(b[k]), `${when}: the ${k} differs from the build's (${String(b[k]).slice(0, 120)} against ${String(a[k]).slice(0, 120)})`);
+  };
+  try {
+    await p.goto(url);
+    await p.setInputFiles('[data-testid=photos]', photoFiles);
+    await fillCalibration(p);
+    const b = await buildAndWait(p);
+    check(b.state === 'done', `the build: ${b.text}`);
+    const built = await shownNumbers();
+    check(built.table.length > 0 && built.plot.length > 0, 'the build shows a table and a plot');
+    const stl = await download(p, 'download-stl');
+    check(await p.isDisabled('[data-testid=save-case]') === false, '"Save as a case" is offered after a build');
+    // No name: one sentence, nothing saved.
+    await p.fill('[data-testid=case-name]', '');
+    await p.click('[data-testid=save-case]');
+    await p.waitForSelector('[data-testid=case-save-error]:not([hidden])');
+    check(/Type a case name/.test(await p.textContent('[data-testid=case-save-error]')), 'an unnamed case is refused with a sentence');
+    check((await p.getAttribute('[data-testid=case-name]', 'aria-invalid')) !== null, 'the name field is marked when the name is refused');
+    await p.fill('[data-testid=case-name]', 'Sample J, left');
+    await p.check('[data-testid=case-photos]');
+    await p.press('[data-testid=case-name]', 'Enter');
+    await count(1);
+    check(/Saved the case "Sample J, left" with its photos/.test(await p.textContent('[data-testid=case-save-msg]')), `saved: ${await p.textContent('[data-testid=case-save-msg]')}`);
+    const storage = await p.textContent('[data-testid=cases-storage]');
+    check(/^1 case saved on this device, using \d/.test(storage), `the storage used is shown: ${storage}`);
+    console.log(`       ${storage.trim()} (the case: ${await p.textContent('[data-testid=cases-list] li .case-about')})`);
+    // After a reload: listed; nothing shown until reopened; reopened, the same numbers and the model.
+    await p.reload();
+    await count(1);
+    check((await p.evaluate(() => window.tomolimb.shownReport)) === null, 'nothing is shown after a reload');
+    await p.click('[data-testid=open-case]');
+    await p.waitForSelector('[data-testid=status][data-state=done]');
+    check(/Reopened the case "Sample J, left"/.test(await p.textContent('[data-testid=status]')), `status: ${await p.textContent('[data-testid=status]')}`);
+    sameNumbers(built, await shownNumbers(), 'reopened after a reload');
+    await p.waitForSelector('#viewer canvas', { timeout: 10_000 });
+    check((await p.evaluate(() => window.tomolimb.camera)) !== null, 'the 3D view shows the model');
+    check(Buffer.compare(await download(p, 'download-stl'), stl) === 0, "the reopened case's STL is the build's, byte for byte");
+    check(await p.isDisabled('[data-testid=download-aop]'), 'no AOP from a reopened case (the model worker holds another model)');
+    await p.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length, { timeout: 10_000 });
+    check((await p.inputValue('[data-testid=case-name]')) === 'Sample J, left', 'the case name is back in its field');
+    const cmp = await p.evaluate(async () => {
+      const id = window.tomolimb.cases.listed[0].id;
+      const m = await window.tomolimb.cases.modelOf(id);
+      return { name: m.name, bytes: m.stl.length };
+    });
+    check(cmp.name === 'Sample J, left' && cmp.bytes === stl.length, `the case's model for a comparison: ${JSON.stringify(cmp)}`);
+    // Export, delete (Undo once), import the file back: the same numbers again.
+    const [d] = await Promise.all([p.waitForEvent('download'), p.click('[data-testid=export-case]')]);
+    check(/^sample-j-left-\d{4}-\d\d-\d\d\.tomolimb-case$/.test(d.suggestedFilename()), `exported as ${d.suggestedFilename()}`);
+    const file = join(dir, d.suggestedFilename());
+    await d.saveAs(file);
+    await p.click('[data-testid=delete-case]');
+    await count(0);
+    check(await p.evaluate(() => document.activeElement?.dataset.testid === 'undo-delete-case'), 'the keyboard goes to Undo after a delete');
+    await p.keyboard.press('Enter');
+    await count(1);
+    await p.click('[data-testid=delete-case]');
+    await count(0);
+    await p.reload();
+    await count(0);
+    await p.setInputFiles('[data-testid=import-case]', file);
+    await count(1);
+    check(/Imported the case "Sample J, left"/.test(await p.textContent('[data-testid=cases-note]')), `import: ${await p.textContent('[data-testid=cases-note]')}`);
+    await p.click('[data-testid=open-case]');
+    await p.waitForSelector('[data-testid=status][data-state=done]');
+    sameNumbers(built, await shownNumbers(), 'imported and reopened');
+    // A damaged file (cut short) and a foreign one: one sentence naming the file; the saved case unchanged.
+    const bytes = readFileSync(file);
+    const cut = join(dir, 'cut.tomolimb-case');
+    writeFileSync(cut, bytes.subarray(0, bytes.length - 1000));
+    await p.setInputFiles('[data-testid=import-case]', cut);
+    await p.waitForSelector('[data-testid=cases-error]:not([hidden])');
+    const said = (await p.textContent('[data-testid=cases-error]')).trim();
+    check(/^cut\.tomolimb-case is cut short .*\.$/.test(said) && said.split(/\.\s/).length === 1, `a damaged file: ${said}`);
+    await p.setInputFiles('[data-testid=import-case]', join(sampleDir, 'sample.json'));
+    await p.waitForFunction(() => /sample\.json is not a tomolimb case/.test(document.querySelector('[data-testid=cases-error]').textContent));
+    await count(1);
+    if (shots) await p.screenshot({ path: join(shots, 'cases.png'), fullPage: true });
+    // A full disk, for real: Chromium's quota for the origin set below what it
+    // already uses (DevTools' Storage.overrideQuotaForOrigin), so its
+    // IndexedDB refuses the save with its own QuotaExceededError. Chromium
+    // asks how much room is left once and then trusts its own count for about
+    // 30 s, so the quota is lowered in a browser that has not written yet: a
+    // second launch on a profile where the first launch imported the case
+    // (which also shows a case outlives closing the browser).
+    const profile = mkdtempSync(join(tmpdir(), 'tomolimb-profile-'));
+    const launch = async () => {
+      const pc = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: chromiumArgs, viewport: { width: 1366, height: 768 } });
+      watch(pc);
+      const q = pc.pages()[0] ?? (await pc.newPage());
+      watchPage(q);
+      await q.goto(url);
+      return { pc, q };
+    };
+    try {
+      let { pc, q } = await launch();
+      try {
+        await q.setInputFiles('[data-testid=import-case]', file);
+        await count(1, q);
+      } finally {
+        await pc.close();
+      }
+      ({ pc, q } = await launch());
+      try {
+        await count(1, q);
+        const cdp = await pc.newCDPSession(q);
+        await cdp.send('Storage.overrideQuotaForOrigin', { origin, quotaSize: 1000 });
+        await q.click('[data-testid=open-case]');
+        await q.waitForSelector('[data-testid=status][data-state=done]');
+        const before = await shownNumbers(q);
+        sameNumbers(built, before, 'reopened in another launch of the browser');
+        await q.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, photoFiles.length, { timeout: 10_000 });
+        check(await q.isChecked('[data-testid=case-photos]'), 'a reopened case with photos offers to keep them');
+        await q.fill('[data-testid=case-name]', 'Second case');
+        await q.click('[data-testid=save-case]');
+        await q.waitForSelector('[data-testid=case-save-error]:not([hidden]), [data-testid=case-save-msg]:not(:empty)');
+        check(!(await q.textContent('[data-testid=case-save-msg]')), `saved beyond the quota: ${await q.textContent('[data-testid=case-save-msg]')}`);
+        const full = (await q.textContent('[data-testid=case-save-error]')).trim();
+        check(/^This device's storage for tomolimb is full, so the case "Second case" was not saved; the cases saved before are as they were\. Save it without its photos, or export and delete older cases, then save again\.$/.test(full), `a full disk: ${full}`);
+        console.log(`       a full disk (the origin's quota set to 1000 bytes): ${full}`);
+        // Nothing lost: the case on the page, the name typed, the case saved before.
+        await count(1, q);
+        sameNumbers(before, await shownNumbers(q), 'after a full disk, on the page');
+        check((await q.inputValue('[data-testid=case-name]')) === 'Second case', 'the typed name stays for saving again');
+        check((await q.getAttribute('[data-testid=case-name]', 'aria-invalid')) === null, 'a full disk does not mark the name as wrong');
+        await q.reload();
+        await count(1, q);
+        check((await q.textContent('[data-testid=cases-list] li .case-title')) === 'Sample J, left', 'the earlier case is still there');
+        await q.click('[data-testid=open-case]');
+        await q.waitForSelector('[data-testid=status][data-state=done]');
+        sameNumbers(built, await shownNumbers(q), 'the earlier case after a full disk');
+        // With room again the same save goes through: it was the quota that stopped it.
+        await cdp.send('Storage.overrideQuotaForOrigin', { origin });
+        await q.fill('[data-testid=case-name]', 'Second case');
+        await q.click('[data-testid=save-case]');
+        await count(2, q);
+      } finally {
+        await pc.close();
+      }
+    } finally {
+      rmSync(profile, { recursive: true, force: true });
+    }
+  } finally {
+    await ctx.close();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+await test('accessibility: axe-core finds no serious or critical violation on any screen (start, the guide, photos dropped, built, a case saved, compared, in French, the one-file edition)', async () => {
   // axe-core from node_modules, evaluated in the page (the app's CSP allows no
   // inline script, and nothing is fetched).
   const axeSource = readFileSync(join(root, 'node_modules/axe-core/axe.min.js'), 'utf8');
@@ -1342,6 +1504,10 @@ await test('accessibility: axe-core finds no serious or critical violation on an
     check(b.state === 'done', `the build: ${b.text}`);
     await p.waitForFunction(() => document.getElementById('slice-canvas').width > 1, null, { timeout: 10_000 });
     await scan('built');
+    await p.fill('[data-testid=case-name]', 'Axe case');
+    await p.click('[data-testid=save-case]');
+    await p.waitForFunction(() => document.querySelectorAll('[data-testid=cases-list] li').length === 1, null, { timeout: 10_000 });
+    await scan('a case saved');
     // A comparison (the model with itself): its summary, table, legend and buttons.
     await p.setInputFiles('[data-testid=compare-file]', { name: 'model.stl', mimeType: 'model/stl', buffer: await download(p, 'download-stl') });
     await p.waitForSelector('[data-testid=compare-result]:not([hidden])', { timeout: 60_000 });

@@ -4,7 +4,8 @@
 // the 3D model the radial difference as colours with a legend, which a
 // button turns off and on. A file that cannot be compared gets one sentence
 // naming it, and what was shown before stays.
-import type { Comparison, Model } from '../core/types.js';
+import type { Comparison } from '../core/types.js';
+import type { ShownModel } from '../app/cases.js';
 import type { CompareArgs, Compared } from '../core/operations.js';
 import { TomolimbError } from '../core/errors.js';
 import { compareErrorText, compareRows, compareSummary, legend, scaleLimit, sideOnly, vertexColours } from '../app/compare.js';
@@ -44,7 +45,7 @@ interface Shown {
 
 let instance: CompareView | null = null;
 
-const levelsOf = (m: Model): number[] => m.report.levels.map((l) => l.height_mm);
+const levelsOf = (m: ShownModel): number[] => m.report.levels.map((l) => l.height_mm);
 const sameLevels = (a: number[], b: number[]) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /**
