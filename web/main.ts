@@ -21,6 +21,7 @@ import { setUpGuide } from './ui/guide.js';
 import { setUpInstall } from './ui/install.js';
 import { isLanguage, setLanguage } from './i18n/index.js';
 import { RigStore } from './app/rigs.js';
+import { CompareView } from './ui/compare-view.js';
 import { CaseStore, shownModel } from './app/cases.js';
 import { IdbCaseStorage } from './app/case-db.js';
 import { CasesView } from './ui/cases-view.js';
@@ -126,6 +127,8 @@ const cases: CasesView = new CasesView({
   takePhotos: (files) => photos.take(files, 'case'),
 });
 results.onHeight = (h) => builder.setReference(h);
+// An earlier model against the one built, in the model worker (which is idle between builds).
+const comparison = CompareView.create({ results, run: (args) => cores.model.call('compare', args), busy: () => builder.running });
 // The printed report (the browser's print, nothing sent anywhere): a header, the numbers, three views.
 window.addEventListener('beforeprint', () => results.preparePrint(__APP_VERSION__));
 document.getElementById('print')?.addEventListener('click', () => window.print());
@@ -177,6 +180,15 @@ Object.assign(globalThis, {
     /** What the app saw: the photo shown (0-based), the keyboard cursor on it, the marks. */
     get inspector() {
       return { photo: inspector.shown, cursor: inspector.cursorAt, marks: inspector.marks.toCore() };
+    },
+    /** The comparison shown: compare.json's object, the map (mm per vertex of `positions`), its scale; null before one. */
+    get comparison() {
+      return comparison.state;
+    },
+    /** The model shown: its STL and the mesh the 3D view draws. */
+    get model() {
+      const m = results.model;
+      return m ? { stl: m.stl, positions: m.positions, indices: m.indices } : null;
     },
     /** The numbers shown now: the last build's, or a reopened case's. */
     get shownReport() {
