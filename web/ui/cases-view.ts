@@ -10,6 +10,7 @@ import { dateTime, num, onLanguageChange, t, tn } from '../i18n/index.js';
 import { length, onUnitChange, unit } from '../app/units.js';
 import { downloadFile } from './download.js';
 import { $ } from './dom.js';
+import { compareWith } from './compare-view.js';
 
 /** What is shown on the page now and can be saved: a build, or a case reopened. */
 export interface ShownCase {
@@ -166,6 +167,7 @@ export class CasesView {
         };
         tools.append(
           button('open', 'open-case', () => void this.open(c.id)),
+          button('compare', 'compare-case', () => void this.compare(c.id, c.name)),
           button('export', 'export-case', () => void this.exportCase(c.id)),
           button('delete', 'delete-case', () => void this.remove(c.id)),
         );
@@ -280,6 +282,25 @@ export class CasesView {
     } catch (e) {
       this.setError(this.words(e));
       await this.refresh();
+    }
+  }
+
+  /**
+   * "Compare": the case's model as the earlier one against the model shown
+   * (the comparison card says the rest, or why it could not).
+   */
+  private async compare(id: string, name: string) {
+    this.setError(null);
+    this.setNote(null);
+    if (!this.shown) {
+      this.setError(() => t('cases.compare_nothing', { name }));
+      return;
+    }
+    try {
+      const m = await this.modelOf(id);
+      if (await compareWith({ name: m.name, bytes: m.stl })) document.getElementById('compare')?.scrollIntoView({ block: 'nearest' });
+    } catch (e) {
+      this.setError(this.words(e));
     }
   }
 
