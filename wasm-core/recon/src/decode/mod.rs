@@ -4,8 +4,11 @@
 //! One photo at a time: the full-size decode lives only inside
 //! `decode_grey`, so memory does not grow with photo size times count.
 //! Pixel limits are checked from the headers before anything is decoded.
+//! A JPEG whose plan reduces it by a multiple of 2, 4 or 8 is decoded at
+//! that fraction in the DCT domain (`scaled`) and never held at full size.
 
 mod plan;
+mod scaled;
 
 pub use plan::{focal_full_px, plan_decode};
 
@@ -170,6 +173,37 @@ pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
         std::mem::swap(&mut info.width, &mut info.height);
     }
     Ok(info)
+}
+
+/// Box-average channel `c` of an 8-bit buffer of `channels` interleaved
+/// channels by an integer factor (as `box_reduce` one plane).
+fn box_reduce_channel(src: &[u8], w: usize, h: usize, factor: usize, channels: usize, c: usize) -> Grey {
+    if channels == 1 {
+        return box_reduce(src, w, h, factor);
+    }
+    let factor = factor.max(1);
+    let ow = w.div_ceil(factor);
+    let oh = h.div_ceil(factor);
+    let mut out = Grey::new(ow, oh);
+    let mut sums = vec![0u32; ow];
+    for oy in 0..oh {
+        sums.iter_mut().for_each(|s| *s = 0);
+        let y0 = oy * factor;
+        let y1 = (y0 + factor).min(h);
+        for y in y0..y1 {
+            let row = &src[y * w * channels..(y + 1) * w * channels];
+            for (ox, chunk) in row.chunks(factor * channels).enumerate() {
+                sums[ox] += chunk.iter().skip(c).step_by(channels).map(|&v| v as u32).sum::<u32>();
+            }
+        }
+        let rows = (y1 - y0) as u32;
+        for ox in 0..ow {
+            let cols = (((ox + 1) * factor).min(w) - ox * factor) as u32;
+            let n = rows * cols;
+            out.data[oy * ow + ox] = ((sums[ox] + n / 2) / n) as u8;
+        }
+    }
+    out
 }
 
 /// Box-average an 8-bit single-channel buffer by an integer factor. Partial
@@ -345,7 +379,43 @@ pub fn decode_planned(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result<(Ph
 
 /// Decode a photo to grey, reduce it by `factor` (box average), orient it.
 pub fn decode_grey(bytes: &[u8], name: &str, factor: usize) -> Result<(PhotoInfo, Grey)> {
+    decode_grey_by(bytes, name, factor, Dct::Scaled)
+}
+
+/// Whether a JPEG may be decoded at a fraction of its size in the DCT
+/// domain where the factor allows (`Scaled`, what the pipeline does), or
+/// is decoded whole and box-reduced (`Whole`: the reference it is checked
+/// against).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dct {
+    Scaled,
+    Whole,
+}
+
+/// A JPEG decoded at 1/k of its size (k the DCT scale for `factor`) and
+/// the factor left for `box_reduce`, when that applies.
+fn jpeg_scaled(bytes: &[u8], factor: usize, dct: Dct) -> Option<(scaled::Scaled, usize, usize, usize)> {
+    let k = scaled::dct_scale(factor);
+    if dct == Dct::Whole || k == 1 {
+        return None;
+    }
+    scaled::decode_scaled(bytes, k).map(|(pixels, w, h)| (pixels, w, h, factor / k))
+}
+
+/// `decode_grey`, choosing how a JPEG is decoded.
+pub fn decode_grey_by(bytes: &[u8], name: &str, factor: usize, dct: Dct) -> Result<(PhotoInfo, Grey)> {
     let info = probe(bytes, name)?;
+    let factor = factor.max(1);
+    if info.format == Format::Jpeg {
+        if let Some((pixels, w, h, left)) = jpeg_scaled(bytes, factor, dct) {
+            let grey = match pixels {
+                scaled::Scaled::Grey(g) => g,
+                scaled::Scaled::Rgb(rgb) => rgb.chunks_exact(3).map(|p| bt601(p[0], p[1], p[2])).collect(),
+            };
+            let reduced = box_reduce(&grey, w, h, left);
+            return Ok((info.clone(), orient(reduced, info.orientation)));
+        }
+    }
     let (raw, w, h) = match info.format {
         Format::Jpeg => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_options());
@@ -358,7 +428,7 @@ pub fn decode_grey(bytes: &[u8], name: &str, factor: usize) -> Result<(PhotoInfo
         }
         Format::Png => png_grey(bytes, name)?,
     };
-    let reduced = box_reduce(&raw, w, h, factor.max(1));
+    let reduced = box_reduce(&raw, w, h, factor);
     drop(raw);
     Ok((info.clone(), orient(reduced, info.orientation)))
 }
@@ -416,9 +486,27 @@ fn rgb_to_ycc_planes(rgb: &[u8]) -> [Vec<u8>; 3] {
 /// is exactly `decode_planned`'s grey image (JPEG's own Y plane): the grey
 /// segmentation is unchanged, and the chroma costs a third more decoding.
 pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result<(PhotoInfo, Ycc)> {
+    decode_planned_ycc_by(bytes, name, plan, Dct::Scaled)
+}
+
+/// `decode_planned_ycc`, choosing how a JPEG is decoded.
+pub fn decode_planned_ycc_by(bytes: &[u8], name: &str, plan: &DecodePlan, dct: Dct) -> Result<(PhotoInfo, Ycc)> {
     let info = probe(bytes, name)?;
-    let (planes, w, h): ([Vec<u8>; 3], usize, usize) = match info.format {
-        Format::Jpeg => {
+    let factor = plan.factor.max(1);
+    let scaled = match info.format {
+        Format::Jpeg => jpeg_scaled(bytes, factor, dct),
+        Format::Png => None,
+    };
+    // Each plane is reduced straight from the decoder's output: a whole
+    // decode is never copied into full-size planes as well.
+    let reduced: [Grey; 3] = match (scaled, info.format) {
+        (Some((scaled::Scaled::Grey(luma), w, h, left)), _) => reduce_planes(&[luma], w, h, left),
+        (Some((scaled::Scaled::Rgb(rgb), w, h, left)), _) => {
+            let planes = rgb_to_ycc_planes(&rgb);
+            drop(rgb);
+            reduce_planes(&planes, w, h, left)
+        }
+        (None, Format::Jpeg) => {
             let mut dec = JpegDecoder::new_with_options(ZCursor::new(bytes), jpeg_ycc_options());
             dec.decode_headers().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
             // zune-jpeg refuses to map a grey JPEG to YCbCr: decode its luma.
@@ -428,24 +516,22 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
             let pixels = dec.decode().map_err(|e| ReconError::input(name, jpeg_problem(e)))?;
             let (w, h) = dec.dimensions().ok_or_else(|| ReconError::input(name, messages::JPEG_NO_SIZE.plain()))?;
             if pixels.len() == w * h {
-                // A grey JPEG: no chroma.
-                let n = w * h;
-                ([pixels, vec![128; n], vec![128; n]], w, h)
+                reduce_planes(&[pixels], w, h, factor)
             } else if pixels.len() == w * h * 3 {
-                let planes = [0, 1, 2].map(|c| pixels.iter().skip(c).step_by(3).copied().collect::<Vec<u8>>());
-                (planes, w, h)
+                [0, 1, 2].map(|c| box_reduce_channel(&pixels, w, h, factor, 3, c))
             } else {
                 return Err(ReconError::input(name, messages::JPEG_LAYOUT.plain()));
             }
         }
-        Format::Png => {
+        (None, Format::Png) => {
             let (rgb, w, h) = png_rgb(bytes, name)?;
-            (rgb_to_ycc_planes(&rgb), w, h)
+            let planes = rgb_to_ycc_planes(&rgb);
+            drop(rgb);
+            reduce_planes(&planes, w, h, factor)
         }
     };
-    let factor = plan.factor.max(1);
-    let [y, cb, cr] = planes.map(|plane| {
-        let g = orient(box_reduce(&plane, w, h, factor), info.orientation);
+    let [y, cb, cr] = reduced.map(|g| {
+        let g = orient(g, info.orientation);
         match plan.exact_width {
             Some(_) => {
                 let (ow, oh) = plan.working_size(info.width, info.height);
@@ -455,6 +541,17 @@ pub fn decode_planned_ycc(bytes: &[u8], name: &str, plan: &DecodePlan) -> Result
         }
     });
     Ok((info, Ycc { y, cb, cr }))
+}
+
+/// Luma and chroma planes (or luma alone: a grey JPEG, chroma neutral)
+/// box-reduced by `factor`.
+fn reduce_planes(planes: &[Vec<u8>], w: usize, h: usize, factor: usize) -> [Grey; 3] {
+    let y = planes.first().map(|p| box_reduce(p, w, h, factor)).unwrap_or_else(|| Grey::new(w.div_ceil(factor), h.div_ceil(factor)));
+    let chroma = |c: usize| {
+        planes.get(c).map(|p| box_reduce(p, w, h, factor)).unwrap_or_else(|| Grey { data: vec![128; y.data.len()], ..y.clone() })
+    };
+    let (cb, cr) = (chroma(1), chroma(2));
+    [y, cb, cr]
 }
 
 fn png_rgb(bytes: &[u8], name: &str) -> Result<(Vec<u8>, usize, usize)> {
