@@ -70,14 +70,18 @@ onmessage = async ({ data: { bytes, factor, how } }) => {
 };`;
 
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', headless: true, args: ['--no-sandbox', '--disable-gpu'] });
-const page = await browser.newPage();
-await page.goto('about:blank');
-await page.evaluate((src) => {
-  window.__w = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
-  window.__run = (bytes, factor, how) => new Promise((res) => { window.__w.onmessage = (e) => res(e.data); window.__w.postMessage({ bytes: new Uint8Array(bytes), factor, how }); });
-}, worker);
 console.log(`browser decode: Chromium ${browser.version()}, factor ${factor}, ${photos.length} photos`);
-for (const how of ['whole', 'resize']) {
+for (const how of (process.env.HOW ?? 'whole,resize').split(',')) {
+  // A page per way: the pixels handed back to Node are large, and one page's
+  // garbage is not the next one's.
+  const page = await browser.newPage();
+  page.on('crash', () => console.error('browser decode: the page crashed'));
+  page.on('console', (m) => console.error(`page: ${m.text()}`));
+  await page.goto('about:blank');
+  await page.evaluate((src) => {
+    window.__w = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
+    window.__run = (bytes, factor, how) => new Promise((res) => { window.__w.onmessage = (e) => res(e.data); window.__w.postMessage({ bytes: new Uint8Array(bytes), factor, how }); });
+  }, worker);
   let ms = 0, max = 0, sum = 0, n = 0;
   for (const p of photos) {
     const bytes = [...readFileSync(p)];
@@ -92,6 +96,7 @@ for (const how of ['whole', 'resize']) {
     n += ref.data.length;
     ms += r.ms;
   }
+  await page.close();
   console.log(`  ${how}: ${(ms / photos.length).toFixed(1)} ms a photo to working-size grey; |difference| from the core's grey: largest ${max}, mean ${(sum / n).toFixed(3)}`);
 }
 await browser.close();

@@ -6,7 +6,7 @@
 //! written to DIR as NAME.pgm (the reference bench/browser-decode.mjs
 //! compares the browser's decoder with).
 //!   cargo run --release -p recon --example decode_compare -- [--write DIR] FACTOR PHOTO...
-use recon::decode::{self, DecodePlan, Dct};
+use recon::decode::{self, Dct, DecodePlan};
 use std::time::Instant;
 
 fn main() {
@@ -36,7 +36,9 @@ fn main() {
         let t = Instant::now();
         let (_, scaled) = decode::decode_planned_ycc_by(&bytes, path, &plan, Dct::Scaled).expect("scaled");
         t_scaled += t.elapsed().as_secs_f64();
-        for (c, (a, b)) in [(&whole.y, &scaled.y), (&whole.cb, &scaled.cb), (&whole.cr, &scaled.cr)].into_iter().enumerate() {
+        for (c, (a, b)) in
+            [(&whole.y, &scaled.y), (&whole.cb, &scaled.cb), (&whole.cr, &scaled.cr)].into_iter().enumerate()
+        {
             for (x, y) in a.data.iter().zip(&b.data) {
                 let d = x.abs_diff(*y);
                 max[c] = max[c].max(d);

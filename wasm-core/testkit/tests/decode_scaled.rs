@@ -10,7 +10,7 @@
 //! 1/2 and 1/4 within 0.2).
 
 use recon::camera::{focal_px_from_35mm, Camera, Projection};
-use recon::decode::{self, DecodePlan, Dct};
+use recon::decode::{self, Dct, DecodePlan};
 use recon::grid::Grey;
 use testkit::encode::{encode_jpeg, encode_jpeg_photo, ExifInfo, Photo};
 use testkit::{render_view_rgb, Frustum, RenderSettings, Solid};
@@ -66,7 +66,8 @@ fn scaled_decode_agrees_with_whole_decode_and_box_reduction() {
         assert_eq!(i1, i2);
         // Upright: the stored photo was turned, the decoded one is not.
         assert_eq!((scaled.y.width, scaled.y.height), (W.div_ceil(factor), H.div_ceil(factor)), "factor {factor}");
-        for (plane, a, b) in [("Y", &scaled.y, &whole.y), ("Cb", &scaled.cb, &whole.cb), ("Cr", &scaled.cr, &whole.cr)] {
+        for (plane, a, b) in [("Y", &scaled.y, &whole.y), ("Cb", &scaled.cb, &whole.cb), ("Cr", &scaled.cr, &whole.cr)]
+        {
             let (max, mean, bias) = diff(a, b);
             eprintln!("factor {factor} {plane}: largest difference {max}, mean {mean:.3}, mean signed {bias:+.3}");
             assert!(max <= MAX_ABS && mean <= MEAN_ABS, "factor {factor} {plane}: largest {max}, mean {mean:.3}");
@@ -83,7 +84,8 @@ fn scaled_decode_agrees_with_whole_decode_and_box_reduction() {
 #[test]
 fn scaled_grey_jpeg_and_damage() {
     let rgb = photo();
-    let grey = Grey { width: W, height: H, data: rgb.data.chunks_exact(3).map(|p| decode::bt601(p[0], p[1], p[2])).collect() };
+    let grey =
+        Grey { width: W, height: H, data: rgb.data.chunks_exact(3).map(|p| decode::bt601(p[0], p[1], p[2])).collect() };
     let bytes = encode_jpeg(&grey, 90, &ExifInfo { orientation: 1, focal_35mm: None }).expect("encode");
     let plan = DecodePlan { factor: 4, exact_width: None };
     let (_, scaled) = decode::decode_planned_ycc_by(&bytes, "grey.jpg", &plan, Dct::Scaled).expect("scaled");

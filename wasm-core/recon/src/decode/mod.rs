@@ -546,9 +546,15 @@ pub fn decode_planned_ycc_by(bytes: &[u8], name: &str, plan: &DecodePlan, dct: D
 /// Luma and chroma planes (or luma alone: a grey JPEG, chroma neutral)
 /// box-reduced by `factor`.
 fn reduce_planes(planes: &[Vec<u8>], w: usize, h: usize, factor: usize) -> [Grey; 3] {
-    let y = planes.first().map(|p| box_reduce(p, w, h, factor)).unwrap_or_else(|| Grey::new(w.div_ceil(factor), h.div_ceil(factor)));
+    let y = planes
+        .first()
+        .map(|p| box_reduce(p, w, h, factor))
+        .unwrap_or_else(|| Grey::new(w.div_ceil(factor), h.div_ceil(factor)));
     let chroma = |c: usize| {
-        planes.get(c).map(|p| box_reduce(p, w, h, factor)).unwrap_or_else(|| Grey { data: vec![128; y.data.len()], ..y.clone() })
+        planes
+            .get(c)
+            .map(|p| box_reduce(p, w, h, factor))
+            .unwrap_or_else(|| Grey { data: vec![128; y.data.len()], ..y.clone() })
     };
     let (cb, cr) = (chroma(1), chroma(2));
     [y, cb, cr]
