@@ -14,7 +14,7 @@ use std::io::Cursor;
 /// The DCT scale for a box factor: the largest of 8, 4 and 2 dividing it,
 /// else 1 (decode whole).
 pub(crate) fn dct_scale(factor: usize) -> usize {
-    [8, 4, 2].into_iter().find(|s| factor % s == 0).unwrap_or(1)
+    [8, 4, 2].into_iter().find(|&s| factor.is_multiple_of(s)).unwrap_or(1)
 }
 
 /// Whether the headers (before the first scan) hold an Adobe APP14
