@@ -473,6 +473,14 @@ await test('the printed report is one A4 page from the browser\'s print to PDF, 
   // As the browser does before printing: the page prepares the three views and the header.
   await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
   const pdf = await page.pdf({ format: 'A4', printBackground: true });
+  if (shots) {
+    writeFileSync(join(shots, 'printed.pdf'), pdf);
+    await page.emulateMedia({ media: 'print' });
+    await page.setViewportSize({ width: 718, height: 1047 });
+    await page.screenshot({ path: join(shots, 'printed.png'), fullPage: true });
+    await page.setViewportSize({ width: 1366, height: 768 });
+    await page.emulateMedia({ media: 'screen' });
+  }
   await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
   // pdf.js (Mozilla's reader) reads what the PDF says, as a reader would see it.
   const { getDocument, OPS } = await import('pdfjs-dist/legacy/build/pdf.mjs');

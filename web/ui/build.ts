@@ -193,6 +193,10 @@ export class BuildController {
       $(`t-${s}`).textContent = '';
     }
     setStatus('running', () => t('build.working'));
+    // The page's own changes (buttons, progress, status) are laid out in
+    // this task; the photos go to the workers in the next, so neither makes
+    // one long task of the click.
+    await new Promise((r) => setTimeout(r, 0));
     const t0 = performance.now();
     const names = list.items.map((p) => p.name);
     const inputs: PhotoInput[] = list.items.map((p) => ({ name: p.name, source: p.file, load: async () => new Uint8Array(await p.file.arrayBuffer()) }));
