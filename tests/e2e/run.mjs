@@ -440,6 +440,43 @@ async function printedText(page) {
   return text;
 }
 
+await test('the printed report is one A4 page from the browser\'s print to PDF, with the case name, the date, the version, the numbers and the table', async () => {
+  check(hostedReport, 'no report');
+  await page.fill('[data-testid=case-name]', 'Print check, left');
+  // As the browser does before printing: the page prepares the three views and the header.
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  // page.pdf prints with the media emulated last (the languages test leaves 'screen'): print, as the browser does.
+  await page.emulateMedia({ media: 'print' });
+  const pdf = await page.pdf({ format: 'A4', printBackground: true });
+  await page.emulateMedia({ media: null });
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  // pdf.js (Mozilla's reader) reads what the PDF says, as a reader would see it.
+  const { getDocument, OPS } = await import('pdfjs-dist/legacy/build/pdf.mjs');
+  const doc = await getDocument({ data: new Uint8Array(pdf), isEvalSupported: false, useSystemFonts: false, verbosity: 0 }).promise;
+  check(doc.numPages === 1, `the printed report is ${doc.numPages} pages, not one`);
+  const pg = await doc.getPage(1);
+  const [, , w, h] = pg.view;
+  check(Math.abs(w - 595.3) < 2 && Math.abs(h - 841.9) < 2, `the page is ${w} x ${h} pt, not A4`);
+  const text = (await pg.getTextContent()).items.map((it) => it.str).join(' ').replace(/\s+/g, ' ');
+  const version = await page.evaluate(() => window.tomolimb.version);
+  const today = new Intl.DateTimeFormat('en', { dateStyle: 'long' }).format(new Date());
+  check(text.includes('Print check, left'), 'the PDF lacks the case name');
+  check(text.includes(today), `the PDF lacks the date ${today}`);
+  check(text.includes(version), `the PDF lacks tomolimb's version ${version}`);
+  const rows = await tableRows(page);
+  check(rows.length > 3, 'no table rows on the page');
+  for (const r of [rows[0], rows[Math.floor(rows.length / 2)], rows[rows.length - 1]]) {
+    check(r.slice(0, 4).every((c) => text.includes(c)), `the PDF lacks the table row ${r.join(' | ')}`);
+  }
+  const volume = (await page.textContent('#summary')).match(/Volume[^0-9]*([0-9][0-9,.]*)/)?.[1];
+  check(volume && text.includes(volume), `the PDF lacks the summary's volume ${volume}`);
+  const paints = new Set([OPS.paintImageXObject, OPS.paintInlineImageXObject, OPS.paintImageXObjectRepeat]);
+  const images = (await pg.getOperatorList()).fnArray.filter((f) => paints.has(f)).length;
+  console.log(`       one A4 page, ${text.length} characters of text, ${images} images, ${(pdf.length / 1024).toFixed(0)} KiB`);
+  check(images >= 3, `the PDF shows ${images} images, not the three views of the model`);
+  await page.fill('[data-testid=case-name]', '');
+});
+
 await test('languages: the page, the table, the summary and the printed report in each; a decimal comma in French and Spanish; <html lang> follows', async () => {
   check(hostedReport, 'no report');
   const names = await page.$$eval('[data-testid=language] option', (os) => os.map((o) => [o.value, o.textContent, o.lang]));
