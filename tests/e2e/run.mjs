@@ -103,7 +103,8 @@ async function fillCalibration(page, withFocal = true) {
 async function buildAndWait(page, timeout = 180_000) {
   const t0 = await page.evaluate(() => performance.now());
   await page.click('[data-testid=reconstruct]');
-  await page.waitForSelector('[data-testid=status][data-state=done], [data-testid=status][data-state=error]', { timeout });
+  // This build's end, not the last one's: a mark set after the click.
+  await page.waitForFunction((since) => performance.getEntriesByType('mark').some((m) => /^tomolimb:(done|error)$/.test(m.name) && m.startTime >= since), t0, { timeout });
   const state = await page.getAttribute('[data-testid=status]', 'data-state');
   const text = await page.textContent('[data-testid=status]');
   // Processing ends when the status says so (the 3D view is drawn after).

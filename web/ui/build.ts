@@ -175,6 +175,10 @@ export class BuildController {
     }
     const abort = new AbortController();
     this.abort = abort;
+    // At once, in the click's own task: checking the set-up may wait on the
+    // core, and the last build's error must not stand meanwhile as if it
+    // were this one's.
+    setStatus('running', () => t('build.working'));
     const settings = await this.settings().catch((e) => {
       setStatus('error', e instanceof TomolimbError ? () => errorText(e) : (e as Error).message);
       return null;

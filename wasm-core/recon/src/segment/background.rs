@@ -150,7 +150,8 @@ fn apply_marks(out: &mut Grey, marks: &[SegmentMark], view: usize) {
 
 /// The learned background: its colour at every thumbnail pixel (RGB,
 /// interleaved, after normalisation) and where the model stands in most
-/// views (for display).
+/// views (for display): 1 where some photos showed the background there,
+/// 2 where none did and its colour is filled in from around.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BackgroundModel {
     pub meta: BackgroundMeta,
@@ -233,6 +234,31 @@ fn to_segment(p: &[f32], a: &[f32; 3], b: &[f32; 3]) -> f32 {
     };
     let q = [a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2]];
     dist(p, &q)
+}
+
+/// Distance from `p` to the nearest of `cands` that is no mix of two
+/// others (within STATIC_EDGE / 2 of the segment between two candidates
+/// more than STATIC_EDGE apart, and away from both); None if all are.
+fn pure_distance(p: &[f32], cands: &[[f32; 3]]) -> Option<f32> {
+    let mut best: Option<f32> = None;
+    for (i, c) in cands.iter().enumerate() {
+        let mixed = cands.iter().enumerate().any(|(j, a)| {
+            cands[j + 1..].iter().enumerate().any(|(k, b)| {
+                let k = j + 1 + k;
+                i != j
+                    && i != k
+                    && dist(a, b) > STATIC_EDGE
+                    && dist(c, a) > 0.25 * STATIC_EDGE
+                    && dist(c, b) > 0.25 * STATIC_EDGE
+                    && to_segment(c, a, b) < 0.5 * STATIC_EDGE
+            })
+        });
+        if !mixed {
+            let d = dist(p, c);
+            best = Some(best.map_or(d, |b| b.min(d)));
+        }
+    }
+    best
 }
 
 #[inline]
@@ -687,7 +713,20 @@ pub fn learn(thumbs: &[Rgb], factor: usize, names: &[String]) -> Result<Backgrou
             marks: Vec::new(),
         },
         rgb,
-        model: model.iter().map(|&m| m as u8).collect(),
+        // 2 where the photos never showed the background (filled in).
+        model: model
+            .iter()
+            .zip(&known)
+            .map(|(&m, &k)| {
+                if !m {
+                    0
+                } else if k {
+                    1
+                } else {
+                    2
+                }
+            })
+            .collect(),
     };
     if !dark {
         if let Some((row, rgb)) = crate::calibrate::turntable::shadow_zone(&learned) {
@@ -888,16 +927,36 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
                 // also cross the edge (the turntable's far rim): a pixel
                 // there mixes the darkened disc with what lies beyond.
                 let rim_shadow = shadow_of.filter(|_| model.model[y0 * tw + x0] == 0);
-                for i in 0..m {
-                    d = d.min(dist(&px, &cands[i]));
-                    if let Some(t) = rim_shadow {
-                        if let Some(s) = shadow_across(&px, &t, &cands[i]) {
-                            d = d.min(s);
-                        }
+                // Deep inside where no photo showed the background (every
+                // candidate filled in), the model covers this pixel in
+                // every photo; at that region's rim some photos show the
+                // background, and a mix across its edges is real there.
+                let mut guessed = true;
+                for yy in y0.saturating_sub(1)..=(y0 + 2).min(th - 1) {
+                    for xx in x0.saturating_sub(1)..=(x0 + 2).min(tw - 1) {
+                        guessed &= model.model[yy * tw + xx] == 2;
                     }
-                    for j in i + 1..m {
-                        if dist(&cands[i], &cands[j]) > STATIC_EDGE {
-                            d = d.min(to_segment(&px, &cands[i], &cands[j]));
+                }
+                if guessed {
+                    // Filled in, an edge of the background (a shadow's, the
+                    // turntable's rim) is blurred into mixes of its two
+                    // sides, and a mix is not what lies behind the model:
+                    // a bright disc top and a dark wall mix to a plaster
+                    // model's own colour. Only the colours that are no mix
+                    // of two others nearby are.
+                    d = pure_distance(&px, &cands[..m]).unwrap_or(d);
+                } else {
+                    for i in 0..m {
+                        d = d.min(dist(&px, &cands[i]));
+                        if let Some(t) = rim_shadow {
+                            if let Some(s) = shadow_across(&px, &t, &cands[i]) {
+                                d = d.min(s);
+                            }
+                        }
+                        for j in i + 1..m {
+                            if dist(&cands[i], &cands[j]) > STATIC_EDGE {
+                                d = d.min(to_segment(&px, &cands[i], &cands[j]));
+                            }
                         }
                     }
                 }
@@ -1056,6 +1115,58 @@ mod tests {
                 assert!(d < 1.0, "({x}, {y}): background {:?}, expected {:?}", &colour[p * 3..p * 3 + 3], bg(x));
             }
         }
+    }
+
+    /// Behind the model's middle, where no photo showed the background, the
+    /// filled-in background blurs the turntable's far rim (a dark wall
+    /// above, a white disc top below) into a row of mixes; a plaster model
+    /// of that mix colour still differs from the background there. At the
+    /// rim of that region, where photos do show the background, a pixel
+    /// half over the rim is the mix and differs from nothing.
+    #[test]
+    fn a_filled_in_rim_is_no_background_colour_deep_behind_the_model() {
+        let (tw, th, factor) = (16usize, 12usize, 4usize);
+        let wall = [45.0f32, 44.0, 48.0];
+        let disc = [180.0f32, 179.0, 176.0];
+        let mix = [112.0f32, 111.5, 112.0];
+        let mut rgb = vec![0f32; tw * th * 3];
+        let mut model = vec![0u8; tw * th];
+        for y in 0..th {
+            for x in 0..tw {
+                let p = y * tw + x;
+                let c = match y.cmp(&6) {
+                    std::cmp::Ordering::Less => wall,
+                    std::cmp::Ordering::Equal => mix,
+                    std::cmp::Ordering::Greater => disc,
+                };
+                rgb[p * 3..p * 3 + 3].copy_from_slice(&c);
+                model[p] = if (2..14).contains(&x) && (1..11).contains(&y) { 2 } else { 0 };
+            }
+        }
+        let meta = BackgroundMeta {
+            width: tw,
+            height: th,
+            factor,
+            gains: vec![[1.0; 3]],
+            dark: false,
+            noise: 0.6,
+            model_contrast: 40.0,
+            texture: 1.0,
+            shadow_from_row: None,
+            turntable_rgb: None,
+            marks: Vec::new(),
+        };
+        let mut bg = BackgroundModel { meta, rgb, model };
+        let (w, h) = (tw * factor, th * factor);
+        let photo = Rgb { width: w, height: h, data: vec![112; w * h * 3] };
+        // Thumbnail row 6's centres are working rows 25-26; the middle column.
+        let at = |g: &Grey, x: usize| g.data[26 * w + x];
+        let deep = difference(&photo, &bg, 0).unwrap();
+        assert!(at(&deep, w / 2) > 60, "deep behind the model: {} (the mix is no background)", at(&deep, w / 2));
+        // The same rim where photos saw it: a mix is the background.
+        bg.model.iter_mut().for_each(|m| *m = (*m).min(1));
+        let seen = difference(&photo, &bg, 0).unwrap();
+        assert!(at(&seen, w / 2) < 5, "where the rim was seen: {}", at(&seen, w / 2));
     }
 
     /// A pixel the model never uncovers stays unknown (it is filled from
