@@ -251,6 +251,10 @@ messages! {
         "the top of the object looks flat and is above the camera ({camera_height_mm:0} mm high), so no photo sees it: the top {unseen_mm:0} mm of the model and its height are not reliable; raise the camera to the top of the object, or measure the length with a tape";
     LEVELS_ABOVE_MODEL = "core.warning.levels_above_model":
         "levels {levels} mm are above the model ({height_mm:1} mm high) and were not measured";
+    LEVELS_BELOW_MODEL = "core.warning.levels_below_model":
+        "levels {levels} mm are below the model's lowest point ({base_mm:1} mm above the turntable) and were not measured";
+    MODEL_FLOATS = "core.warning.model_floats":
+        "the model's lowest point is {base_mm:1} mm above the turntable, where a model standing on it starts: the camera's height or pitch is probably off, so every height is too; check the tape measurement, or keep the turntable's rim in the photos";
     LEVELS_NEAR_TIP = "core.warning.levels_near_tip":
         "levels {levels} mm are within {tip_mm:0} mm of the tip, where the photos cannot resolve the rounded end well: expect errors of a few percent there";
     LEVELS_UNSEEN = "core.warning.levels_unseen":

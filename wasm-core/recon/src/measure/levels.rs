@@ -92,6 +92,16 @@ pub struct Measured {
     pub outlines: Vec<Vec<[f64; 2]>>,
 }
 
+/// A model standing on the turntable starts at y = 0 (within a voxel or
+/// two of the hull); one whose lowest point is higher than this (mm) floats,
+/// and its heights are wrong with it: the camera's height or pitch is off.
+const FLOAT_MM: f64 = 5.0;
+
+/// The mesh's lowest point (mm above the turntable); None for no mesh.
+fn lowest(mesh: &Mesh) -> Option<f64> {
+    mesh.positions.iter().map(|p| p[1] as f64).reduce(f64::min)
+}
+
 /// Measure `mesh` (of height `height` above y = 0) at the planned levels;
 /// levels above the model, in a part no photo sees, or near the tip are
 /// warned about. `unseen_above` is `flat_top`'s answer.
@@ -104,7 +114,9 @@ pub fn measure_levels(
 ) -> Measured {
     let mut levels = Vec::new();
     let mut outlines = Vec::new();
+    let base = lowest(mesh);
     let mut above = Vec::new();
+    let mut below = Vec::new();
     let mut unseen = Vec::new();
     for p in planned {
         let y = p.height_mm;
@@ -126,8 +138,15 @@ pub fn measure_levels(
                 });
                 outlines.push(s.outline);
             }
+            _ if base.is_some_and(|b| y < b) => below.push(round_mm(y)),
             _ => above.push(round_mm(y)),
         }
+    }
+    if let Some(b) = base.filter(|&b| b > FLOAT_MM) {
+        warnings.push(msg!(messages::MODEL_FLOATS, base_mm = b));
+    }
+    if !below.is_empty() {
+        warnings.push(msg!(messages::LEVELS_BELOW_MODEL, levels = below, base_mm = base.unwrap_or(0.0)));
     }
     if !above.is_empty() {
         warnings.push(msg!(messages::LEVELS_ABOVE_MODEL, levels = above, height_mm = height));
@@ -147,4 +166,50 @@ pub fn measure_levels(
 /// length are not whole millimetres).
 fn round_mm(y: f64) -> f64 {
     (y * 10.0).round() / 10.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_shapes::tube_at;
+
+    fn cylinder(from: f64, to: f64) -> Mesh {
+        let heights: Vec<f64> = (0..=8).map(|i| from + (to - from) * i as f64 / 8.0).collect();
+        tube_at(&heights, 48, &|_, k| {
+            let t = std::f64::consts::TAU * k as f64 / 48.0;
+            [40.0 * t.cos(), 40.0 * t.sin()]
+        })
+    }
+
+    fn keys(w: &[Message]) -> Vec<&str> {
+        w.iter().map(|m| m.key.as_str()).collect()
+    }
+
+    /// A model whose lowest point is 30 mm above the turntable floats: it
+    /// says so, and the levels under it are below the model, not above it.
+    #[test]
+    fn a_floating_model_is_said_to_float_and_its_low_levels_to_be_below_it() {
+        let planned: Vec<Planned> = [10.0, 20.0, 40.0, 60.0, 150.0].into_iter().map(Planned::at).collect();
+        let mut warnings = Vec::new();
+        let m = measure_levels(&cylinder(30.0, 120.0), 120.0, &planned, None, &mut warnings);
+        assert_eq!(m.levels.iter().map(|l| l.height_mm).collect::<Vec<_>>(), vec![40.0, 60.0]);
+        assert_eq!(
+            keys(&warnings),
+            vec!["core.warning.model_floats", "core.warning.levels_below_model", "core.warning.levels_above_model"]
+        );
+        let below = warnings[1].to_string();
+        assert!(below.contains("10, 20 mm") && below.contains("30.0 mm above"), "{below}");
+        assert!(warnings[2].to_string().contains("150 mm"), "{}", warnings[2]);
+    }
+
+    /// Standing on the turntable (its base a voxel up, as a hull's is),
+    /// nothing floats.
+    #[test]
+    fn a_model_on_the_turntable_does_not_float() {
+        let planned: Vec<Planned> = [20.0, 40.0].into_iter().map(Planned::at).collect();
+        let mut warnings = Vec::new();
+        let m = measure_levels(&cylinder(1.5, 120.0), 120.0, &planned, None, &mut warnings);
+        assert_eq!(m.levels.len(), 2);
+        assert!(warnings.is_empty(), "{:?}", keys(&warnings));
+    }
 }
