@@ -1227,7 +1227,13 @@ await test('keyboard only: photos chosen, set-up typed, built, the 3D view turne
     await p.goto(url);
     // The photos: Tab to the input behind "Choose photos…", Space opens the file chooser.
     await tabTo(p, '[data-testid=photos]', { max: 8 });
-    const [chooser] = await Promise.all([p.waitForEvent('filechooser'), p.keyboard.press('Space')]);
+    // Pressed again if no chooser opens (a keyboard user would): Chromium
+    // once let a press on a page still settling go by without one.
+    let chooser = null;
+    for (let i = 0; i < 3 && !chooser; i++) {
+      [chooser] = await Promise.all([p.waitForEvent('filechooser', { timeout: 10_000 }).catch(() => null), p.keyboard.press('Space')]);
+    }
+    if (!chooser) throw new Error('Space on the photo input opened no file chooser in 3 presses');
     check(chooser.isMultiple(), 'the chooser takes several photos');
     await chooser.setFiles(files);
     await p.waitForFunction((n) => document.querySelectorAll('#photo-list li').length === n, files.length);
