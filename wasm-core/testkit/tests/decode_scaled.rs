@@ -23,19 +23,8 @@ const MAX_ABS: u8 = 24;
 const MEAN_ABS: f64 = 1.0;
 
 fn photo() -> testkit::Rgb {
-    let cam = Camera {
-        width: W,
-        height: H,
-        projection: Projection::Pinhole { focal_px: focal_px_from_35mm(28.0, W, H), distance_mm: 750.0 },
-        camera_height_mm: 120.0,
-        axis_offset_mm: 0.0,
-        axis_tilt_rad: 0.0,
-        pitch_rad: 0.0,
-        roll_rad: 0.0,
-        k1: 0.0,
-        k2: 0.0,
-        principal: [W as f64 / 2.0, H as f64 / 2.0],
-    };
+    let cam =
+        Camera::new(W, H, Projection::Pinhole { focal_px: focal_px_from_35mm(28.0, W, H), distance_mm: 750.0 }, 120.0);
     let mut s = RenderSettings::new(cam);
     s.noise_sigma = 2.0;
     s.background = 40.0;

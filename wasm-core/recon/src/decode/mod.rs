@@ -178,8 +178,8 @@ pub fn probe(bytes: &[u8], name: &str) -> Result<PhotoInfo> {
 /// Box-average channel `c` of an 8-bit buffer of `channels` interleaved
 /// channels by an integer factor (as `box_reduce` one plane).
 fn box_reduce_channel(src: &[u8], w: usize, h: usize, factor: usize, channels: usize, c: usize) -> Grey {
-    if channels == 1 {
-        return box_reduce(src, w, h, factor);
+    if channels == 1 && factor <= 1 {
+        return Grey { width: w, height: h, data: src.to_vec() };
     }
     let factor = factor.max(1);
     let ow = w.div_ceil(factor);
@@ -193,7 +193,12 @@ fn box_reduce_channel(src: &[u8], w: usize, h: usize, factor: usize, channels: u
         for y in y0..y1 {
             let row = &src[y * w * channels..(y + 1) * w * channels];
             for (ox, chunk) in row.chunks(factor * channels).enumerate() {
-                sums[ox] += chunk.iter().skip(c).step_by(channels).map(|&v| v as u32).sum::<u32>();
+                // One channel (every photo's grey plane) without the stride.
+                sums[ox] += if channels == 1 {
+                    chunk.iter().map(|&v| v as u32).sum::<u32>()
+                } else {
+                    chunk.iter().skip(c).step_by(channels).map(|&v| v as u32).sum::<u32>()
+                };
             }
         }
         let rows = (y1 - y0) as u32;
@@ -209,31 +214,7 @@ fn box_reduce_channel(src: &[u8], w: usize, h: usize, factor: usize, channels: u
 /// Box-average an 8-bit single-channel buffer by an integer factor. Partial
 /// blocks at the right and bottom edges average the pixels they have.
 pub(crate) fn box_reduce(src: &[u8], w: usize, h: usize, factor: usize) -> Grey {
-    if factor <= 1 {
-        return Grey { width: w, height: h, data: src.to_vec() };
-    }
-    let ow = w.div_ceil(factor);
-    let oh = h.div_ceil(factor);
-    let mut out = Grey::new(ow, oh);
-    let mut sums = vec![0u32; ow];
-    for oy in 0..oh {
-        sums.iter_mut().for_each(|s| *s = 0);
-        let y0 = oy * factor;
-        let y1 = (y0 + factor).min(h);
-        for y in y0..y1 {
-            let row = &src[y * w..(y + 1) * w];
-            for (ox, chunk) in row.chunks(factor).enumerate() {
-                sums[ox] += chunk.iter().map(|&v| v as u32).sum::<u32>();
-            }
-        }
-        let rows = (y1 - y0) as u32;
-        for ox in 0..ow {
-            let cols = (((ox + 1) * factor).min(w) - ox * factor) as u32;
-            let n = rows * cols;
-            out.data[oy * ow + ox] = ((sums[ox] + n / 2) / n) as u8;
-        }
-    }
-    out
+    box_reduce_channel(src, w, h, factor, 1, 0)
 }
 
 /// Apply an EXIF orientation (1-8) so the image is upright.

@@ -236,13 +236,12 @@ fn to_segment(p: &[f32], a: &[f32; 3], b: &[f32; 3]) -> f32 {
     dist(p, &q)
 }
 
-/// Distance from `p` to the nearest of `cands` that is no mix of two
-/// others (within STATIC_EDGE / 2 of the segment between two candidates
-/// more than STATIC_EDGE apart, and away from both); None if all are.
-fn pure_distance(p: &[f32], cands: &[[f32; 3]]) -> Option<f32> {
-    let mut best: Option<f32> = None;
-    for (i, c) in cands.iter().enumerate() {
-        let mixed = cands.iter().enumerate().any(|(j, a)| {
+/// The colours of `cands` that are no mix of two others (within
+/// STATIC_EDGE / 2 of the segment between two candidates more than
+/// STATIC_EDGE apart, and away from both).
+fn pure_colours(cands: &[[f32; 3]]) -> Vec<[f32; 3]> {
+    let mixed = |i: usize, c: &[f32; 3]| {
+        cands.iter().enumerate().any(|(j, a)| {
             cands[j + 1..].iter().enumerate().any(|(k, b)| {
                 let k = j + 1 + k;
                 i != j
@@ -252,13 +251,9 @@ fn pure_distance(p: &[f32], cands: &[[f32; 3]]) -> Option<f32> {
                     && dist(c, b) > 0.25 * STATIC_EDGE
                     && to_segment(c, a, b) < 0.5 * STATIC_EDGE
             })
-        });
-        if !mixed {
-            let d = dist(p, c);
-            best = Some(best.map_or(d, |b| b.min(d)));
-        }
-    }
-    best
+        })
+    };
+    cands.iter().enumerate().filter(|&(i, c)| !mixed(i, c)).map(|(_, c)| *c).collect()
 }
 
 #[inline]
@@ -881,6 +876,9 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
             edge[yy * tw + xx] = v > STATIC_EDGE;
         }
     }
+    // The pure colours of each thumbnail cell's neighbourhood, found once
+    // for all the working pixels it covers.
+    let mut pure_cells: Vec<Option<Vec<[f32; 3]>>> = vec![None; tw * th];
     for y in 0..rgb.height {
         let fy = ((y as f32 + 0.5) / f - 0.5).clamp(0.0, (th - 1) as f32);
         let y0 = (fy as usize).min(th - 2);
@@ -944,7 +942,8 @@ pub fn difference(rgb: &Rgb, model: &BackgroundModel, view: usize) -> Result<Gre
                     // a bright disc top and a dark wall mix to a plaster
                     // model's own colour. Only the colours that are no mix
                     // of two others nearby are.
-                    d = pure_distance(&px, &cands[..m]).unwrap_or(d);
+                    let cell = pure_cells[y0 * tw + x0].get_or_insert_with(|| pure_colours(&cands[..m]));
+                    d = cell.iter().map(|c| dist(&px, c)).reduce(f32::min).unwrap_or(d);
                 } else {
                     for i in 0..m {
                         d = d.min(dist(&px, &cands[i]));
