@@ -10,6 +10,7 @@ pub mod compare;
 pub mod decode;
 pub mod diagnostics;
 pub mod error;
+pub mod faint_edges;
 pub mod grid;
 pub mod measure;
 pub mod mesh;

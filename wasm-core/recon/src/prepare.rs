@@ -68,7 +68,7 @@ pub fn prepare_on(
     let rgb = ycc.to_rgb();
     let luma = ycc.y;
     let grey = background::difference(&rgb, model, view)?;
-    let silhouette = silhouette::from_grey(&grey, ThresholdMode::Auto, name);
+    let silhouette = silhouette::from_grey(&grey, ThresholdMode::Auto, name).map(|s| s.with_slack_for_bites());
     let measures = measures(name, &info, &luma, &silhouette);
     drop(luma);
     let disc_points = edges.map(|e| {

@@ -67,6 +67,7 @@ pub fn rectify(sil: &Silhouette, from: &Camera, to: &Camera) -> Silhouette {
     }
     let mut sdf = vec![0f32; w * h];
     let mut mask = vec![0u8; w * h];
+    let mut carve = sil.carve.as_ref().map(|_| vec![0f32; w * h]);
     for j in 0..h {
         let (gj, fj) = (j / GRID, (j % GRID) as f64 / GRID as f64);
         for i in 0..w {
@@ -79,6 +80,10 @@ pub fn rectify(sil: &Silhouette, from: &Camera, to: &Camera) -> Silhouette {
             let d = if us.is_finite() && vs.is_finite() { sil.sample(us, vs) } else { -(CROP_MARGIN as f64) };
             sdf[j * w + i] = d as f32;
             mask[j * w + i] = (d > 0.0) as u8;
+            if let Some(c) = carve.as_mut() {
+                let d = if us.is_finite() && vs.is_finite() { sil.sample_carve(us, vs) } else { -(CROP_MARGIN as f64) };
+                c[j * w + i] = d as f32;
+            }
         }
     }
     let area_px = mask.iter().filter(|&&m| m != 0).count();
@@ -94,6 +99,9 @@ pub fn rectify(sil: &Silhouette, from: &Camera, to: &Camera) -> Silhouette {
         sdf,
         threshold: sil.threshold,
         top_contrast: sil.top_contrast,
+        // Rows of the photo are not rows here: the carving map carries them.
+        slack_px: Vec::new(),
+        carve,
         low_threshold: sil.low_threshold,
         touches_edge: sil.touches_edge,
         area_px,
@@ -142,6 +150,8 @@ mod tests {
             touches_edge: false,
             area_px,
             top_contrast: None,
+            slack_px: Vec::new(),
+            carve: None,
         }
     }
 

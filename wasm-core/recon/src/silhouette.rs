@@ -4,6 +4,7 @@
 //! to the reconstruction, so it is kept small (a few hundred kB a photo).
 
 use crate::error::{ReconError, Result};
+use crate::faint_edges;
 use crate::grid::{Grey, Mask};
 use crate::messages;
 use crate::segment::{self, Segmentation, ThresholdMode};
@@ -31,6 +32,11 @@ pub struct SilhouetteMeta {
     /// outline as a whole (see `top_contrast`); None when it cannot be told.
     #[serde(default)]
     pub top_contrast: Option<f32>,
+    /// Per crop row, how far (px) the hull may carve outside the outline's
+    /// left and right sides, interleaved (`faint_edges`); empty when it
+    /// carves along the outline everywhere.
+    #[serde(default)]
+    pub slack_px: Vec<u16>,
 }
 
 #[derive(Clone, Debug)]
@@ -54,6 +60,11 @@ pub struct Silhouette {
     pub area_px: usize,
     /// See `SilhouetteMeta::top_contrast`.
     pub top_contrast: Option<f32>,
+    /// See `SilhouetteMeta::slack_px`.
+    pub slack_px: Vec<u16>,
+    /// The signed distance the hull carves with, where it differs from
+    /// `sdf` (faint sides let out: `faint_edges`).
+    pub carve: Option<Vec<f32>>,
 }
 
 impl Silhouette {
@@ -71,6 +82,7 @@ impl Silhouette {
             touches_edge: self.touches_edge,
             area_px: self.area_px,
             top_contrast: self.top_contrast,
+            slack_px: self.slack_px.clone(),
         }
     }
 
@@ -83,6 +95,7 @@ impl Silhouette {
             || meta.h < 2
             || meta.x0 + meta.w > meta.width
             || meta.y0 + meta.h > meta.height
+            || !(meta.slack_px.is_empty() || meta.slack_px.len() == 2 * meta.h)
         {
             return Err(ReconError::input(
                 &meta.name,
@@ -104,7 +117,30 @@ impl Silhouette {
             touches_edge: meta.touches_edge,
             area_px: meta.area_px,
             top_contrast: meta.top_contrast,
-        })
+            carve: None,
+            slack_px: meta.slack_px,
+        }
+        .with_carve())
+    }
+
+    /// The carving map rebuilt from `slack_px`.
+    fn with_carve(mut self) -> Self {
+        self.carve = faint_edges::loosened(&self.sdf, &self.mask, self.w, self.h, &self.slack_px);
+        self
+    }
+
+    /// Give the bites in the outline (`faint_edges`) slack in the carving
+    /// map. For outlines against a learned background only: on a black
+    /// cloth the edge is clear all round.
+    pub fn with_slack_for_bites(mut self) -> Self {
+        self.slack_px = faint_edges::find(&self.mask, self.w, self.h);
+        self.with_carve()
+    }
+
+    /// The signed distance the hull carves with, as [`Self::sample`].
+    #[inline]
+    pub fn sample_carve(&self, u: f64, v: f64) -> f64 {
+        self.sample_map(self.carve.as_deref().unwrap_or(&self.sdf), u, v)
     }
 
     /// Signed distance (px) at a continuous image point (pixel centres at
@@ -113,6 +149,11 @@ impl Silhouette {
     /// hull's pruning bound holds everywhere).
     #[inline]
     pub fn sample(&self, u: f64, v: f64) -> f64 {
+        self.sample_map(&self.sdf, u, v)
+    }
+
+    #[inline]
+    fn sample_map(&self, map: &[f32], u: f64, v: f64) -> f64 {
         let cu = u - self.x0 as f64 - 0.5;
         let cv = v - self.y0 as f64 - 0.5;
         let maxu = (self.w - 1) as f64;
@@ -127,10 +168,10 @@ impl Silhouette {
         let w = self.w;
         let i1 = (i + 1).min(self.w - 1);
         let j1 = (j + 1).min(self.h - 1);
-        let a = self.sdf[j * w + i] as f64;
-        let b = self.sdf[j * w + i1] as f64;
-        let c = self.sdf[j1 * w + i] as f64;
-        let d = self.sdf[j1 * w + i1] as f64;
+        let a = map[j * w + i] as f64;
+        let b = map[j * w + i1] as f64;
+        let c = map[j1 * w + i] as f64;
+        let d = map[j1 * w + i1] as f64;
         let top = a + (b - a) * fu;
         let bot = c + (d - c) * fu;
         top + (bot - top) * fv - outside
@@ -264,6 +305,8 @@ pub fn from_segmentation(grey: &Grey, seg: &Segmentation, name: &str) -> Result<
         touches_edge: seg.touches_edge,
         area_px: seg.area_px,
         top_contrast,
+        slack_px: Vec::new(),
+        carve: None,
     })
 }
 
@@ -388,5 +431,39 @@ mod tests {
         // It crosses to the workers and back.
         let back = Silhouette::from_parts(fading.meta(), fading.mask.clone(), fading.sdf.clone()).unwrap();
         assert_eq!(back.top_contrast, fading.top_contrast);
+    }
+
+    /// A bite in the outline is let out in the map the hull carves with,
+    /// not in the outline, and the slack crosses to the workers and back.
+    #[test]
+    fn a_bite_is_slack_for_the_hull_and_crosses_the_boundary() {
+        let (w, h) = (140usize, 170usize);
+        let mut g = Grey::new(w, h);
+        for y in 20..150 {
+            // The left side from row 100 down is the background's colour.
+            let left = if y >= 100 { 58 } else { 40 };
+            for x in left..100 {
+                g.data[y * w + x] = 120;
+            }
+            for x in 0..w {
+                if g.data[y * w + x] == 0 {
+                    g.data[y * w + x] = 10;
+                }
+            }
+        }
+        let s = from_grey(&g, ThresholdMode::Auto, "bite.jpg").unwrap().with_slack_for_bites();
+        assert_eq!(s.slack_px.len(), 2 * s.h);
+        let (u, v) = (48.5, 120.5);
+        assert!(s.sample(u, v) < 0.0, "the outline keeps the bite");
+        assert!(s.sample_carve(u, v) > 0.0, "the hull does not carve it");
+        assert!(s.sample_carve(30.5, 120.5) < 0.0, "beyond the slack it does");
+        assert_eq!(s.sample_carve(60.5, 60.5), s.sample(60.5, 60.5), "above the bite nothing changes");
+        let back = Silhouette::from_parts(s.meta(), s.mask.clone(), s.sdf.clone()).unwrap();
+        assert_eq!(back.slack_px, s.slack_px);
+        assert_eq!(back.sample_carve(u, v), s.sample_carve(u, v));
+        // Slack that does not fit the crop is refused, not trusted.
+        let mut bad = s.meta();
+        bad.slack_px.pop();
+        assert!(Silhouette::from_parts(bad, s.mask.clone(), s.sdf.clone()).is_err());
     }
 }

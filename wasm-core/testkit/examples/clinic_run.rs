@@ -198,6 +198,28 @@ fn main() {
         sils[0].threshold,
         sils[0].low_threshold
     );
+    if std::env::var("SLACK").is_ok() {
+        for (k, s) in sils.iter().enumerate() {
+            let mut runs = Vec::new();
+            for side in 0..2 {
+                let mut r = 0;
+                while r < s.slack_px.len() / 2 {
+                    if s.slack_px[2 * r + side] == 0 {
+                        r += 1;
+                        continue;
+                    }
+                    let a = r;
+                    let mut m = 0;
+                    while r < s.slack_px.len() / 2 && s.slack_px[2 * r + side] != 0 {
+                        m = m.max(s.slack_px[2 * r + side]);
+                        r += 1;
+                    }
+                    runs.push(format!("{}{}-{}:{}", if side == 0 { 'L' } else { 'R' }, s.y0 + a, s.y0 + r - 1, m));
+                }
+            }
+            eprintln!("slack view {k:2}: {}", runs.join(" "));
+        }
+    }
     if let Ok(out) = std::env::var("DUMP") {
         let views: Vec<usize> = std::env::var("DUMP_VIEWS")
             .map(|v| v.split(',').filter_map(|k| k.parse().ok()).collect())
@@ -218,6 +240,23 @@ fn main() {
                 image::ExtendedColorType::L8,
             )
             .unwrap();
+            if let Some(c) = &s.carve {
+                let mut cd = vec![0u8; s.width * s.height];
+                for r in 0..s.h {
+                    for col in 0..s.w {
+                        cd[(s.y0 + r) * s.width + s.x0 + col] =
+                            (128.0 + 16.0 * c[r * s.w + col]).clamp(1.0, 255.0) as u8;
+                    }
+                }
+                image::save_buffer(
+                    format!("{out}/carve{k}.png"),
+                    &cd,
+                    s.width as u32,
+                    s.height as u32,
+                    image::ExtendedColorType::L8,
+                )
+                .unwrap();
+            }
             let m = s.full_mask();
             let img: Vec<u8> = m.data.iter().map(|v| v * 255).collect();
             image::save_buffer(

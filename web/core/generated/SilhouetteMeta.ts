@@ -9,4 +9,10 @@ export type SilhouetteMeta = { name: string, width: number, height: number, x0: 
  * How the top of the outline stands out of the background, against the
  * outline as a whole (see `top_contrast`); None when it cannot be told.
  */
-top_contrast: number | null, };
+top_contrast: number | null, 
+/**
+ * Per crop row, how far (px) the hull may carve outside the outline's
+ * left and right sides, interleaved (`faint_edges`); empty when it
+ * carves along the outline everywhere.
+ */
+slack_px: Array<number>, };

@@ -226,7 +226,7 @@ pub fn step_from_hull(
     y_min: f64,
 ) -> Result<(f64, f64, f64)> {
     let n = sils.len();
-    let opts = HullOptions { voxel_mm };
+    let opts = HullOptions { voxel_mm, slack: false };
     let volume = |step: f64| -> Result<f64> {
         Ok(hull::soft_volume_above(&hull::carve(sils, camera, &Turn::with_step(n, step, direction), &opts)?, y_min))
     };

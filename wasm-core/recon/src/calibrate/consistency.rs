@@ -36,7 +36,7 @@ pub fn clean(
     rect: &[Silhouette],
     turn: &Turn,
 ) -> Result<(Vec<Silhouette>, Vec<f64>)> {
-    let field = hull::carve(rect, level, turn, &HullOptions { voxel_mm: VOXEL_MM })?;
+    let field = hull::carve(rect, level, turn, &HullOptions { voxel_mm: VOXEL_MM, slack: true })?;
     // The hull's surface nodes above the turntable: inside, with a
     // neighbour outside. Their splats outline the hull's image; filling
     // the outline's holes gives the rest.
@@ -99,6 +99,11 @@ pub fn clean(
             }
             if !cover[i] && c.sdf[i] > -1.0 {
                 c.sdf[i] = -1.0;
+            }
+            if let Some(carve) = c.carve.as_mut() {
+                if !cover[i] && carve[i] > -1.0 {
+                    carve[i] = -1.0;
+                }
             }
         }
         c.area_px = c.mask.iter().filter(|&&m| m != 0).count();

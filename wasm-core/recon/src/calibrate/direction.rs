@@ -64,7 +64,7 @@ pub fn choose_direction(
     warnings: &mut Vec<Message>,
 ) -> Result<DirectionCheck> {
     let n = sils.len();
-    let coarse = HullOptions { voxel_mm: (vox * 3.0).max(3.0) };
+    let coarse = HullOptions { voxel_mm: (vox * 3.0).max(3.0), slack: false };
     // Above a quarter of the object's height: near the turntable a shadow
     // fixed to the camera agrees with the views in either direction.
     let y_min = 0.25 * hull::bounds(sils, camera)?.top_mm;

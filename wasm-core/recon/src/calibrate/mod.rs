@@ -234,7 +234,7 @@ impl View {
         let first = if far_start { 0 } else { 1 };
         for pass in first..first + 4 {
             let (y_low, y_high) = PASSES_MM[pass.min(1)];
-            let carver = Carver::new(&self.rect, &self.level, turn, 1.0);
+            let carver = Carver::new(&self.rect, &self.level, turn, 1.0).without_slack();
             let step_mm = self.level.mm_per_px_at_axis().clamp(0.25, 2.0);
             let Some(outline) = from_base::base_outline(&carver, &self.bounds, y_low, y_high, step_mm) else {
                 break;
@@ -358,7 +358,7 @@ pub fn calibrate(
         // a nearly round limb can give offsets that pass the trajectories'
         // own test and carve 1% of the volume away.
         let agrees = fit.significant && {
-            let opts = HullOptions { voxel_mm: coarse };
+            let opts = HullOptions { voxel_mm: coarse, slack: false };
             let y_min = 0.25 * view.bounds.top_mm;
             let v_even = hull::soft_volume_above(&hull::carve(&view.rect, &view.level, &turn, &opts)?, y_min);
             let v_found = hull::soft_volume_above(&hull::carve(&view.rect, &view.level, &found, &opts)?, y_min);

@@ -23,6 +23,10 @@ use crate::silhouette::Silhouette;
 #[derive(Clone, Copy, Debug)]
 pub struct HullOptions {
     pub voxel_mm: f64,
+    /// Carve with the outlines' slack where they have bites
+    /// (`faint_edges`): the model's shape. Off where hulls are compared by
+    /// their volume to choose a turn (slack would blur the choice).
+    pub slack: bool,
 }
 
 /// Region of the turntable frame that can hold the object, from the photos.
@@ -113,6 +117,7 @@ fn spread_order(n: usize) -> Vec<usize> {
 
 pub struct Carver<'a> {
     sils: &'a [Silhouette],
+    slack: bool,
     views: Vec<ViewGeom>,
     order: Vec<usize>,
     band: f64,
@@ -125,7 +130,12 @@ impl<'a> Carver<'a> {
         debug_assert!(camera.is_level(), "the hull is carved from rectified silhouettes");
         let n = sils.len();
         let views = (0..n).map(|k| ViewGeom::new(camera, turn.pose(k))).collect();
-        Carver { sils, views, order: spread_order(n), band: band_mm }
+        Carver { sils, slack: true, views, order: spread_order(n), band: band_mm }
+    }
+
+    /// Carve along the outlines as found, their slack ignored.
+    pub fn without_slack(self) -> Self {
+        Carver { slack: false, ..self }
     }
 
     /// Field value at a point: min over views of the signed distance in mm,
@@ -136,7 +146,8 @@ impl<'a> Carver<'a> {
         for &k in &self.order {
             let g = &self.views[k];
             let (u, v, mmpp) = g.project(p);
-            let val = self.sils[k].sample(u, v) * mmpp;
+            let s = &self.sils[k];
+            let val = if self.slack { s.sample_carve(u, v) } else { s.sample(u, v) } * mmpp;
             if val < m {
                 m = val;
                 if m < stop {
@@ -285,7 +296,8 @@ pub fn carve(sils: &[Silhouette], camera: &Camera, turn: &Turn, opts: &HullOptio
     let origin = [-half, -0.5 * vox, -half];
     let band = 3.0 * vox;
     let mut field = Field::new(n_xz, ny, n_xz, origin, vox, -band as f32);
-    Carver::new(sils, camera, turn, band).fill(&mut field);
+    let carver = Carver::new(sils, camera, turn, band);
+    if opts.slack { carver } else { carver.without_slack() }.fill(&mut field);
     Ok(field)
 }
 

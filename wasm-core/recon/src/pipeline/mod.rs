@@ -89,7 +89,7 @@ pub fn reconstruct_with(
 
     let vox = settings.voxel_mm.unwrap_or_else(|| hull::default_voxel(&camera, &cal.bounds));
     let field = match settings.method {
-        Method::Hull => hull::carve(sils, &camera, turn, &HullOptions { voxel_mm: vox })?,
+        Method::Hull => hull::carve(sils, &camera, turn, &HullOptions { voxel_mm: vox, slack: true })?,
         Method::Fbp => crate::method::fbp::reconstruct_field(sils, &camera, turn, settings)?,
     };
     lap("reconstruct", &mut timings);
