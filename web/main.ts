@@ -55,7 +55,10 @@ const photos: PhotoListView = new PhotoListView({
     // check the photos in them.
     cores.photos.warm();
     cores.model.warm();
-    void check.run();
+    // The list's thumbnails come with the check; what it did not reach is drawn after.
+    void check.run().then(() => {
+      if (!check.running) photos.fillThumbnails();
+    });
   },
   onReorder: () => void check.reorder(),
 });
@@ -67,6 +70,7 @@ const check: PhotoCheckView = new PhotoCheckView({
     const page = await cores.page;
     return form.parse((settings) => page.check({ settings })).settings;
   },
+  shownPhoto: () => inspector.shown,
 });
 
 /** The first photo's focal length from its EXIF (the build names any problem next to the photo). */

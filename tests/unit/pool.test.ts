@@ -154,4 +154,26 @@ describe('WorkerPool', () => {
     answer = true;
     expect(await pool.call('slice', { iy: 0 })).toBe(9);
   });
+
+  it('rest stops the idle workers only (their memory goes), and the next request starts one again', async () => {
+    let hold = true;
+    const f = factory((m, w) => {
+      if (m.op === 'init') return;
+      if (m.args.iy === 1 && hold) setTimeout(() => w.reply({ id: m.id, ok: true, value: 1 }), 20);
+      else w.reply({ id: m.id, ok: true, value: m.args.iy });
+    });
+    const pool = new WorkerPool(2, f.make, { init });
+    expect(await Promise.all([pool.call('slice', { iy: 0 }), pool.call('slice', { iy: 2 })])).toEqual([0, 2]);
+    expect(f.made).toHaveLength(2);
+    const busy = pool.call('slice', { iy: 1 });
+    await new Promise((r) => setTimeout(r, 1));
+    pool.rest();
+    // The worker with work in hand finishes it; the idle one is stopped.
+    expect(f.made.filter((w) => w.terminated)).toHaveLength(1);
+    expect(await busy).toBe(1);
+    hold = false;
+    expect(await Promise.all([pool.call('slice', { iy: 3 }), pool.call('slice', { iy: 4 })])).toEqual([3, 4]);
+    expect(f.made).toHaveLength(3);
+    expect(f.made[2].received[0].msg.op).toBe('init');
+  });
 });

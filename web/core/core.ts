@@ -3,6 +3,7 @@
 // app's workers, the command line's workers, and the library in-process.
 import { loadWasm, type Bindings } from './wasm.js';
 import { fromCore, TomolimbError } from './errors.js';
+import { release } from './release.js';
 import type { CoreOps } from './operations.js';
 import type { PhotoInfo, PhotoSource, Prepared } from './types.js';
 import type { PreparedPhoto, Reconstruction } from '../../wasm-core/pkg/tomolimb_bindings.js';
@@ -68,9 +69,29 @@ function takePrepared(p: PreparedPhoto, info: PhotoInfo, keepGrey: boolean, ms: 
   };
 }
 
-export function createCore(b: Bindings): CoreOps {
+export interface CoreOptions {
+  /**
+   * The arguments are this core's own (they came by message, into a
+   * worker): their buffers are freed as soon as the core has copied them
+   * (release.ts), not when the call ends. In-process, the caller's arrays
+   * are left alone; only what the core read itself (a photo's bytes from a
+   * file) is freed.
+   */
+  ownsArguments?: boolean;
+}
+
+export function createCore(b: Bindings, options: CoreOptions = {}): CoreOps {
   // The last reconstruction, when kept for its slices.
   let kept: Reconstruction | null = null;
+  const own = !!options.ownsArguments;
+  /** Free an argument's buffer once the core holds its copy, when the argument is this core's. */
+  const done = (a: ArrayBufferView | null | undefined) => {
+    if (own) release(a);
+  };
+  /** A photo's bytes, once in the core: read here from a file (ours), or given (ours in a worker). */
+  const photoDone = (photo: PhotoSource, bytes: Uint8Array) => {
+    if (own || bytes !== photo) release(bytes);
+  };
   return {
     check: ({ settings, photoCount }) =>
       guard(() => {
@@ -82,6 +103,7 @@ export function createCore(b: Bindings): CoreOps {
       const bytes = await readPhoto(photo, name);
       return guard(() => {
         const info = b.probePhoto(bytes, name);
+        photoDone(photo, bytes);
         if (first) b.checkSameSize(first.name, first.info, name, info);
         return info;
       });
@@ -97,6 +119,7 @@ export function createCore(b: Bindings): CoreOps {
       const bytes = await readPhoto(photo, name);
       const t0 = performance.now();
       const p = guard(() => b.preparePhoto(bytes, name, plan, threshold, keepGrey));
+      photoDone(photo, bytes);
       try {
         return guard(() => {
           const info = p.info();
@@ -115,8 +138,12 @@ export function createCore(b: Bindings): CoreOps {
       guard(() => {
         const { width, height } = thumbs[0];
         const all = new Uint8Array(width * height * 3 * thumbs.length);
-        thumbs.forEach((t, i) => all.set(t.data, i * width * height * 3));
+        thumbs.forEach((t, i) => {
+          all.set(t.data, i * width * height * 3);
+          done(t.data);
+        });
         const bg = b.learnBackground(all, width, height, factor, names);
+        release(all);
         try {
           return { meta: bg.meta(), rgb: bg.rgb(), model: bg.model(), edges: bg.edges() };
         } finally {
@@ -130,6 +157,7 @@ export function createCore(b: Bindings): CoreOps {
       const bg = guard(() => b.Background.fromParts(background.meta, background.rgb, background.model, background.edges));
       try {
         const p = guard(() => b.preparePhotoOn(bytes, name, plan, keepGrey, bg, view));
+        photoDone(photo, bytes);
         try {
           return guard(() => {
             const info = p.info();
@@ -146,11 +174,16 @@ export function createCore(b: Bindings): CoreOps {
     },
 
     iradonStack: ({ sinograms, nSlices, nDetectors, thetas, filter, interpolation, circle, outputSize }) =>
-      guard(() => b.iradonStack(sinograms, nSlices, nDetectors, thetas, filter, interpolation, circle, outputSize)),
+      guard(() => {
+        const out = b.iradonStack(sinograms, nSlices, nDetectors, thetas, filter, interpolation, circle, outputSize);
+        done(sinograms);
+        return out;
+      }),
 
     segment: ({ grey, width, height, name, threshold }) =>
       guard(() => {
         const s = b.segmentGrey(grey, width, height, name, threshold);
+        done(grey);
         try {
           return { silhouette: s.silhouette(), mask: s.mask() };
         } finally {
@@ -164,7 +197,13 @@ export function createCore(b: Bindings): CoreOps {
         kept = null;
         const job = new b.Job();
         try {
-          for (const s of silhouettes) job.addSilhouette(s.silhouette, s.mask, s.sdf);
+          // Each silhouette's arrays go as soon as the job has its copy: the
+          // reconstruction needs several copies of them at once in the core.
+          for (const s of silhouettes) {
+            job.addSilhouette(s.silhouette, s.mask, s.sdf);
+            done(s.mask);
+            done(s.sdf);
+          }
           if (turntable) {
             const n = turntable.points.reduce((a, p) => a + p.length, 0);
             const all = new Float64Array(n);
@@ -174,6 +213,8 @@ export function createCore(b: Bindings): CoreOps {
               at += p.length;
             }
             job.setTurntable(turntable.edges, all, turntable.points.length);
+            release(all);
+            for (const p of turntable.points) done(p);
           }
           if (photoCheck) job.setPhotoCheck(photoCheck);
           const rec = job.reconstruct(info, plan, settings);
@@ -223,6 +264,9 @@ export function createCore(b: Bindings): CoreOps {
     compare: ({ earlier, earlierName, current, currentName, points, levels }) =>
       guard(() => {
         const c = b.compareMapped(earlier, earlierName, current, currentName, points, levels ? Float64Array.from(levels) : undefined);
+        done(earlier);
+        done(current);
+        done(points);
         try {
           return { comparison: c.comparison(), radial: c.radial() };
         } finally {

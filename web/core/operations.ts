@@ -184,6 +184,11 @@ export interface Runner {
   call<K extends OpName>(op: K, args: OpArgs<K>, what?: string): Promise<OpResult<K>>;
   /** How many operations it runs at once. */
   readonly concurrency: number;
+  /**
+   * Nothing more to do for a while (a photo set is decoded): let go of the
+   * memory held for the work done. Work asked for later starts as usual.
+   */
+  rest?(): void;
 }
 
 /** Operations in this realm, one at a time. */

@@ -6,6 +6,7 @@
 import { localCore } from './core.js';
 import { TomolimbError } from './errors.js';
 import { localRunner, type Runner, type TurntableData } from './operations.js';
+import { release } from './release.js';
 import { reportCsv } from './report.js';
 import type { DecodePlan, LearnedBackground, Model, PhotoFlag, PhotoInfo, PhotoInput, Prepared, SegmentMark, Settings, Thumbnail } from './types.js';
 
@@ -28,8 +29,12 @@ export interface ReconstructOptions {
   signal?: AbortSignal;
   /** Keep each photo's working grey image in the result (app previews). */
   keepGrey?: boolean;
+  /** Keep the working grey image of this one photo (see SegmentOptions). */
+  greyOf?: number;
   /** The user's corrections of the outline (the inspector's marks): they go with the learned background. */
   marks?: SegmentMark[];
+  /** Each photo's colour thumbnail from the first pass, as it comes (see SegmentOptions). */
+  onThumbnail?: (index: number, thumb: Thumbnail) => void;
   /**
    * Photos decoded and segmented before (the app's photo check): asked for
    * once the plan is known, used when made at the same plan, threshold and
@@ -121,8 +126,20 @@ export interface SegmentOptions {
   onProgress?: (p: Progress) => void;
   signal?: AbortSignal;
   keepGrey?: boolean;
+  /**
+   * Keep the working grey image of this one photo: the one the app's
+   * inspector shows first, so that showing it needs no second decoding
+   * (and no photo worker) once the model is built.
+   */
+  greyOf?: number;
   /** The user's corrections of the outline, painted on each photo's difference from the learned background. */
   marks?: SegmentMark[];
+  /**
+   * Each photo's colour thumbnail from the first pass, as it comes (the
+   * app's photo list draws it, rather than decoding the whole photo again).
+   * Its pixels are freed when the stage ends: read them during the call.
+   */
+  onThumbnail?: (index: number, thumb: Thumbnail) => void;
 }
 
 /**
@@ -168,9 +185,12 @@ export async function segmentPhotos(photos: PhotoInput[], plan: DecodePlan, thre
     return out;
   };
   const source = async (i: number) => photos[i].source ?? (await photos[i].load());
-  const first = await lanes('prepare', async (i) =>
-    runner.call('prepare', { photo: await source(i), name: photos[i].name, plan, threshold, keepGrey: !!opts.keepGrey }, photos[i].name),
-  );
+  const keepGrey = (i: number) => !!opts.keepGrey || i === opts.greyOf;
+  const first = await lanes('prepare', async (i) => {
+    const r = await runner.call('prepare', { photo: await source(i), name: photos[i].name, plan, threshold, keepGrey: keepGrey(i) }, photos[i].name);
+    if (!opts.signal?.aborted) opts.onThumbnail?.(i, r.thumb);
+    return r;
+  });
   timings.decode_segment = performance.now() - t;
   timings.decode_segment_cpu = first.reduce((s, p) => s + p.ms.decode_segment, 0);
   checkAborted(opts.signal);
@@ -207,7 +227,7 @@ export async function segmentPhotos(photos: PhotoInput[], plan: DecodePlan, thre
     const bg = background;
     try {
       prepared = await lanes('prepare', async (i) =>
-        runner.call('prepareOn', { photo: await source(i), name: photos[i].name, plan, keepGrey: !!opts.keepGrey, background: bg, view: i }, photos[i].name),
+        runner.call('prepareOn', { photo: await source(i), name: photos[i].name, plan, keepGrey: keepGrey(i), background: bg, view: i }, photos[i].name),
       );
       timings.decode_segment_cpu += prepared.reduce((s, p) => s + p.ms.decode_segment, 0);
       if (bg.edges) turntable = { edges: bg.edges, points: prepared.map((p) => p.discPoints ?? new Float64Array(0)) };
@@ -222,6 +242,17 @@ export async function segmentPhotos(photos: PhotoInput[], plan: DecodePlan, thre
   }
   checkAborted(opts.signal);
 
+  // The photos are done with: the thumbnails (the learner had its copy)
+  // and the first pass's silhouettes where the second pass replaced them
+  // go now, and the photo runner may let go of what its workers hold (a
+  // worker's WebAssembly memory keeps the size of its largest photo) while
+  // the model is built.
+  const kept = new Set(prepared);
+  for (const f of first) {
+    release(f.thumb.data);
+    if (f.prepared && !kept.has(f.prepared)) for (const a of [f.prepared.mask, f.prepared.sdf, f.prepared.grey, f.prepared.discPoints]) release(a);
+  }
+  runner.rest?.();
   // The check judges the photos as segmented for the model: the second
   // pass where there was one. A photo the model was not found in has no
   // measures (its error is the build's).
@@ -288,7 +319,8 @@ export async function reconstruct(photos: PhotoInput[], settings: Settings = {},
   for (const [i, photo] of photos.entries()) {
     checkAborted(opts.signal);
     const first = i > 0 ? { name: photos[0].name, info: infos[0] } : undefined;
-    infos.push(await here.call('probe', { photo: await photo.load(), name: photo.name, first }));
+    // From the file where there is one: the core reads it and frees the bytes once read.
+    infos.push(await here.call('probe', { photo: photo.source ?? (await photo.load()), name: photo.name, first }));
     progress({ stage: 'read', done: i + 1, total: photos.length });
   }
   const info = infos[0];

@@ -197,6 +197,16 @@ export class WorkerPool implements Runner {
     for (const b of this.bridges) b.warm();
   }
 
+  /**
+   * Stop the idle workers: a worker's WebAssembly memory never shrinks (it
+   * keeps the size of the largest photo it decoded, ~30 MB at 12 MP), and
+   * it is not needed while the model is built. The next request starts a
+   * worker again (the module is compiled once: a few milliseconds).
+   */
+  rest() {
+    for (const b of this.bridges) if (!b.busy) b.terminate();
+  }
+
   /** Terminate every worker (they restart on the next request). */
   cancelAll() {
     for (const w of this.waiting.splice(0)) w.reject(new TomolimbError('cancelled', 'cancelled'));

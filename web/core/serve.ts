@@ -20,7 +20,8 @@ export interface Endpoint {
  */
 export function serveCore(ep: Endpoint, start: (module?: WebAssembly.Module) => Promise<Bindings>): void {
   let core: Promise<CoreOps> | null = null;
-  const ready = (module?: WebAssembly.Module) => (core ??= start(module).then(createCore));
+  // The arguments came by message: they are this worker's, freed once in the core.
+  const ready = (module?: WebAssembly.Module) => (core ??= start(module).then((b) => createCore(b, { ownsArguments: true })));
 
   async function handle(req: Envelope): Promise<[unknown, Transferable[]]> {
     if (req.op === 'init') {

@@ -203,6 +203,7 @@ export class BuildController {
     await new Promise((r) => setTimeout(r, 0));
     const t0 = performance.now();
     const names = list.items.map((p) => p.name);
+    const ids = list.items.map((p) => p.id);
     const inputs: PhotoInput[] = list.items.map((p) => ({ name: p.name, source: p.file, load: async () => new Uint8Array(await p.file.arrayBuffer()) }));
     const { photos, model } = this.p.cores;
     try {
@@ -211,11 +212,16 @@ export class BuildController {
         model,
         keepModel: true,
         // No grey images kept: 36 of them are ~100 MB at 12 megapixels; the
-        // inspector decodes the one it shows again.
+        // inspector decodes the one it shows again, but for the one it
+        // shows first (3 MB), kept so that no photo worker starts again as
+        // the build ends.
         keepGrey: false,
+        greyOf: Math.min(this.p.inspector.shown, list.length - 1),
         marks: this.p.inspector.marks.toCore(),
         signal: abort.signal,
         segmented: this.p.check?.forBuild,
+        // Photos the check did not reach get their list thumbnail now.
+        onThumbnail: (i, thumb) => this.p.photos.drawThumbnail(ids[i], thumb),
         onProgress: (pr) => {
           // Nothing from a run that has ended (an error, a cancel) reaches the page.
           if (abort.signal.aborted || this.abort !== abort) return;

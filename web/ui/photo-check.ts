@@ -8,7 +8,7 @@
 // build (report.photo_check) replace the check's once it is done.
 import { checkPlan, segmentPhotos, type Segmented } from '../core/pipeline.js';
 import { TomolimbError } from '../core/errors.js';
-import type { DecodePlan, PhotoFlag, PhotoInfo, PhotoInput, Settings } from '../core/types.js';
+import type { DecodePlan, PhotoFlag, PhotoInfo, PhotoInput, Settings, Thumbnail } from '../core/types.js';
 import { flagsByPhoto, summaryText } from '../app/photo-check.js';
 import { onLanguageChange, t } from '../i18n/index.js';
 import type { Cores } from './cores.js';
@@ -20,6 +20,8 @@ export interface PhotoCheckDeps {
   photos: PhotoListView;
   /** The form's settings as typed, without showing its errors (null when there are none usable). */
   settings(): Promise<Settings | null>;
+  /** The photo the inspector shows first after a build (its grey image is kept for it). */
+  shownPhoto?(): number;
 }
 
 type State = 'idle' | 'running' | 'done' | 'error';
@@ -43,6 +45,11 @@ export class PhotoCheckView {
     });
   }
 
+  /** A check is in flight. */
+  get running(): boolean {
+    return this.abort !== null;
+  }
+
   /** Check the set now in the list (a new drop). */
   async run(): Promise<void> {
     this.stop();
@@ -53,6 +60,11 @@ export class PhotoCheckView {
     const abort = new AbortController();
     this.abort = abort;
     const names = items.map((p) => p.name);
+    const ids = items.map((p) => p.id);
+    // The list's thumbnails from the photos as the workers decode them.
+    const thumbnail = (i: number, thumb: Thumbnail) => {
+      if (!abort.signal.aborted) this.deps.photos.drawThumbnail(ids[i], thumb);
+    };
     const inputs: PhotoInput[] = items.map((p) => ({ name: p.name, source: p.file, load: async () => new Uint8Array(await p.file.arrayBuffer()) }));
     this.progress = { done: 0, total: items.length };
     this.setState('running');
@@ -70,7 +82,7 @@ export class PhotoCheckView {
       if (infos.some((i) => i.width !== infos[0].width || i.height !== infos[0].height)) {
         // Photos of other sizes cannot be built together (the build says
         // so): the check measures each photo alone, to name the odd ones.
-        const flags = await this.alone(inputs, plan, threshold, abort.signal);
+        const flags = await this.alone(inputs, plan, threshold, abort.signal, thumbnail);
         if (abort.signal.aborted) return resolve(undefined);
         this.flags = flags;
         this.setState('done');
@@ -81,6 +93,8 @@ export class PhotoCheckView {
         photos,
         model,
         signal: abort.signal,
+        greyOf: Math.min(this.deps.shownPhoto?.() ?? 0, items.length - 1),
+        onThumbnail: thumbnail,
         onProgress: (p) => {
           if (abort.signal.aborted) return;
           this.progress = { done: p.done, total: p.total };
@@ -104,12 +118,13 @@ export class PhotoCheckView {
   }
 
   /** Each photo's first pass on its own, and the check over them. */
-  private async alone(inputs: PhotoInput[], plan: DecodePlan, threshold: string, signal: AbortSignal): Promise<PhotoFlag[]> {
+  private async alone(inputs: PhotoInput[], plan: DecodePlan, threshold: string, signal: AbortSignal, thumbnail: (i: number, thumb: Thumbnail) => void): Promise<PhotoFlag[]> {
     const { photos } = this.deps.cores;
     let done = 0;
     const measures = await Promise.all(
-      inputs.map(async (p) => {
+      inputs.map(async (p, i) => {
         const first = await photos.call('prepare', { photo: p.source!, name: p.name, plan, threshold, keepGrey: false }, p.name);
+        thumbnail(i, first.thumb);
         if (!signal.aborted) {
           this.progress = { done: ++done, total: inputs.length };
           this.render();

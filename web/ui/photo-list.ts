@@ -5,7 +5,7 @@ import { PhotoList, angleText, countText, loadMessage, rejectedMessage, unsuppor
 import { onLanguageChange, t } from '../i18n/index.js';
 import { filesFromDrop, type Picked } from '../app/drop.js';
 import { $ } from './dom.js';
-import type { PhotoFlag } from '../core/types.js';
+import type { PhotoFlag, Thumbnail } from '../core/types.js';
 import { flagText } from '../app/photo-check.js';
 
 export interface PhotoListDeps {
@@ -20,6 +20,9 @@ export interface PhotoListDeps {
 }
 
 const THUMB_WIDTH = 96;
+
+/** Where a core thumbnail is put before it is scaled into the list (one for all). */
+let scratch: HTMLCanvasElement | null = null;
 
 export class PhotoListView {
   readonly list = new PhotoList();
@@ -100,7 +103,9 @@ export class PhotoListView {
     this.note(() => loadMessage(r, source));
     this.showError(r.rejected.length ? () => rejectedMessage(r.rejected.map((x) => ({ ...x, message: unsupportedReason(x.name) ?? x.message }))) ?? '' : null);
     this.render();
-    this.queueThumbnails();
+    // The thumbnails come from the photo check (drawThumbnail): the photo
+    // workers make a small colour picture of every photo as they decode it.
+    // fillThumbnails draws the rest once it has ended.
     await this.deps.onTaken();
   }
 
@@ -230,8 +235,39 @@ export class PhotoListView {
     return li;
   }
 
-  private queueThumbnails() {
-    this.thumbQueue = [...this.list.items];
+  /**
+   * Photo `id`'s thumbnail from the core's colour thumbnail (RGB, made as
+   * the photo was decoded), unless it has one: no second decoding of the
+   * whole photo by the browser (a 12 MP photo is 48 MB of pixels).
+   */
+  drawThumbnail(id: number, thumb: Thumbnail) {
+    const c = this.thumbs.get(id);
+    const { width, height, data } = thumb;
+    if (!c || c.dataset.done || !width || !height || data.length < width * height * 3) return;
+    const img = new ImageData(width, height);
+    const d = img.data;
+    for (let i = 0, o = 0; o < d.length; i += 3, o += 4) {
+      d[o] = data[i];
+      d[o + 1] = data[i + 1];
+      d[o + 2] = data[i + 2];
+      d[o + 3] = 255;
+    }
+    scratch ??= document.createElement('canvas');
+    scratch.width = width;
+    scratch.height = height;
+    const from = scratch.getContext('2d');
+    if (!from) return;
+    from.putImageData(img, 0, 0);
+    c.height = Math.max(1, Math.round((height * THUMB_WIDTH) / width));
+    const to = c.getContext('2d');
+    if (!to) return;
+    to.drawImage(scratch, 0, 0, c.width, c.height);
+    c.dataset.done = '1';
+  }
+
+  /** The photos still without a thumbnail (the check did not reach them): decoded here, one at a time. */
+  fillThumbnails() {
+    this.thumbQueue = this.list.items.filter((p) => !this.thumbs.get(p.id)?.dataset.done);
     if (!this.thumbBusy) void this.pumpThumbnails();
   }
 
@@ -242,7 +278,7 @@ export class PhotoListView {
     while (this.thumbQueue.length && !this.deps.busy()) {
       const p = this.thumbQueue.shift()!;
       const c = this.thumbs.get(p.id);
-      if (!c || !('createImageBitmap' in window)) continue;
+      if (!c || c.dataset.done || !('createImageBitmap' in window)) continue;
       try {
         const bmp = await createImageBitmap(p.file, { resizeWidth: THUMB_WIDTH, resizeQuality: 'low' });
         c.height = Math.max(1, Math.round((bmp.height * THUMB_WIDTH) / bmp.width));
