@@ -75,6 +75,8 @@ export class BuildController {
   last: Built | null = null;
   /** A saved case is shown (its numbers, not a build the model worker keeps). */
   private caseShown = false;
+  /** Counts the builds started: a re-measure that a build overtook is dropped. */
+  private builds = 0;
 
   constructor(private p: BuildParts) {
     $('build').addEventListener('click', () => void this.build());
@@ -94,13 +96,18 @@ export class BuildController {
     const built = this.last;
     if (this.caseShown && !this.running) return setStatus('idle', () => t('cases.remeasure_needs_build'));
     if (!built || this.running) return;
+    const builds = this.builds;
+    // A build started meanwhile owns the status and the errors now: what
+    // this re-measure found (or the form's problem it met) is stale.
+    const overtaken = () => this.builds !== builds || this.running;
     this.clearErrors();
     const form = await this.settings();
-    if (!form) return;
+    if (!form || overtaken()) return;
     const settings = withMeasuring(built.settings, form);
     const { model } = this.p.cores;
     try {
       const again = await model.call('remeasure', { settings });
+      if (overtaken()) return;
       const report = { ...again.report, timings_ms: built.result.report.timings_ms };
       const result: Result = { ...built.result, report, outlines: again.outlines, csv: reportCsv(report) };
       this.last = { ...built, result, settings };
@@ -115,6 +122,7 @@ export class BuildController {
           : t('build.measured_again', { levels: report.levels.length }),
       );
     } catch (e) {
+      if (overtaken()) return;
       const err = e instanceof TomolimbError ? e : new TomolimbError('internal', (e as Error)?.message ?? String(e));
       const place = this.p.form.place(err);
       if (place.field && place.field !== 'photos') this.p.form.showError(place.field, () => this.p.form.place(err).text);
@@ -166,6 +174,7 @@ export class BuildController {
 
   async build() {
     if (this.running) return;
+    this.builds++;
     this.clearErrors();
     const list = this.p.photos.list;
     if (list.length === 0) {
