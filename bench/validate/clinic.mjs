@@ -14,7 +14,7 @@ import { CLINIC_CASES, clinicRenderArgs } from './clinic-cases.mjs';
 import { renderCached, runCli, compare, misses, levelsOf, fmt, table } from './lib.mjs';
 
 /** What a clinic types for each case: tape errors, mm. */
-const TAPE = {
+export const TAPE = {
   'clinic-grey-wall': { distance: 2, height: -3 },
   'clinic-white-wall': { distance: -3, height: 2 },
   'clinic-blue-cloth': { distance: 3, height: 4 },
@@ -26,7 +26,7 @@ const TAPE = {
 };
 
 /** The rig profile a clinic would have saved for this set-up. */
-function rigFor(truth) {
+export function rigFor(truth) {
   const disc = truth.render.disc;
   const cal = truth.calibration;
   const rig = { tomolimb_rig: 1, name: 'validation set-up' };
