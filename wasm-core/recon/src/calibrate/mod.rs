@@ -226,6 +226,15 @@ impl View {
         Ok(View { camera, level, rect, est, bounds })
     }
 
+    /// `View::new` in place, the old rectified silhouettes let go first: a
+    /// set of them is a few MB a photo, and two at once are the model
+    /// worker's peak.
+    fn rebuild(&mut self, photos: &[Silhouette], camera: Camera, turn: &Turn) -> Result<()> {
+        self.rect = Vec::new();
+        *self = View::new(photos, camera, turn)?;
+        Ok(())
+    }
+
     /// Fit the camera height (and pitch) from the base a few times, each
     /// pass in the frame the previous one found. `far_start` begins with
     /// sections well above the base, for a height that may be 10 mm off.
@@ -258,7 +267,7 @@ impl View {
             let mut c = self.camera;
             c.camera_height_mm = fit.camera_height_mm;
             c.pitch_rad = fit.pitch_rad;
-            *self = View::new(photos, c, turn)?;
+            self.rebuild(photos, c, turn)?;
             last = Outcome::Fitted(fit);
             if pass > first && !moved {
                 break;
@@ -376,7 +385,7 @@ pub fn calibrate(
             }
         }
     }
-    view = View::new(photos, view.camera, &turn)?;
+    view.rebuild(photos, view.camera, &turn)?;
 
     // What only one photo takes for the model (its shadow on the
     // turntable, a glint) goes, before the base is read.
@@ -389,7 +398,7 @@ pub fn calibrate(
     if !heavy.is_empty() {
         warnings.push(msg!(messages::OUTLINE_PARTS_LEFT_OUT, photos = heavy.join(", ")));
     }
-    view = View::new(photos, view.camera, &turn)?;
+    view.rebuild(photos, view.camera, &turn)?;
 
     let mut base = None;
     if pinhole {
@@ -403,7 +412,7 @@ pub fn calibrate(
         if let Outcome::Fitted(fit) = outcome.clone() {
             if fit.pitch_fitted && fit.pitch_rad.abs() < (3.0 * fit.pitch_noise_rad).max(PITCH_ZERO_DEG.to_radians()) {
                 view.camera.pitch_rad = 0.0;
-                view = View::new(photos, view.camera, &turn)?;
+                view.rebuild(photos, view.camera, &turn)?;
                 outcome = view.refine(photos, &turn, false, false)?;
                 if let Outcome::Fitted(f) = &mut outcome {
                     f.pitch_sigma_rad = fit.pitch_sigma_rad;
@@ -422,7 +431,7 @@ pub fn calibrate(
                 if fit_pitch {
                     c.pitch_rad = 0.0;
                 }
-                view = View::new(photos, c, &turn)?;
+                view.rebuild(photos, c, &turn)?;
                 explain_unfitted(&other, typed_height, height_typed, fit_pitch, warnings);
             }
         }
